@@ -1,0 +1,119 @@
+#include "common/config.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace mindstep::common {
+
+ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap()) {
+    throw ConfigError(file_ + ": " + (path_.empty() ? std::string("<root>") : path_) +
+                      ": expected a mapping of keys to values");
+  }
+}
+
+ConfigNode ConfigNode::load_file(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file.string() + ": cannot open configuration file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_string(ss.str(), file.string());
+}
+
+ConfigNode ConfigNode::load_string(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(origin + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
+                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  return ConfigNode(root, origin, "");
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  return node_ && node_.IsMap() && static_cast<bool>(node_[key]);
+}
+
+ConfigNode ConfigNode::child(const std::string& key) {
+  known_.insert(key);
+  const std::string p = path_.empty() ? key : path_ + "." + key;
+  if (!has(key)) return ConfigNode(YAML::Node(), file_, p);
+  return ConfigNode(node_[key], file_, p);
+}
+
+std::vector<ConfigNode> ConfigNode::children(const std::string& key) {
+  known_.insert(key);
+  std::vector<ConfigNode> out;
+  if (!has(key)) return out;
+  YAML::Node seq = node_[key];
+  if (!seq.IsSequence()) throw ConfigError(where(key) + "expected a sequence");
+  const std::string p = path_.empty() ? key : path_ + "." + key;
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    out.emplace_back(seq[i], file_, p + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+void ConfigNode::finish() const {
+  if (!node_ || !node_.IsMap()) return;
+  std::vector<std::string> unknown;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.as<std::string>();
+    if (!known_.count(k)) unknown.push_back(k);
+  }
+  if (unknown.empty()) return;
+  std::string expected;
+  for (const auto& k : known_) expected += (expected.empty() ? "" : ", ") + k;
+  std::string msg = where(unknown.front()) + "unknown key";
+  if (unknown.size() > 1) {
+    msg += " (and " + std::to_string(unknown.size() - 1) + " more:";
+    for (std::size_t i = 1; i < unknown.size(); ++i) msg += " " + unknown[i];
+    msg += ")";
+  }
+  msg += " (expected one of: " + expected + ")";
+  throw ConfigError(msg);
+}
+
+std::string ConfigNode::where(const std::string& key) const {
+  std::string p = path_;
+  if (!key.empty()) p = p.empty() ? key : p + "." + key;
+  return file_ + ": " + (p.empty() ? std::string("<root>") : p) + ": ";
+}
+
+void apply_override(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set '" + assignment + "': expected key.path=value");
+  }
+  const std::string path = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');) {
+    if (part.empty()) throw ConfigError("--set '" + assignment + "': empty key in path");
+    parts.push_back(part);
+  }
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = chain.back()[parts[i]];
+    if (!next || next.IsNull()) {
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next = chain.back()[parts[i]];
+    } else if (!next.IsMap()) {
+      throw ConfigError("--set '" + assignment + "': '" + parts[i] + "' is not a mapping");
+    }
+    chain.push_back(next);
+  }
+  YAML::Node v;
+  try {
+    v = YAML::Load(value);
+  } catch (const YAML::Exception&) {
+    v = YAML::Node(value);
+  }
+  chain.back()[parts.back()] = v;
+}
+
+}  // namespace mindstep::common

@@ -1,0 +1,12 @@
+# Helpers shared by all tests (locating ../shared, skipping with a message when it is absent).
+add_library(mindstep_test_support STATIC support/shared_data.cc)
+target_include_directories(mindstep_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(mindstep_test_support PRIVATE MINDSTEP_DEFAULT_SHARED_DIR="${MINDSTEP_SHARED_DIR}")
+target_link_libraries(mindstep_test_support PUBLIC GTest::gtest mindstep_options)
+
+foreach(component idl common runtime eeg decoder source qp robot plant controller planner launcher integration)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt" AND
+     (NOT MINDSTEP_ONLY OR component IN_LIST MINDSTEP_ONLY))
+    add_subdirectory(${component})
+  endif()
+endforeach()

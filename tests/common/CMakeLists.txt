@@ -1,0 +1,2 @@
+mindstep_add_test(config_test SOURCES config_test.cc LIBS mindstep_common)
+mindstep_add_test(running_stats_test SOURCES running_stats_test.cc LIBS mindstep_common)

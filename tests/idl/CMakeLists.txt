@@ -1,0 +1,1 @@
+mindstep_add_test(idl_roundtrip_test SOURCES idl_roundtrip_test.cc LIBS mindstep_idl)
