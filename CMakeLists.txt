@@ -47,6 +47,9 @@ endif()
 
 include(MindstepHelpers)
 
+# All component executables side by side, so the launcher finds them next to itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+
 add_subdirectory(idl)
 add_subdirectory(components)
 add_subdirectory(tools)

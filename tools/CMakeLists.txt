@@ -1,4 +1,4 @@
-foreach(tool bench render urdfgen)
+foreach(tool bench monitor render urdfgen)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")
     add_subdirectory(${tool})
   endif()

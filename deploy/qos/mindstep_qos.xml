@@ -50,6 +50,9 @@
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>100000000</nanosec></announcement_period></liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <!-- Heartbeats every 5 ms so acknowledgments (and flow control on them) come promptly;
+           the 3-s default would stall a writer that waits for its readers. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="eeg_chunk.reader">
       <topic>
@@ -73,6 +76,9 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <!-- Heartbeats every 5 ms so acknowledgments (and flow control on them) come promptly;
+           the 3-s default would stall a writer that waits for its readers. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="marker.reader">
       <topic>
@@ -96,6 +102,9 @@
         <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>50000000</nanosec></announcement_period></liveliness>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <!-- Heartbeats every 5 ms so acknowledgments (and flow control on them) come promptly;
+           the 3-s default would stall a writer that waits for its readers. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="decoder_output.reader">
       <topic>
@@ -184,6 +193,9 @@
         <durability><kind>VOLATILE</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <!-- Heartbeats every 5 ms so acknowledgments (and flow control on them) come promptly;
+           the 3-s default would stall a writer that waits for its readers. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="robot_state.lockstep.reader">
       <topic>
@@ -226,6 +238,9 @@
         <durability><kind>VOLATILE</kind></durability>
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
+      <!-- Heartbeats every 5 ms so acknowledgments (and flow control on them) come promptly;
+           the 3-s default would stall a writer that waits for its readers. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <data_reader profile_name="joint_torques.lockstep.reader">
       <topic>

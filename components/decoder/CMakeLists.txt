@@ -1,0 +1,28 @@
+# Motor-imagery decoder core (paper §4): preprocessing, covariance recursion, logistic output,
+# hysteresis, spectral-l1 logistic regression training, model files and cross-validated evaluation.
+# Free of DDS; the decoder node maps IDL samples onto OnlineDecoder.
+if(NOT TARGET mindstep_eeg)
+  message(STATUS "mindstep_decoder: mindstep_eeg not defined yet, decoder library skipped")
+  return()
+endif()
+
+add_library(mindstep_decoder
+  bandpass_filter.cc
+  resampler.cc
+  spatial_filter.cc
+  preprocessor.cc
+  covariance_recursion.cc
+  logistic_output.cc
+  hysteresis.cc
+  symmetric_features.cc
+  decoder_model.cc
+  online_decoder.cc
+  calibration_trials.cc
+  covariance_dataset.cc
+  trainer.cc
+  evaluation.cc
+)
+target_include_directories(mindstep_decoder PUBLIC ${PROJECT_SOURCE_DIR}/components)
+target_link_libraries(mindstep_decoder
+  PUBLIC mindstep_eeg Eigen3::Eigen mindstep_options
+  PRIVATE yaml-cpp)

@@ -1,0 +1,240 @@
+#include "decoder/decoder_model.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+
+namespace mindstep::decoder {
+
+double DecoderModel::logit(const Eigen::MatrixXd& c) const {
+  if (c.rows() != w.rows() || c.cols() != w.cols()) {
+    throw std::invalid_argument("DecoderModel::logit: C is " + std::to_string(c.rows()) + "x" +
+                                std::to_string(c.cols()) + ", W is " + std::to_string(w.rows()) +
+                                "x" + std::to_string(w.cols()));
+  }
+  return w.cwiseProduct(c).sum() / feature_scale + b;
+}
+
+void DecoderModel::validate() const {
+  const auto n = static_cast<Eigen::Index>(channels.size());
+  if (n == 0) throw std::invalid_argument("model.channels is empty");
+  std::set<std::string> seen;
+  for (const auto& c : channels) {
+    if (!seen.insert(c).second) throw std::invalid_argument("model.channels: duplicate '" + c + "'");
+  }
+  if (w.rows() != n || w.cols() != n) {
+    throw std::invalid_argument("model.w is " + std::to_string(w.rows()) + "x" +
+                                std::to_string(w.cols()) + " but model.channels has " +
+                                std::to_string(n) + " entries");
+  }
+  if (!w.allFinite() || !std::isfinite(b)) throw std::invalid_argument("model.w/b not finite");
+  if (!w.isApprox(w.transpose(), 1e-9) && w.norm() > 0) {
+    throw std::invalid_argument("model.w is not symmetric");
+  }
+  if (!(covariance_window >= 1)) {
+    throw std::invalid_argument("model.covariance_window must be >= 1, got " +
+                                std::to_string(covariance_window));
+  }
+  if (!(feature_scale > 0) || !std::isfinite(feature_scale)) {
+    throw std::invalid_argument("model.feature_scale must be positive, got " +
+                                std::to_string(feature_scale));
+  }
+  decoder::validate(preprocessing);
+}
+
+namespace {
+
+void emit_model(YAML::Emitter& out, const DecoderModel& m) {
+  const auto& p = m.preprocessing;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << "mindstep-decoder-model-1";
+  out << YAML::Key << "channels" << YAML::Value << YAML::Flow << m.channels;
+  out << YAML::Key << "preprocessing" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "band" << YAML::Value << YAML::BeginMap << YAML::Key << "low_hz"
+      << YAML::Value << p.band.low_hz << YAML::Key << "high_hz" << YAML::Value << p.band.high_hz
+      << YAML::Key << "order" << YAML::Value << p.band.order << YAML::EndMap;
+  out << YAML::Key << "output_rate_hz" << YAML::Value << p.output_rate_hz;
+  out << YAML::Key << "resampler" << YAML::Value << YAML::BeginMap << YAML::Key
+      << "passband_fraction" << YAML::Value << p.resampler.passband_fraction << YAML::Key
+      << "attenuation_db" << YAML::Value << p.resampler.attenuation_db << YAML::EndMap;
+  out << YAML::Key << "spatial" << YAML::Value << YAML::BeginMap << YAML::Key << "laplacian"
+      << YAML::Value << p.spatial.laplacian << YAML::Key << "neighbours" << YAML::Value
+      << p.spatial.neighbours << YAML::Key << "max_angle_rad" << YAML::Value
+      << p.spatial.max_angle_rad << YAML::Key << "common_average" << YAML::Value
+      << p.spatial.common_average << YAML::EndMap;
+  out << YAML::EndMap;
+  out << YAML::Key << "covariance_window" << YAML::Value << m.covariance_window;
+  out << YAML::Key << "feature_scale" << YAML::Value << m.feature_scale;
+  out << YAML::Key << "b" << YAML::Value << m.b;
+  out << YAML::Key << "w" << YAML::Value << YAML::BeginSeq;
+  for (Eigen::Index i = 0; i < m.w.rows(); ++i) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (Eigen::Index j = 0; j < m.w.cols(); ++j) out << m.w(i, j);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq;
+  const auto& t = m.training;
+  out << YAML::Key << "training" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "date" << YAML::Value << t.date;
+  out << YAML::Key << "source_files" << YAML::Value << t.source_files;
+  out << YAML::Key << "lambda" << YAML::Value << t.lambda;
+  out << YAML::Key << "n_samples" << YAML::Value << t.n_samples;
+  out << YAML::Key << "n_plus_trials" << YAML::Value << t.n_plus_trials;
+  out << YAML::Key << "n_minus_trials" << YAML::Value << t.n_minus_trials;
+  out << YAML::Key << "training_accuracy" << YAML::Value << t.training_accuracy;
+  out << YAML::Key << "iterations" << YAML::Value << t.iterations;
+  out << YAML::Key << "rank" << YAML::Value << t.rank;
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
+// Strict reader: every key of a map must be consumed, and every access names its path.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw std::runtime_error("decoder model " + source_ + ": " + path + ": " + what);
+  }
+
+  YAML::Node map(const YAML::Node& node, const std::string& path,
+                 const std::set<std::string>& keys) const {
+    if (!node || !node.IsMap()) fail(path, "expected a map");
+    for (const auto& kv : node) {
+      const auto key = kv.first.as<std::string>();
+      if (!keys.count(key)) {
+        std::string allowed;
+        for (const auto& k : keys) allowed += " " + k;
+        fail(path + "." + key, "unknown key (expected one of:" + allowed + ")");
+      }
+    }
+    for (const auto& k : keys) {
+      if (!node[k]) fail(path + "." + k, "missing");
+    }
+    return node;
+  }
+
+  template <class T>
+  T get(const YAML::Node& node, const std::string& path) const {
+    try {
+      return node.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(path, "cannot read '" + YAML::Dump(node) + "' as the expected type");
+    }
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+std::string to_yaml(const DecoderModel& model) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  emit_model(out, model);
+  return std::string(out.c_str()) + "\n";
+}
+
+DecoderModel model_from_yaml(const std::string& text, const std::string& source) {
+  Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    r.fail("(document)", std::string("not valid YAML: ") + e.what());
+  }
+  r.map(root, "(root)",
+        {"format", "channels", "preprocessing", "covariance_window", "feature_scale", "b", "w",
+         "training"});
+  if (r.get<std::string>(root["format"], "format") != "mindstep-decoder-model-1") {
+    r.fail("format", "expected 'mindstep-decoder-model-1'");
+  }
+  DecoderModel m;
+  m.channels = r.get<std::vector<std::string>>(root["channels"], "channels");
+  const auto pre = r.map(root["preprocessing"], "preprocessing",
+                         {"band", "output_rate_hz", "resampler", "spatial"});
+  const auto band = r.map(pre["band"], "preprocessing.band", {"low_hz", "high_hz", "order"});
+  m.preprocessing.band.low_hz = r.get<double>(band["low_hz"], "preprocessing.band.low_hz");
+  m.preprocessing.band.high_hz = r.get<double>(band["high_hz"], "preprocessing.band.high_hz");
+  m.preprocessing.band.order = r.get<int>(band["order"], "preprocessing.band.order");
+  m.preprocessing.output_rate_hz =
+      r.get<double>(pre["output_rate_hz"], "preprocessing.output_rate_hz");
+  const auto res = r.map(pre["resampler"], "preprocessing.resampler",
+                         {"passband_fraction", "attenuation_db"});
+  m.preprocessing.resampler.passband_fraction =
+      r.get<double>(res["passband_fraction"], "preprocessing.resampler.passband_fraction");
+  m.preprocessing.resampler.attenuation_db =
+      r.get<double>(res["attenuation_db"], "preprocessing.resampler.attenuation_db");
+  const auto sp = r.map(pre["spatial"], "preprocessing.spatial",
+                        {"laplacian", "neighbours", "max_angle_rad", "common_average"});
+  m.preprocessing.spatial.laplacian = r.get<bool>(sp["laplacian"], "preprocessing.spatial.laplacian");
+  m.preprocessing.spatial.neighbours =
+      r.get<std::size_t>(sp["neighbours"], "preprocessing.spatial.neighbours");
+  m.preprocessing.spatial.max_angle_rad =
+      r.get<double>(sp["max_angle_rad"], "preprocessing.spatial.max_angle_rad");
+  m.preprocessing.spatial.common_average =
+      r.get<bool>(sp["common_average"], "preprocessing.spatial.common_average");
+  m.covariance_window = r.get<double>(root["covariance_window"], "covariance_window");
+  m.feature_scale = r.get<double>(root["feature_scale"], "feature_scale");
+  m.b = r.get<double>(root["b"], "b");
+
+  const auto& wn = root["w"];
+  const auto n = static_cast<Eigen::Index>(m.channels.size());
+  if (!wn.IsSequence() || static_cast<Eigen::Index>(wn.size()) != n) {
+    r.fail("w", "expected " + std::to_string(n) + " rows (one per channel), got " +
+                    (wn.IsSequence() ? std::to_string(wn.size()) : std::string("no sequence")));
+  }
+  m.w.resize(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::string path = "w[" + std::to_string(i) + "]";
+    const auto row = r.get<std::vector<double>>(wn[static_cast<std::size_t>(i)], path);
+    if (static_cast<Eigen::Index>(row.size()) != n) {
+      r.fail(path, "expected " + std::to_string(n) + " values, got " + std::to_string(row.size()));
+    }
+    for (Eigen::Index j = 0; j < n; ++j) m.w(i, j) = row[static_cast<std::size_t>(j)];
+  }
+  const auto tr = r.map(root["training"], "training",
+                        {"date", "source_files", "lambda", "n_samples", "n_plus_trials",
+                         "n_minus_trials", "training_accuracy", "iterations", "rank"});
+  m.training.date = r.get<std::string>(tr["date"], "training.date");
+  m.training.source_files =
+      r.get<std::vector<std::string>>(tr["source_files"], "training.source_files");
+  m.training.lambda = r.get<double>(tr["lambda"], "training.lambda");
+  m.training.n_samples = r.get<std::size_t>(tr["n_samples"], "training.n_samples");
+  m.training.n_plus_trials = r.get<std::size_t>(tr["n_plus_trials"], "training.n_plus_trials");
+  m.training.n_minus_trials = r.get<std::size_t>(tr["n_minus_trials"], "training.n_minus_trials");
+  m.training.training_accuracy =
+      r.get<double>(tr["training_accuracy"], "training.training_accuracy");
+  m.training.iterations = r.get<std::size_t>(tr["iterations"], "training.iterations");
+  m.training.rank = r.get<std::size_t>(tr["rank"], "training.rank");
+  try {
+    m.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("decoder model " + source + ": " + e.what());
+  }
+  return m;
+}
+
+void save_model(const DecoderModel& model, const std::filesystem::path& file) {
+  model.validate();
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write decoder model file " + file.string());
+  out << to_yaml(model);
+  if (!out) throw std::runtime_error("error writing decoder model file " + file.string());
+}
+
+DecoderModel load_model(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot open decoder model file " + file.string());
+  std::stringstream text;
+  text << in.rdbuf();
+  return model_from_yaml(text.str(), file.string());
+}
+
+}  // namespace mindstep::decoder

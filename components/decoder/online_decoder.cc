@@ -1,0 +1,100 @@
+#include "decoder/online_decoder.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mindstep::decoder {
+namespace {
+const DecoderModel& checked(const DecoderModel& m) {
+  m.validate();
+  return m;
+}
+}  // namespace
+
+const char* to_string(ChunkStatus s) {
+  switch (s) {
+    case ChunkStatus::kOk: return "ok";
+    case ChunkStatus::kNonFinite: return "non-finite samples";
+    case ChunkStatus::kWrongChannelCount: return "wrong channel count";
+    case ChunkStatus::kTooLong: return "chunk too long";
+  }
+  return "unknown";
+}
+
+OnlineDecoder::OnlineDecoder(const DecoderModel& model,
+                             const std::vector<std::string>& stream_labels,
+                             double stream_rate_hz, const OnlineDecoderConfig& config)
+    : config_(config),
+      preprocessor_(checked(model).preprocessing, model.channels, stream_labels, stream_rate_hz),
+      covariance_(model.channels.size(), model.covariance_window),
+      logit_(model.w / model.feature_scale, model.b, model.covariance_window),
+      hysteresis_(config.hysteresis) {
+  if (config.max_chunk_samples == 0) {
+    throw std::invalid_argument("online decoder: max_chunk_samples must be > 0");
+  }
+  x_.resize(model.channels.size() * static_cast<std::size_t>(preprocessor_.max_outputs_per_input()));
+  // Outputs of a chunk of n inputs: at most ceil(n * up / down) + 1.
+  const auto ratio = reduced_ratio(stream_rate_hz, model.preprocessing.output_rate_hz);
+  const auto max_out = (static_cast<std::int64_t>(config.max_chunk_samples) * ratio.up +
+                        ratio.down - 1) / ratio.down + 1;
+  outputs_.resize(static_cast<std::size_t>(max_out));
+}
+
+ChunkResult OnlineDecoder::process(const Eigen::Ref<const Eigen::MatrixXd>& chunk,
+                                   double t0) {
+  if (static_cast<std::size_t>(chunk.cols()) != preprocessor_.n_stream_channels()) {
+    ++rejected_chunks_;
+    hysteresis_.force_zero();
+    return {ChunkStatus::kWrongChannelCount, {}};
+  }
+  if (static_cast<std::size_t>(chunk.rows()) > config_.max_chunk_samples) {
+    ++rejected_chunks_;
+    hysteresis_.force_zero();
+    return {ChunkStatus::kTooLong, {}};
+  }
+  const double dt = 1.0 / preprocessor_.input_rate_hz();
+  std::size_t n_out = 0;
+  if (!chunk.allFinite()) {
+    ++rejected_chunks_;
+    hysteresis_.force_zero();
+    // Keep the 128-Hz grid: emit the outputs this chunk would have produced, flagged invalid.
+    // Their times are approximate (spread over the chunk); the filters never saw the samples.
+    const std::int64_t k = preprocessor_.skip(chunk.rows());
+    for (std::int64_t i = 0; i < k; ++i) {
+      DecoderOutput& o = outputs_[n_out++];
+      o = DecoderOutput{};
+      o.source_time_s = t0 + (static_cast<double>(i + 1) * chunk.rows() / static_cast<double>(k) - 1) * dt;
+      o.valid = false;
+    }
+    outputs_emitted_ += n_out;
+    return {ChunkStatus::kNonFinite, {outputs_.data(), n_out}};
+  }
+  const std::size_t n = covariance_.size();
+  for (Eigen::Index r = 0; r < chunk.rows(); ++r) {
+    const int k = preprocessor_.push(chunk, r, x_.data());
+    for (int j = 0; j < k; ++j) {
+      const double* x = x_.data() + static_cast<std::size_t>(j) * n;
+      covariance_.update(x);
+      const double a = logit_.update(x);
+      DecoderOutput& o = outputs_[n_out++];
+      o.source_time_s = t0 + static_cast<double>(r) * dt;
+      o.logit = a;
+      o.p_plus = probability_plus(a);
+      o.command = hysteresis_.update(o.p_plus, probability_minus(a));
+      o.valid = true;
+    }
+  }
+  outputs_emitted_ += n_out;
+  return {ChunkStatus::kOk, {outputs_.data(), n_out}};
+}
+
+void OnlineDecoder::reset() {
+  preprocessor_.reset();
+  covariance_.reset();
+  logit_.reset();
+  hysteresis_.reset();
+  rejected_chunks_ = 0;
+  outputs_emitted_ = 0;
+}
+
+}  // namespace mindstep::decoder

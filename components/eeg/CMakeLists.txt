@@ -1,0 +1,15 @@
+# EEG core: 10-10 montage, file reader (libbiosig), synthetic motor-imagery EEG, cue paradigm.
+# Free of DDS; the signal source node publishes what this library produces.
+add_library(mindstep_eeg
+  montage.cc
+  eeg_file_reader.cc
+  intent.cc
+  synthetic_eeg.cc
+  cue_paradigm.cc
+  intent_script.cc
+  synthetic_recording.cc
+)
+target_include_directories(mindstep_eeg PUBLIC ${PROJECT_SOURCE_DIR}/components)
+target_link_libraries(mindstep_eeg
+  PUBLIC Eigen3::Eigen mindstep_options
+  PRIVATE Biosig::biosig)

@@ -1,0 +1,16 @@
+# Robot model and world: URDF + contact surfaces + scenes, and Simbody-free forward kinematics.
+find_package(tinyxml2 REQUIRED)  # urdfdom's own XML parser; used for URDF document order
+
+add_library(mindstep_robot STATIC
+  yaml_reader.cc
+  contact_surface.cc
+  robot_model.cc
+  kinematics.cc
+  collision_geometry.cc
+  scene.cc)
+target_include_directories(mindstep_robot PUBLIC ${PROJECT_SOURCE_DIR}/components)
+target_include_directories(mindstep_robot SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(mindstep_robot
+  PUBLIC Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES}
+  PRIVATE tinyxml2::tinyxml2 mindstep_options)
+set_target_properties(mindstep_robot PROPERTIES POSITION_INDEPENDENT_CODE ON)

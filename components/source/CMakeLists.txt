@@ -1,0 +1,13 @@
+# The signal source: DDS-free back-ends (synthetic subject, file replay) and the process that
+# publishes their stream.
+add_library(mindstep_source STATIC
+  eeg_backend.h
+  file_backend.cc file_backend.h
+  intent_schedule.cc intent_schedule.h
+  source_config.cc source_config.h
+  synthetic_backend.cc synthetic_backend.h)
+target_include_directories(mindstep_source PUBLIC "${PROJECT_SOURCE_DIR}/components")
+target_link_libraries(mindstep_source PUBLIC mindstep_eeg mindstep_common mindstep_options)
+
+add_executable(mindstep-source source_main.cc)
+target_link_libraries(mindstep-source PRIVATE mindstep_source mindstep_runtime mindstep_options)

@@ -1,0 +1,38 @@
+# Decoder unit tests (one file per concept) and acceptance tests on real and synthetic EEG.
+if(NOT TARGET mindstep_decoder)
+  return()
+endif()
+
+mindstep_add_test(decoder_unit_tests
+  SOURCES
+    bandpass_filter_test.cc
+    resampler_test.cc
+    spatial_filter_test.cc
+    covariance_recursion_test.cc
+    logistic_output_test.cc
+    hysteresis_test.cc
+    symmetric_features_test.cc
+    covariance_dataset_test.cc
+    trainer_test.cc
+    evaluation_test.cc
+    decoder_model_test.cc
+  LIBS mindstep_decoder
+  TIMEOUT 120)
+
+# Separate binary: it replaces global operator new to count allocations.
+mindstep_add_test(decoder_online_tests
+  SOURCES online_decoder_test.cc
+  LIBS mindstep_decoder
+  TIMEOUT 120)
+
+mindstep_add_test(decoder_real_eeg_tests
+  SOURCES real_eeg_acceptance_test.cc
+  LIBS mindstep_decoder
+  TIMEOUT 120)
+
+if(EXISTS "${PROJECT_SOURCE_DIR}/components/eeg/synthetic_eeg.cc")
+  mindstep_add_test(decoder_synthetic_tests
+    SOURCES synthetic_acceptance_test.cc
+    LIBS mindstep_decoder
+    TIMEOUT 120)
+endif()

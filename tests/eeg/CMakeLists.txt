@@ -1,0 +1,7 @@
+mindstep_add_test(eeg_montage_test SOURCES montage_test.cc LIBS mindstep_eeg)
+mindstep_add_test(eeg_file_reader_test SOURCES eeg_file_reader_test.cc LIBS mindstep_eeg Biosig::biosig)
+mindstep_add_test(eeg_synthetic_eeg_test SOURCES synthetic_eeg_test.cc LIBS mindstep_eeg)
+mindstep_add_test(eeg_cue_paradigm_test SOURCES cue_paradigm_test.cc LIBS mindstep_eeg)
+mindstep_add_test(eeg_intent_script_test SOURCES intent_script_test.cc LIBS mindstep_eeg)
+mindstep_add_test(eeg_synthetic_recording_test SOURCES synthetic_recording_test.cc LIBS mindstep_eeg)
+mindstep_add_test(eeg_random_test SOURCES random_test.cc LIBS mindstep_eeg)
