@@ -69,7 +69,7 @@ std::vector<ChildExit> ProcessSupervisor::poll() {
 std::vector<ChildExit> ProcessSupervisor::stop_all(std::chrono::milliseconds timeout) {
   std::vector<ChildExit> exits;
   for (std::size_t i = children_.size(); i-- > 0;) {
-    if (children_[i].running) kill(children_[i].pid, SIGTERM);
+    if (children_[i].running) kill(-children_[i].pid, SIGTERM);  // the whole process group
   }
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (running_count() > 0 && std::chrono::steady_clock::now() < end) {
@@ -77,7 +77,7 @@ std::vector<ChildExit> ProcessSupervisor::stop_all(std::chrono::milliseconds tim
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   for (auto& c : children_) {
-    if (c.running) kill(c.pid, SIGKILL);
+    if (c.running) kill(-c.pid, SIGKILL);
   }
   while (running_count() > 0) {
     for (auto& e : poll()) exits.push_back(e);

@@ -39,12 +39,22 @@ pid_t spawn(const std::vector<std::string>& args) {
   return pid;
 }
 
-int stop(pid_t pid, int sig = SIGTERM) {
+int stop(pid_t& pid, int sig = SIGTERM) {
   kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
+  pid = -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
+
+// Kills a child the test did not stop (a failed assertion returns early), so no process outlives
+// the test and holds CTest's output pipe.
+struct Reaper {
+  pid_t& pid;
+  ~Reaper() {
+    if (pid > 0) stop(pid, SIGKILL);
+  }
+};
 
 std::string write_file(const std::string& name, const std::string& text) {
   const auto p = std::filesystem::temp_directory_path() / ("mindstep_loopback_" + name);
@@ -71,6 +81,7 @@ source:
   wait_for_readers: 1
   synthetic:
     realtime_after_calibration: true
+    duration_s: 100000   # keep streaming (rest) after the calibration
     subject: {seed: 3}
     calibration: {sessions: 1, trials_per_class: 10, seed: 3}
 )");
@@ -98,8 +109,9 @@ source:
        {}});
 
   const std::string dom = std::to_string(kDomain);
-  const pid_t decoder = spawn({MINDSTEP_DECODER_EXE, "--config", decoder_cfg, "--domain", dom, "--qos", qos, "--log-level", "warn"});
+  pid_t decoder = spawn({MINDSTEP_DECODER_EXE, "--config", decoder_cfg, "--domain", dom, "--qos", qos, "--log-level", "warn"});
   pid_t source = spawn({MINDSTEP_SOURCE_EXE, "--config", source_cal, "--domain", dom, "--qos", qos, "--log-level", "warn"});
+  Reaper reap_decoder{decoder}, reap_source{source};
 
   // Wait for the decoder to go online (first OK output).
   const auto deadline = std::chrono::steady_clock::now() + 150s;

@@ -1,0 +1,1 @@
+mindstep_add_test(source_backend_test SOURCES source_backend_test.cc LIBS mindstep_source)
