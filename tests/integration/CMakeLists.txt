@@ -6,3 +6,11 @@ if(TARGET mindstep-source AND TARGET mindstep-decoder)
     MINDSTEP_DECODER_EXE="$<TARGET_FILE:mindstep-decoder>")
   add_dependencies(bmi_loopback_test mindstep-source mindstep-decoder)
 endif()
+
+if(TARGET mindstep-plant AND TARGET mindstep-hold)
+  mindstep_add_test(plant_loopback_test SOURCES plant_loopback_test.cc TIMEOUT 200)
+  target_compile_definitions(plant_loopback_test PRIVATE
+    MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
+    MINDSTEP_HOLD_EXE="$<TARGET_FILE:mindstep-hold>")
+  add_dependencies(plant_loopback_test mindstep-plant mindstep-hold)
+endif()

@@ -1,0 +1,34 @@
+#pragma once
+// Configuration shared by the plant process and the hold (test torque) process.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/config.h"
+
+namespace mindstep::plant {
+
+enum class TimeMode { RealTime, Lockstep };
+
+struct PlantNodeConfig {
+  std::filesystem::path robot;  ///< robot manifest (models/<robot>/robot.yaml)
+  std::filesystem::path scene;  ///< scene file (models/scenes/<scene>.yaml)
+  std::string robot_id = "hrp2";
+  TimeMode mode = TimeMode::RealTime;
+  double duration_s = 0.0;          ///< simulated time to run; 0: until stopped
+  double torque_timeout_s = 10.0;   ///< lockstep: give up when no torque answers a state this long
+  double start_timeout_s = 30.0;    ///< wait this long for a torque publisher to match
+  std::filesystem::path final_state_file;  ///< written at the end ("" : not written)
+  // hold process only
+  std::vector<std::string> hold_surfaces{"LeftSole", "RightSole"};
+  double hold_kp_max = 2000.0;
+};
+
+/// Reads section `section` ("plant" or "hold"); paths are relative to the configuration file.
+PlantNodeConfig read_plant_node_config(common::ConfigNode& root, const std::string& section);
+
+/// "realtime" / "lockstep".
+TimeMode parse_time_mode(const std::string& text, const common::ConfigNode& where);
+
+}  // namespace mindstep::plant

@@ -1,0 +1,704 @@
+#include "plant/simbody_robot.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <Eigen/Eigenvalues>
+
+namespace mindstep::plant {
+namespace {
+
+using robot::JointInfo;
+
+SimTK::Vec3 to_vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+Eigen::Vector3d to_eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+SimTK::Rotation to_rotation(const Eigen::Matrix3d& R) {
+  SimTK::Mat33 m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = R(i, j);
+  }
+  return SimTK::Rotation(m);  // re-orthonormalises, which absorbs rounding in the URDF rpy
+}
+
+SimTK::Transform to_transform(const Eigen::Isometry3d& X) {
+  return SimTK::Transform(to_rotation(X.linear()), to_vec3(X.translation()));
+}
+
+Eigen::Isometry3d to_isometry(const SimTK::Transform& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out.linear()(i, j) = X.R()[i][j];
+    out.translation()[i] = X.p()[i];
+  }
+  return out;
+}
+
+// Mass properties about the body origin, in the body frame.
+struct BodyInertia {
+  double mass = 0.0;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();  // sum m*c
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();       // about the body origin
+};
+
+std::string describe(const robot::RobotModel& m) {
+  std::string where = "robot '" + m.name + "'";
+  if (!m.urdf_path.empty()) where += " (" + m.urdf_path.string() + ")";
+  return where;
+}
+
+// Adds a URDF <inertial> of a link whose frame is X_BL in the body frame. Validates the inertia.
+void add_link_inertia(const robot::RobotModel& model, const urdf::Link& link,
+                      const Eigen::Isometry3d& X_BL, BodyInertia& body) {
+  if (!link.inertial) return;
+  const urdf::Inertial& in = *link.inertial;
+  const std::string where = describe(model) + ": link '" + link.name + "' <inertial>";
+  if (!std::isfinite(in.mass) || in.mass < 0.0) {
+    throw std::invalid_argument(where + ": mass " + std::to_string(in.mass) +
+                                " kg (expected a finite value >= 0)");
+  }
+  Eigen::Matrix3d Ic;
+  Ic << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  if (!Ic.allFinite()) throw std::invalid_argument(where + ": non-finite inertia");
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(Ic);
+  const Eigen::Vector3d p = eig.eigenvalues();
+  const double scale = std::max(1e-12, p.cwiseAbs().maxCoeff());
+  const double tol = 1e-9 * scale;
+  if (p.minCoeff() < -tol || p[0] + p[1] < p[2] - tol || p[0] + p[2] < p[1] - tol ||
+      p[1] + p[2] < p[0] - tol) {
+    std::ostringstream msg;
+    msg << where << ": inertia is not physical (principal moments " << p.transpose()
+        << " kg·m² must be >= 0 and satisfy the triangle inequality)";
+    throw std::invalid_argument(msg.str());
+  }
+  if (in.mass == 0.0 && scale > 1e-12) {
+    throw std::invalid_argument(where + ": zero mass with a non-zero inertia");
+  }
+  double qx, qy, qz, qw;
+  in.origin.rotation.getQuaternion(qx, qy, qz, qw);
+  const Eigen::Quaterniond q_li(qw, qx, qy, qz);
+  const Eigen::Matrix3d R_bi = X_BL.linear() * q_li.normalized().toRotationMatrix();
+  const Eigen::Vector3d c =
+      X_BL * Eigen::Vector3d(in.origin.position.x, in.origin.position.y, in.origin.position.z);
+  const Eigen::Matrix3d I_c_body = R_bi * Ic * R_bi.transpose();
+  body.mass += in.mass;
+  body.first_moment += in.mass * c;
+  body.inertia += I_c_body + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                        c * c.transpose());
+}
+
+Eigen::Isometry3d joint_motion(const JointInfo& j, double q) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (j.type == JointInfo::Type::Prismatic) {
+    X.translation() = j.axis * q;
+  } else if (j.type != JointInfo::Type::Fixed) {
+    X.linear() = Eigen::AngleAxisd(q, j.axis.normalized()).toRotationMatrix();
+  }
+  return X;
+}
+
+}  // namespace
+
+SimbodyRobot::SimbodyRobot(const robot::RobotModel& model, const SimbodyRobotOptions& options,
+                           const ForceInstaller& install_forces)
+    : model_(model), options_(options), matter_(system_), forces_(system_) {
+  build(install_forces);
+}
+
+SimbodyRobot::~SimbodyRobot() = default;
+
+void SimbodyRobot::build(const ForceInstaller& install_forces) {
+  const robot::RobotModel& m = model_;
+  const std::string where = describe(m);
+  const SimbodyRobotOptions& o = options_;
+  if (!o.gravity.allFinite()) {
+    throw std::invalid_argument("SimbodyRobotOptions.gravity: must be finite");
+  }
+  if (!(o.time_step > 0.0) || !std::isfinite(o.time_step)) {
+    throw std::invalid_argument("SimbodyRobotOptions.time_step: " + std::to_string(o.time_step) +
+                                " s (expected > 0)");
+  }
+  if (!(o.limit_stiffness > 0.0)) {
+    throw std::invalid_argument("SimbodyRobotOptions.limit_stiffness: " +
+                                std::to_string(o.limit_stiffness) + " (expected > 0)");
+  }
+  if (!(o.limit_damping_ratio >= 0.0)) {
+    throw std::invalid_argument("SimbodyRobotOptions.limit_damping_ratio: " +
+                                std::to_string(o.limit_damping_ratio) + " (expected >= 0)");
+  }
+  if (!(o.friction_velocity > 0.0)) {
+    throw std::invalid_argument("SimbodyRobotOptions.friction_velocity: " +
+                                std::to_string(o.friction_velocity) + " rad/s (expected > 0)");
+  }
+  if (!(o.massless_link_mass >= 0.0)) {
+    throw std::invalid_argument("SimbodyRobotOptions.massless_link_mass: " +
+                                std::to_string(o.massless_link_mass) + " kg (expected >= 0)");
+  }
+  if (!m.urdf) throw std::invalid_argument(where + ": RobotModel.urdf is null");
+  for (const auto& [name, joint] : m.urdf->joints_) {
+    if (!joint) continue;
+    if (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR) {
+      throw std::invalid_argument(
+          where + ": joint '" + name + "' has type " +
+          (joint->type == urdf::Joint::FLOATING ? "floating" : "planar") +
+          ", which the Simbody model does not support (revolute, continuous, prismatic and fixed "
+          "joints only; the base is always free)");
+    }
+    if (joint->type == urdf::Joint::UNKNOWN) {
+      throw std::invalid_argument(where + ": joint '" + name + "' has an unknown type");
+    }
+  }
+
+  // ---- tree ----
+  std::unordered_map<std::string, const JointInfo*> parent_joint;
+  std::unordered_map<std::string, std::vector<const JointInfo*>> child_joints;
+  std::unordered_map<std::string, const JointInfo*> joint_by_name;
+  for (const JointInfo& j : m.joints) {
+    if (!m.urdf->getLink(j.parent_link)) {
+      throw std::invalid_argument(where + ": joint '" + j.name + "': unknown parent link '" +
+                                  j.parent_link + "'");
+    }
+    if (!m.urdf->getLink(j.child_link)) {
+      throw std::invalid_argument(where + ": joint '" + j.name + "': unknown child link '" +
+                                  j.child_link + "'");
+    }
+    if (!parent_joint.emplace(j.child_link, &j).second) {
+      throw std::invalid_argument(where + ": link '" + j.child_link +
+                                  "' is the child of two joints ('" +
+                                  parent_joint[j.child_link]->name + "' and '" + j.name +
+                                  "'); kinematic loops are not supported");
+    }
+    child_joints[j.parent_link].push_back(&j);
+    joint_by_name[j.name] = &j;
+    if (j.type != JointInfo::Type::Fixed && !(j.axis.norm() > 0.5)) {
+      throw std::invalid_argument(where + ": joint '" + j.name + "': axis must be a unit vector");
+    }
+  }
+  const std::string root = m.root_link();
+  if (parent_joint.count(root)) {
+    throw std::invalid_argument(where + ": root link '" + root + "' has a parent joint");
+  }
+
+  std::unordered_map<std::string, int> actuated;
+  for (std::size_t i = 0; i < m.actuated_joints.size(); ++i) {
+    const std::string& name = m.actuated_joints[i];
+    const auto it = joint_by_name.find(name);
+    if (it == joint_by_name.end()) {
+      throw std::invalid_argument(where + ": actuated joint '" + name + "' is not in the URDF");
+    }
+    if (it->second->type == JointInfo::Type::Fixed || it->second->mimic) {
+      throw std::invalid_argument(where + ": actuated joint '" + name +
+                                  "' is fixed or a mimic joint");
+    }
+    actuated[name] = static_cast<int>(i);
+  }
+  for (const JointInfo& j : m.joints) {
+    if (j.type == JointInfo::Type::Fixed) continue;
+    if (j.mimic) {
+      if (!actuated.count(j.mimic->joint)) {
+        throw std::invalid_argument(where + ": mimic joint '" + j.name + "' follows '" +
+                                    j.mimic->joint +
+                                    "', which is not an independent (actuated) joint");
+      }
+    } else if (!actuated.count(j.name)) {
+      throw std::invalid_argument(where + ": movable joint '" + j.name +
+                                  "' is missing from actuated_joints");
+    }
+  }
+  joint_names_ = m.actuated_joints;
+  const int n = num_joints();
+
+  // ---- body groups: links welded together (fixed and locked-mimic joints) ----
+  struct Group {
+    std::string link;          // link whose frame is the body frame
+    int parent = -1;           // parent group
+    const JointInfo* joint = nullptr;
+    Eigen::Isometry3d X_PL = Eigen::Isometry3d::Identity();  // joint's parent link in parent body
+    BodyInertia inertia;
+    std::vector<int> children;
+    SimTK::MobilizedBodyIndex mobod;
+  };
+  std::vector<Group> groups;
+  std::vector<std::pair<int, Eigen::Isometry3d>> link_group;  // per entry of link_names_
+
+  const auto merged = [&](const JointInfo& j) {
+    return j.type == JointInfo::Type::Fixed || (j.mimic && o.mimic_mode == MimicMode::Lock);
+  };
+  // Depth-first in URDF document order: parents always get their body before their children.
+  std::function<void(const std::string&, int, const Eigen::Isometry3d&)> visit =
+      [&](const std::string& link, int group, const Eigen::Isometry3d& X_BL) {
+        const urdf::LinkConstSharedPtr ulink = m.urdf->getLink(link);
+        if (link_lookup_.count(link)) {
+          throw std::invalid_argument(where + ": link '" + link + "' visited twice");
+        }
+        link_lookup_[link] = static_cast<int>(link_names_.size());
+        link_names_.push_back(link);
+        link_group.emplace_back(group, X_BL);
+        add_link_inertia(m, *ulink, X_BL, groups[group].inertia);
+        const auto it = child_joints.find(link);
+        if (it == child_joints.end()) return;
+        for (const JointInfo* j : it->second) {
+          if (merged(*j)) {
+            const double q_lock = j->mimic ? j->mimic->offset : 0.0;
+            visit(j->child_link, group, X_BL * j->origin * joint_motion(*j, q_lock));
+          } else {
+            Group g;
+            g.link = j->child_link;
+            g.parent = group;
+            g.joint = j;
+            g.X_PL = X_BL;
+            groups.push_back(std::move(g));
+            const int child = static_cast<int>(groups.size()) - 1;
+            groups[group].children.push_back(child);
+            visit(j->child_link, child, Eigen::Isometry3d::Identity());
+          }
+        }
+      };
+  Group root_group;
+  root_group.link = root;
+  groups.push_back(root_group);
+  visit(root, 0, Eigen::Isometry3d::Identity());
+
+  // Massless bodies: allowed when something massive hangs below them (Simbody's articulated
+  // inertias stay regular); otherwise they need a substitute mass or are an error.
+  std::vector<double> subtree_mass(groups.size(), 0.0);
+  for (int g = static_cast<int>(groups.size()) - 1; g >= 0; --g) {
+    subtree_mass[g] += groups[g].inertia.mass;
+    if (groups[g].parent >= 0) subtree_mass[groups[g].parent] += subtree_mass[g];
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (groups[g].inertia.mass > 0.0 || subtree_mass[g] - groups[g].inertia.mass > 0.0) continue;
+    if (o.massless_link_mass <= 0.0) {
+      throw std::invalid_argument(
+          where + ": link '" + groups[g].link + "' is moved by " +
+          (groups[g].joint ? "joint '" + groups[g].joint->name + "'" : std::string("the free base")) +
+          " but neither it nor anything below it has mass; give it an <inertial> or set "
+          "SimbodyRobotOptions.massless_link_mass");
+    }
+    const double mass = o.massless_link_mass;
+    groups[g].inertia.mass = mass;
+    groups[g].inertia.inertia = Eigen::Matrix3d::Identity() * (0.4 * mass * 0.01 * 0.01);
+  }
+
+  // ---- Simbody bodies and mobilizers ----
+  const auto mass_properties = [](const BodyInertia& b) {
+    if (b.mass <= 0.0) return SimTK::MassProperties(0.0, SimTK::Vec3(0), SimTK::Inertia(0));
+    SimTK::Mat33 I;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) I(r, c) = 0.5 * (b.inertia(r, c) + b.inertia(c, r));
+    }
+    return SimTK::MassProperties(b.mass, to_vec3(b.first_moment / b.mass), SimTK::Inertia(I));
+  };
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    Group& grp = groups[g];
+    const SimTK::Body::Rigid body(mass_properties(grp.inertia));
+    total_mass_ += grp.inertia.mass;
+    if (g == 0) {
+      SimTK::MobilizedBody::Free base(matter_.Ground(), SimTK::Transform(), body,
+                                      SimTK::Transform());
+      grp.mobod = base.getMobilizedBodyIndex();
+      base_body_ = grp.mobod;
+      continue;
+    }
+    const JointInfo& j = *grp.joint;
+    SimTK::MobilizedBody& parent = matter_.updMobilizedBody(groups[grp.parent].mobod);
+    const Eigen::Vector3d axis = j.axis.normalized();
+    if (j.type == JointInfo::Type::Prismatic) {
+      const SimTK::Rotation R(SimTK::UnitVec3(to_vec3(axis)), SimTK::XAxis);
+      const SimTK::Transform X_PF = to_transform(grp.X_PL * j.origin) * SimTK::Transform(R);
+      SimTK::MobilizedBody::Slider mob(parent, X_PF, body, SimTK::Transform(R));
+      grp.mobod = mob.getMobilizedBodyIndex();
+    } else {
+      const SimTK::Rotation R(SimTK::UnitVec3(to_vec3(axis)), SimTK::ZAxis);
+      const SimTK::Transform X_PF = to_transform(grp.X_PL * j.origin) * SimTK::Transform(R);
+      SimTK::MobilizedBody::Pin mob(parent, X_PF, body, SimTK::Transform(R));
+      grp.mobod = mob.getMobilizedBodyIndex();
+    }
+  }
+  link_frames_.reserve(link_group.size());
+  for (const auto& [group, X_BL] : link_group) {
+    link_frames_.push_back(LinkFrame{groups[group].mobod, to_transform(X_BL)});
+  }
+
+  // Mimic couplings q_mimic - multiplier*q_master - offset = 0.
+  std::unordered_map<std::string, SimTK::MobilizedBodyIndex> joint_mobod;
+  for (const Group& g : groups) {
+    if (g.joint) joint_mobod[g.joint->name] = g.mobod;
+  }
+  for (const Group& g : groups) {
+    if (!g.joint || !g.joint->mimic) continue;
+    SimTK::Vector coefficients(3);
+    coefficients[0] = -g.joint->mimic->multiplier;
+    coefficients[1] = 1.0;
+    coefficients[2] = -g.joint->mimic->offset;
+    const std::vector<SimTK::MobilizedBodyIndex> bodies{joint_mobod.at(g.joint->mimic->joint),
+                                                        g.mobod};
+    const std::vector<SimTK::MobilizerQIndex> coords{SimTK::MobilizerQIndex(0),
+                                                     SimTK::MobilizerQIndex(0)};
+    SimTK::Constraint::CoordinateCoupler(matter_, new SimTK::Function::Linear(coefficients),
+                                         bodies, coords);
+    has_constraints_ = true;
+  }
+
+  // ---- forces ----
+  const double g_norm = o.gravity.norm();
+  if (g_norm > 0.0) {
+    SimTK::Force::Gravity(forces_, matter_, SimTK::UnitVec3(to_vec3(o.gravity / g_norm)), g_norm);
+  }
+  torques_ = SimTK::Force::DiscreteForces(forces_, matter_);
+  joint_forces_ = new JointForcesImpl({});
+  SimTK::Force::Custom(forces_, joint_forces_);
+  if (install_forces) install_forces(*this, forces_);
+
+  system_.realizeTopology();
+  state_ = system_.getDefaultState();
+  system_.realizeModel(state_);
+  nu_tree_ = state_.getNU();
+
+  // ---- index maps ----
+  const SimTK::MobilizedBody& base = matter_.getMobilizedBody(base_body_);
+  base_q_ = base.getFirstQIndex(state_);
+  base_u_ = base.getFirstUIndex(state_);
+  joint_body_.assign(n, SimTK::MobilizedBodyIndex());
+  joint_q_.assign(n, SimTK::QIndex());
+  joint_u_.assign(n, SimTK::UIndex());
+  effort_limits_.resize(n);
+  for (const Group& g : groups) {
+    if (!g.joint) continue;
+    const SimTK::MobilizedBody& mob = matter_.getMobilizedBody(g.mobod);
+    if (g.joint->mimic) {
+      const int master = actuated.at(g.joint->mimic->joint);
+      mimic_q_.push_back(MimicCoordinate{mob.getFirstQIndex(state_), master,
+                                         g.joint->mimic->multiplier, g.joint->mimic->offset});
+      couplings_.push_back(Coupling{mob.getFirstUIndex(state_), 6 + master,
+                                    g.joint->mimic->multiplier});
+      continue;
+    }
+    const int j = actuated.at(g.joint->name);
+    joint_body_[j] = g.mobod;
+    joint_q_[j] = mob.getFirstQIndex(state_);
+    joint_u_[j] = mob.getFirstUIndex(state_);
+    couplings_.push_back(Coupling{joint_u_[j], 6 + j, 1.0});
+    if (!(g.joint->effort > 0.0) || !std::isfinite(g.joint->effort)) {
+      throw std::invalid_argument(where + ": joint '" + g.joint->name + "': <limit effort> " +
+                                  std::to_string(g.joint->effort) +
+                                  " (an actuated joint needs a finite positive effort limit)");
+    }
+    effort_limits_[j] = g.joint->effort;
+  }
+  for (int k = 0; k < 3; ++k) {
+    couplings_.push_back(Coupling{base_u_ + k, 3 + k, 1.0});      // omega
+    couplings_.push_back(Coupling{base_u_ + 3 + k, k, 1.0});      // v
+  }
+
+  // ---- passive joint forces, with per-joint stability caps at the free-floating q = 0 ----
+  system_.realize(state_, SimTK::Stage::Position);
+  SimTK::Matrix Minv;
+  matter_.calcMInv(state_, Minv);
+  const double h = o.time_step;
+  std::vector<JointPassiveParameters> passive;
+  for (const Group& g : groups) {
+    if (!g.joint || g.joint->mimic) continue;
+    const JointInfo& ji = *g.joint;
+    const int j = actuated.at(ji.name);
+    const double inv_inertia = Minv(joint_u_[j], joint_u_[j]);
+    const double inertia = 1.0 / inv_inertia;
+    JointPassiveParameters p;
+    p.q = joint_q_[j];
+    p.u = joint_u_[j];
+    if (o.joint_dynamics) {
+      p.damping = ji.damping;
+      p.friction = ji.friction;
+      if (p.damping < 0.0 || p.friction < 0.0 || !std::isfinite(p.damping) ||
+          !std::isfinite(p.friction)) {
+        throw std::invalid_argument(where + ": joint '" + ji.name +
+                                    "': <dynamics> damping and friction must be >= 0");
+      }
+      if (h * p.damping * inv_inertia > 0.5) {
+        std::ostringstream msg;
+        msg << where << ": joint '" << ji.name << "': <dynamics damping=" << p.damping
+            << "> is too high for the " << h << " s step (h*d/I = " << h * p.damping * inv_inertia
+            << " with effective inertia " << inertia << "; the explicit step needs < 0.5)";
+        throw std::invalid_argument(msg.str());
+      }
+      p.friction_velocity = std::max(o.friction_velocity, 4.0 * p.friction * h * inv_inertia);
+    }
+    if (o.joint_limits && ji.type != JointInfo::Type::Continuous) {
+      if (!(ji.lower < ji.upper)) {
+        throw std::invalid_argument(where + ": joint '" + ji.name + "': limits lower " +
+                                    std::to_string(ji.lower) + " >= upper " +
+                                    std::to_string(ji.upper));
+      }
+      p.limited = true;
+      p.lower = ji.lower;
+      p.upper = ji.upper;
+      p.limit_stiffness = std::min(o.limit_stiffness, 0.25 * inertia / (h * h));
+      p.limit_damping = 2.0 * o.limit_damping_ratio * std::sqrt(p.limit_stiffness * inertia);
+    }
+    passive.push_back(p);
+  }
+  joint_forces_->set_joints(std::move(passive));
+
+  // ---- workspaces ----
+  M_tree_.resize(nu_tree_, nu_tree_);
+  J_tree_.resize(6, nu_tree_);
+  residual_.resize(nu_tree_);
+  udot_tree_.resize(nu_tree_);
+  mobility_torques_.resize(nu_tree_);
+  mobility_torques_ = 0.0;
+  gravity_body_forces_.resize(matter_.getNumBodies());
+  gravity_body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  for (const Group& g : groups) {
+    if (g.inertia.mass <= 0.0) continue;
+    mass_bodies_.push_back(g.mobod);
+    mass_centers_.push_back(to_vec3(g.inertia.first_moment / g.inertia.mass));
+    body_masses_.push_back(g.inertia.mass);
+  }
+  Jcom_tree_.resize(3 * static_cast<int>(mass_bodies_.size()), nu_tree_);
+
+  set_state(FloatingBaseState::zero(n));
+}
+
+const std::vector<JointPassiveParameters>& SimbodyRobot::passive_joints() const {
+  return joint_forces_->joints();
+}
+
+int SimbodyRobot::link_index(std::string_view link) const {
+  const auto it = link_lookup_.find(std::string(link));
+  if (it == link_lookup_.end()) {
+    throw std::out_of_range("robot '" + model_.name + "': no link named '" + std::string(link) +
+                            "'");
+  }
+  return it->second;
+}
+
+void SimbodyRobot::to_simbody(const FloatingBaseState& in, SimTK::State& s) const {
+  const int n = num_joints();
+  if (in.joint_positions.size() != n || in.joint_velocities.size() != n) {
+    throw std::invalid_argument("SimbodyRobot::to_simbody: joint_positions has " +
+                                std::to_string(in.joint_positions.size()) +
+                                " and joint_velocities " +
+                                std::to_string(in.joint_velocities.size()) +
+                                " entries, the robot has " + std::to_string(n) + " joints");
+  }
+  SimTK::Vector& q = s.updQ();
+  const Eigen::Quaterniond quat = in.base_orientation.normalized();
+  q[base_q_ + 0] = quat.w();
+  q[base_q_ + 1] = quat.x();
+  q[base_q_ + 2] = quat.y();
+  q[base_q_ + 3] = quat.z();
+  for (int k = 0; k < 3; ++k) q[base_q_ + 4 + k] = in.base_position[k];
+  for (int j = 0; j < n; ++j) q[joint_q_[j]] = in.joint_positions[j];
+  for (const MimicCoordinate& mc : mimic_q_) {
+    q[mc.q] = mc.multiplier * in.joint_positions[mc.master] + mc.offset;
+  }
+  SimTK::Vector& u = s.updU();
+  u = 0.0;
+  for (const Coupling& c : couplings_) {
+    double value;
+    if (c.wire < 3) {
+      value = in.base_linear_velocity[c.wire];
+    } else if (c.wire < 6) {
+      value = in.base_angular_velocity[c.wire - 3];
+    } else {
+      value = in.joint_velocities[c.wire - 6];
+    }
+    u[c.tree_u] += c.coefficient * value;
+  }
+}
+
+void SimbodyRobot::from_simbody(const SimTK::State& s, FloatingBaseState& out) const {
+  const int n = num_joints();
+  const SimTK::Vector& q = s.getQ();
+  const SimTK::Vector& u = s.getU();
+  out.base_orientation =
+      Eigen::Quaterniond(q[base_q_], q[base_q_ + 1], q[base_q_ + 2], q[base_q_ + 3]).normalized();
+  for (int k = 0; k < 3; ++k) {
+    out.base_position[k] = q[base_q_ + 4 + k];
+    out.base_angular_velocity[k] = u[base_u_ + k];
+    out.base_linear_velocity[k] = u[base_u_ + 3 + k];
+  }
+  if (out.joint_positions.size() != n) out.joint_positions.resize(n);
+  if (out.joint_velocities.size() != n) out.joint_velocities.resize(n);
+  for (int j = 0; j < n; ++j) {
+    out.joint_positions[j] = q[joint_q_[j]];
+    out.joint_velocities[j] = u[joint_u_[j]];
+  }
+}
+
+void SimbodyRobot::normalize_base_quaternion(SimTK::State& s) const {
+  SimTK::Vector& q = s.updQ();
+  const double norm = std::sqrt(q[base_q_] * q[base_q_] + q[base_q_ + 1] * q[base_q_ + 1] +
+                                q[base_q_ + 2] * q[base_q_ + 2] + q[base_q_ + 3] * q[base_q_ + 3]);
+  for (int k = 0; k < 4; ++k) q[base_q_ + k] /= norm;
+}
+
+void SimbodyRobot::set_state(const FloatingBaseState& s) {
+  to_simbody(s, state_);
+  system_.realize(state_, SimTK::Stage::Velocity);
+}
+
+void SimbodyRobot::apply_joint_torques(SimTK::State& s,
+                                       const Eigen::Ref<const Eigen::VectorXd>& tau) const {
+  if (tau.size() != num_joints()) {
+    throw std::invalid_argument("SimbodyRobot::apply_joint_torques: " +
+                                std::to_string(tau.size()) + " torques for " +
+                                std::to_string(num_joints()) + " joints");
+  }
+  for (int j = 0; j < num_joints(); ++j) mobility_torques_[joint_u_[j]] = tau[j];
+  torques_.setAllMobilityForces(s, mobility_torques_);
+}
+
+void SimbodyRobot::map_to_wire(const SimTK::Vector& tree, Eigen::Ref<Eigen::VectorXd> wire) const {
+  wire.setZero();
+  for (const Coupling& c : couplings_) wire[c.wire] += c.coefficient * tree[c.tree_u];
+}
+
+void SimbodyRobot::mass_matrix(Eigen::Ref<Eigen::MatrixXd> M) const {
+  const int nv = num_velocities();
+  if (M.rows() != nv || M.cols() != nv) {
+    throw std::invalid_argument("SimbodyRobot::mass_matrix: output is " +
+                                std::to_string(M.rows()) + "x" + std::to_string(M.cols()) +
+                                ", expected " + std::to_string(nv) + "x" + std::to_string(nv));
+  }
+  matter_.calcM(state_, M_tree_);
+  M.setZero();
+  for (const Coupling& a : couplings_) {
+    for (const Coupling& b : couplings_) {
+      M(a.wire, b.wire) += a.coefficient * b.coefficient * M_tree_(a.tree_u, b.tree_u);
+    }
+  }
+}
+
+void SimbodyRobot::bias_forces(Eigen::Ref<Eigen::VectorXd> h) const {
+  if (h.size() != num_velocities()) {
+    throw std::invalid_argument("SimbodyRobot::bias_forces: output has " +
+                                std::to_string(h.size()) + " entries, expected " +
+                                std::to_string(num_velocities()));
+  }
+  udot_tree_ = 0.0;
+  inverse_dynamics_tree();
+  map_to_wire(residual_, h);
+}
+
+void SimbodyRobot::gravity_forces(Eigen::Ref<Eigen::VectorXd> g) const {
+  if (g.size() != num_velocities()) {
+    throw std::invalid_argument("SimbodyRobot::gravity_forces: output has " +
+                                std::to_string(g.size()) + " entries, expected " +
+                                std::to_string(num_velocities()));
+  }
+  update_gravity_body_forces();
+  matter_.multiplyBySystemJacobianTranspose(state_, gravity_body_forces_, residual_);
+  map_to_wire(residual_, g);
+  g = -g;
+}
+
+void SimbodyRobot::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& nudot,
+                                    Eigen::Ref<Eigen::VectorXd> tau) const {
+  const int nv = num_velocities();
+  if (nudot.size() != nv || tau.size() != nv) {
+    throw std::invalid_argument("SimbodyRobot::inverse_dynamics: nudot has " +
+                                std::to_string(nudot.size()) + " and tau " +
+                                std::to_string(tau.size()) + " entries, expected " +
+                                std::to_string(nv));
+  }
+  udot_tree_ = 0.0;
+  for (const Coupling& c : couplings_) udot_tree_[c.tree_u] += c.coefficient * nudot[c.wire];
+  inverse_dynamics_tree();
+  map_to_wire(residual_, tau);
+}
+
+void SimbodyRobot::update_gravity_body_forces() const {
+  const SimTK::Vec3 g = to_vec3(options_.gravity);
+  for (std::size_t k = 0; k < mass_bodies_.size(); ++k) {
+    const SimTK::MobilizedBody& mob = matter_.getMobilizedBody(mass_bodies_[k]);
+    const SimTK::Vec3 f = body_masses_[k] * g;
+    const SimTK::Vec3 r = mob.getBodyRotation(state_) * mass_centers_[k];
+    gravity_body_forces_[mass_bodies_[k]] = SimTK::SpatialVec(r % f, f);
+  }
+}
+
+void SimbodyRobot::inverse_dynamics_tree() const {
+  update_gravity_body_forces();
+  matter_.calcResidualForceIgnoringConstraints(state_, empty_, gravity_body_forces_, udot_tree_,
+                                               residual_);
+}
+
+Eigen::Isometry3d SimbodyRobot::link_pose(int link) const {
+  const LinkFrame& f = link_frames_.at(link);
+  return to_isometry(matter_.getMobilizedBody(f.body).getBodyTransform(state_) * f.X_BL);
+}
+
+void SimbodyRobot::frame_jacobian(int link, const Eigen::Vector3d& point,
+                                  Eigen::Ref<Eigen::MatrixXd> J) const {
+  const int nv = num_velocities();
+  if (J.rows() != 6 || J.cols() != nv) {
+    throw std::invalid_argument("SimbodyRobot::frame_jacobian: output is " +
+                                std::to_string(J.rows()) + "x" + std::to_string(J.cols()) +
+                                ", expected 6x" + std::to_string(nv));
+  }
+  const LinkFrame& f = link_frames_.at(link);
+  matter_.calcFrameJacobian(state_, f.body, f.X_BL * to_vec3(point), J_tree_);
+  J.setZero();
+  for (const Coupling& c : couplings_) {
+    for (int r = 0; r < 3; ++r) {
+      J(r, c.wire) += c.coefficient * J_tree_(3 + r, c.tree_u);  // linear
+      J(3 + r, c.wire) += c.coefficient * J_tree_(r, c.tree_u);  // angular
+    }
+  }
+}
+
+Eigen::Matrix<double, 6, 1> SimbodyRobot::frame_bias_acceleration(
+    int link, const Eigen::Vector3d& point) const {
+  const LinkFrame& f = link_frames_.at(link);
+  const SimTK::SpatialVec a =
+      matter_.calcBiasForFrameJacobian(state_, f.body, f.X_BL * to_vec3(point));
+  Eigen::Matrix<double, 6, 1> out;
+  out << to_eigen(a[1]), to_eigen(a[0]);
+  return out;
+}
+
+Eigen::Matrix<double, 6, 1> SimbodyRobot::frame_velocity(int link,
+                                                         const Eigen::Vector3d& point) const {
+  const LinkFrame& f = link_frames_.at(link);
+  const SimTK::MobilizedBody& mob = matter_.getMobilizedBody(f.body);
+  const SimTK::SpatialVec& V = mob.getBodyVelocity(state_);
+  const SimTK::Vec3 r = mob.getBodyRotation(state_) * (f.X_BL * to_vec3(point));
+  Eigen::Matrix<double, 6, 1> out;
+  out << to_eigen(V[1] + V[0] % r), to_eigen(V[0]);
+  return out;
+}
+
+Eigen::Vector3d SimbodyRobot::center_of_mass() const {
+  return to_eigen(matter_.calcSystemMassCenterLocationInGround(state_));
+}
+
+void SimbodyRobot::com_jacobian(Eigen::Ref<Eigen::MatrixXd> J) const {
+  const int nv = num_velocities();
+  if (J.rows() != 3 || J.cols() != nv) {
+    throw std::invalid_argument("SimbodyRobot::com_jacobian: output is " +
+                                std::to_string(J.rows()) + "x" + std::to_string(J.cols()) +
+                                ", expected 3x" + std::to_string(nv));
+  }
+  matter_.calcStationJacobian(state_, mass_bodies_, mass_centers_, Jcom_tree_);
+  J.setZero();
+  for (std::size_t k = 0; k < mass_bodies_.size(); ++k) {
+    const double w = body_masses_[k] / total_mass_;
+    const int row = 3 * static_cast<int>(k);
+    for (const Coupling& c : couplings_) {
+      for (int r = 0; r < 3; ++r) J(r, c.wire) += w * c.coefficient * Jcom_tree_(row + r, c.tree_u);
+    }
+  }
+}
+
+double SimbodyRobot::kinetic_energy() const { return matter_.calcKineticEnergy(state_); }
+
+double SimbodyRobot::potential_energy() const {
+  system_.realize(state_, SimTK::Stage::Dynamics);
+  return system_.calcPotentialEnergy(state_);
+}
+
+}  // namespace mindstep::plant

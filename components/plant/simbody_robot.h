@@ -1,0 +1,230 @@
+#pragma once
+// Builds a Simbody multibody model of a floating-base robot from a robot::RobotModel and answers
+// the dynamics queries a whole-body controller needs (mass matrix, bias forces, Jacobians, CoM),
+// in the wire convention of FloatingBaseState. Used by the plant (which adds contact forces) and by
+// the controller (queries only). Knows nothing of DDS or of the scene.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include "plant/simbody.h"
+
+#include "plant/floating_base_state.h"
+#include "plant/joint_forces.h"
+#include "robot/robot_model.h"
+
+namespace mindstep::plant {
+
+/// How URDF <mimic> joints are modelled.
+enum class MimicMode {
+  /// Each mimic joint keeps its own mobilizer, tied to its master by a holonomic
+  /// Constraint::CoordinateCoupler q_mimic = multiplier * q_master + offset.
+  Couple,
+  /// Each mimic joint is welded at q = offset (its value with the master at zero) and merged like a
+  /// fixed joint; the master stays an independent joint moving only its own link.
+  Lock,
+};
+
+/// Modelling options (plain data; the lead maps YAML onto it). Validated by SimbodyRobot.
+struct SimbodyRobotOptions {
+  /// Gravity acceleration in the world frame, m/s².
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+  MimicMode mimic_mode = MimicMode::Couple;
+  /// Integration step the passive joint forces must be stable with (the plant's step), s.
+  double time_step = 1e-3;
+  /// Apply URDF position limits as one-sided spring-dampers (JointForcesImpl).
+  bool joint_limits = true;
+  /// Requested stop stiffness, N·m/rad (N/m for prismatic joints). Each joint gets
+  /// min(limit_stiffness, 0.25 / (h² · Minv_ii)), i.e. h·omega <= 0.5 for the joint's own stop
+  /// mode, where Minv_ii is the diagonal of the inverse mass matrix of the free-floating robot at
+  /// q = 0 (the lightest the joint ever is): light joints (fingers, wrists) get softer stops instead
+  /// of an unstable integration.
+  double limit_stiffness = 2.0e4;
+  /// Damping ratio of the stop's spring-damper (about the joint's effective inertia).
+  double limit_damping_ratio = 1.0;
+  /// Apply URDF <dynamics damping friction>.
+  bool joint_dynamics = true;
+  /// Regularisation of URDF Coulomb friction (tau = -f·tanh(qdot/v)), rad/s. Raised per joint to
+  /// 4·f·h·Minv_ii when smaller, so that the friction's linearised damping f/v keeps h·(f/v)·Minv_ii
+  /// <= 0.25 (URDF damping itself must satisfy h·d·Minv_ii <= 0.5 or construction fails).
+  double friction_velocity = 0.01;
+  /// Mass given to a link that a joint moves but that has no mass and no massive descendant
+  /// (Simbody cannot integrate it), kg, with the inertia of a 1 cm sphere. 0 = such a link is an
+  /// error naming it.
+  double massless_link_mass = 0.0;
+};
+
+/// Where a URDF link sits in the Simbody model (fixed links are merged into their parent's body).
+struct LinkFrame {
+  SimTK::MobilizedBodyIndex body;  ///< Simbody body carrying the link.
+  SimTK::Transform X_BL;           ///< Link frame in the body frame.
+};
+
+/// A Simbody model of the robot plus one working State (the "data" of the model/data split).
+/// Queries read the current state; set_state() changes it. Not thread-safe; not copyable.
+///
+/// Frames: world = Simbody Ground (z up). Generalized velocities everywhere are in the wire order
+/// of FloatingBaseState (nu = [v_base (3), omega_base (3), qdot (n)], world frame, n actuated
+/// joints in RobotModel::actuated_joints order); with coupled mimic joints the queries are the
+/// constrained (reduced) quantities: M = G^T M_tree G, h = G^T h_tree, J = J_tree G, where
+/// u_tree = G nu.
+class SimbodyRobot {
+ public:
+  /// Adds force elements to the system before it is finalised (the plant adds contact here).
+  using ForceInstaller = std::function<void(const SimbodyRobot&, SimTK::GeneralForceSubsystem&)>;
+
+  /// Builds the model. Throws std::invalid_argument naming the element for anything unsupported
+  /// or inconsistent (floating/planar joints, a link with two parents, a bad inertia, a massless
+  /// terminal link moved by a joint, non-positive effort limits, bad options, ...).
+  explicit SimbodyRobot(const robot::RobotModel& model, const SimbodyRobotOptions& options = {},
+                        const ForceInstaller& install_forces = {});
+  ~SimbodyRobot();
+  SimbodyRobot(const SimbodyRobot&) = delete;
+  SimbodyRobot& operator=(const SimbodyRobot&) = delete;
+
+  // ---- dimensions and names ----
+  /// Number of actuated joints n.
+  int num_joints() const { return static_cast<int>(joint_names_.size()); }
+  /// 6 + n.
+  int num_velocities() const { return 6 + num_joints(); }
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  const robot::RobotModel& model() const { return model_; }
+  const SimbodyRobotOptions& options() const { return options_; }
+  /// Effort limits of the actuated joints, N·m (N), actuated order.
+  const Eigen::VectorXd& effort_limits() const { return effort_limits_; }
+  /// Sum of all link masses, kg.
+  double total_mass() const { return total_mass_; }
+  /// Index of a URDF link for the link queries; throws std::out_of_range naming it.
+  int link_index(std::string_view link) const;
+  const LinkFrame& link_frame(int link) const { return link_frames_.at(link); }
+  const std::vector<std::string>& link_names() const { return link_names_; }
+
+  // ---- state ----
+  /// Sets the working state (joint vectors must have n entries) and realizes it to Velocity.
+  /// The quaternion is normalised. Throws std::invalid_argument on size mismatch.
+  void set_state(const FloatingBaseState& state);
+  /// Reads the working state in the wire convention (resizes `out` only when needed).
+  void get_state(FloatingBaseState& out) const { from_simbody(state_, out); }
+  /// Writes a wire state into a Simbody state of this system (q and u only; mimic coordinates
+  /// follow their masters). Does not realize.
+  void to_simbody(const FloatingBaseState& in, SimTK::State& s) const;
+  /// Reads a Simbody state of this system in the wire convention.
+  void from_simbody(const SimTK::State& s, FloatingBaseState& out) const;
+  /// Normalises the base quaternion of a Simbody state of this system (after an integration
+  /// step). 1 kHz path: no allocation.
+  void normalize_base_quaternion(SimTK::State& s) const;
+  /// Sets the commanded joint torques (N·m, actuated order, size n) in a Simbody state of this
+  /// system; no saturation here (the plant saturates). Invalidates its Dynamics stage.
+  /// 1 kHz path: no allocation.
+  void apply_joint_torques(SimTK::State& s, const Eigen::Ref<const Eigen::VectorXd>& tau) const;
+
+  // ---- queries at the working state (allocation-free after construction where Simbody is) ----
+  /// Joint-space mass matrix M(q), (6+n)x(6+n), wire order; kinetic energy = nu^T M nu / 2.
+  void mass_matrix(Eigen::Ref<Eigen::MatrixXd> M) const;
+  /// Bias forces h(q, nu) = Coriolis/centrifugal + gravity, so that M nudot + h = S^T tau + J^T f.
+  /// Excludes joint damping, friction, limit stops and contact. Size 6+n.
+  void bias_forces(Eigen::Ref<Eigen::VectorXd> h) const;
+  /// Gravity part of h: g(q) = h(q, 0). Size 6+n.
+  void gravity_forces(Eigen::Ref<Eigen::VectorXd> g) const;
+  /// Inverse dynamics tau_gen = M nudot + h (6+n): base wrench (force N, torque about the base
+  /// origin N·m, world) then joint torques.
+  void inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& nudot,
+                        Eigen::Ref<Eigen::VectorXd> tau) const;
+  /// World pose of a link frame.
+  Eigen::Isometry3d link_pose(int link) const;
+  /// Jacobian (6 x (6+n)) of the frame at `point` (link frame coordinates, m) rigidly attached to
+  /// `link`: rows 0-2 map nu to the point's linear velocity, rows 3-5 to the angular velocity,
+  /// both in the world frame.
+  void frame_jacobian(int link, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> J) const;
+  /// Jdot*nu of the same frame: its acceleration with nudot = 0 (linear, then angular; world).
+  Eigen::Matrix<double, 6, 1> frame_bias_acceleration(int link, const Eigen::Vector3d& point) const;
+  /// Velocity of the frame (linear, then angular; world).
+  Eigen::Matrix<double, 6, 1> frame_velocity(int link, const Eigen::Vector3d& point) const;
+  /// Whole-body centre of mass, world, m.
+  Eigen::Vector3d center_of_mass() const;
+  /// CoM Jacobian, 3 x (6+n).
+  void com_jacobian(Eigen::Ref<Eigen::MatrixXd> J) const;
+  /// Kinetic energy, J.
+  double kinetic_energy() const;
+  /// Gravitational potential energy (zero at z = 0) plus the joint stops' spring energy, J.
+  double potential_energy() const;
+
+  // ---- Simbody access (for the plant and for tests) ----
+  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  const SimTK::State& state() const { return state_; }
+  SimTK::State& upd_state() { return state_; }
+  /// Simbody index of the generalized speed of actuated joint j.
+  SimTK::UIndex joint_u_index(int j) const { return joint_u_[j]; }
+  /// Simbody index of the coordinate of actuated joint j.
+  SimTK::QIndex joint_q_index(int j) const { return joint_q_[j]; }
+  /// Passive joint parameters actually used (stiffness after the per-joint stability cap).
+  const std::vector<JointPassiveParameters>& passive_joints() const;
+  /// true when the model has constraints (coupled mimic joints) and states need projection.
+  bool has_constraints() const { return has_constraints_; }
+
+ private:
+  struct Coupling {  // u_tree[tree_u] += coefficient * nu[wire]
+    int tree_u;
+    int wire;
+    double coefficient;
+  };
+  struct MimicCoordinate {
+    SimTK::QIndex q;
+    int master;  // actuated index
+    double multiplier, offset;
+  };
+
+  void build(const ForceInstaller& install_forces);
+  void map_to_wire(const SimTK::Vector& tree, Eigen::Ref<Eigen::VectorXd> wire) const;
+  void update_gravity_body_forces() const;
+  // residual_ = M_tree udot_tree_ + C - gravity (tree, ignoring constraints).
+  void inverse_dynamics_tree() const;
+
+  robot::RobotModel model_;
+  SimbodyRobotOptions options_;
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  SimTK::Force::DiscreteForces torques_;
+  JointForcesImpl* joint_forces_ = nullptr;  // owned by the force subsystem
+  SimTK::MobilizedBodyIndex base_body_;
+  SimTK::State state_;
+
+  std::vector<std::string> joint_names_;
+  std::vector<std::string> link_names_;
+  std::unordered_map<std::string, int> link_lookup_;
+  std::vector<LinkFrame> link_frames_;
+  std::vector<SimTK::MobilizedBodyIndex> joint_body_;  // mobilizer of actuated joint j
+  std::vector<SimTK::QIndex> joint_q_;
+  std::vector<SimTK::UIndex> joint_u_;
+  std::vector<MimicCoordinate> mimic_q_;
+  std::vector<Coupling> couplings_;
+  SimTK::QIndex base_q_;
+  SimTK::UIndex base_u_;
+  Eigen::VectorXd effort_limits_;
+  double total_mass_ = 0.0;
+  bool has_constraints_ = false;
+  int nu_tree_ = 0;
+
+  // Workspaces (sized once).
+  mutable SimTK::Matrix M_tree_;
+  mutable SimTK::Matrix J_tree_;
+  mutable SimTK::Matrix Jcom_tree_;
+  mutable SimTK::Vector residual_;
+  mutable SimTK::Vector udot_tree_;
+  mutable SimTK::Vector mobility_torques_;
+  SimTK::Vector empty_;  // "no applied mobility forces"
+  mutable SimTK::Vector_<SimTK::SpatialVec> gravity_body_forces_;
+  SimTK::Array_<SimTK::MobilizedBodyIndex> mass_bodies_;
+  SimTK::Array_<SimTK::Vec3> mass_centers_;
+  std::vector<double> body_masses_;  // per entry of mass_bodies_
+};
+
+}  // namespace mindstep::plant

@@ -1,0 +1,6 @@
+if(NOT TARGET mindstep_plant)
+  return()
+endif()
+mindstep_add_benchmark(plant_step_benchmark SOURCES plant_step_benchmark.cc LIBS mindstep_plant)
+target_compile_definitions(plant_step_benchmark PRIVATE
+  MINDSTEP_PLANT_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
