@@ -9,6 +9,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <memory>
 #include <mutex>
 
 #include "common/clock.h"
@@ -121,7 +122,30 @@ int run(runtime::ComponentContext& ctx) {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
   std::uint64_t missing = 0, late = 0, saturated = 0;
   ctx.health.set_state(runtime::ComponentState::Running);
+  // Recording is buffered by stdio and flushed at the end; a row is ~600 bytes, so 100 Hz over
+  // the paper's 5-min phase stays under 20 MB.
+  // Owned so that a run ended by an exception (e.g. divergence) still flushes what it recorded.
+  std::unique_ptr<FILE, int (*)(FILE*)> record_owner(nullptr, &std::fclose);
+  FILE* record = nullptr;
+  if (!cfg.record_file.empty()) {
+    record = std::fopen(cfg.record_file.c_str(), "w");
+    record_owner.reset(record);
+    if (record == nullptr) throw std::runtime_error(cfg.record_file.string() + ": cannot open the run record for writing");
+    std::fprintf(record, "t,x,y,z,qw,qx,qy,qz");
+    for (const auto& j : model.actuated_joints) std::fprintf(record, ",%s", j.c_str());
+    std::fprintf(record, "\n");
+  }
+  auto record_row = [&] {
+    if (record == nullptr || sim.state().step % static_cast<std::uint64_t>(cfg.record_every) != 0) return;
+    const auto& r = sim.state().robot;
+    std::fprintf(record, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", sim.state().time, r.base_position.x(),
+                 r.base_position.y(), r.base_position.z(), r.base_orientation.w(), r.base_orientation.x(),
+                 r.base_orientation.y(), r.base_orientation.z());
+    for (Eigen::Index j = 0; j < r.joint_positions.size(); ++j) std::fprintf(record, ",%.9g", r.joint_positions[j]);
+    std::fprintf(record, "\n");
+  };
   auto publish = [&] {
+    record_row();
     plant::to_message(sim.state(), cfg.robot_id, state_msg);
     state_msg.publish_time_ns(common::wall_time_ns());
     state_writer.write(state_msg);
@@ -184,6 +208,9 @@ int run(runtime::ComponentContext& ctx) {
     });
   }
   const double wall = (common::monotonic_ns() - t0) * 1e-9;
+  if (record != nullptr && std::fclose(record_owner.release()) != 0) {
+    spdlog::error("{}: write failed", cfg.record_file.string());
+  }
   const auto snap = ctx.health.snapshot_and_reset_periods();
   spdlog::info("{} steps ({:.3f} s simulated) in {:.3f} s wall, real-time factor {:.2f}; torques received {}, "
                "rejected {}, missing steps {}, late {}, saturated steps {}, loop overruns {}, period jitter {:.1f} us, max {:.1f} us",

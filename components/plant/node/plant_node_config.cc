@@ -37,6 +37,11 @@ PlantNodeConfig read_plant_node_config(common::ConfigNode& root, const std::stri
     std::string f;
     s.get("final_state_file", f);
     c.final_state_file = f;  // an output: relative to the working directory
+    std::string r;
+    s.get("record_file", r);
+    c.record_file = r;
+    s.get("record_every", c.record_every);
+    if (c.record_every < 1) throw common::ConfigError(s.where("record_every") + "expected >= 1");
     if (c.duration_s < 0) throw common::ConfigError(s.where("duration_s") + "expected >= 0");
     if (c.torque_timeout_s <= 0) throw common::ConfigError(s.where("torque_timeout_s") + "expected > 0");
   } else {

@@ -20,6 +20,10 @@ struct PlantNodeConfig {
   double torque_timeout_s = 10.0;   ///< lockstep: give up when no torque answers a state this long
   double start_timeout_s = 30.0;    ///< wait this long for a torque publisher to match
   std::filesystem::path final_state_file;  ///< written at the end ("" : not written)
+  /// Run recording (CSV: t, base x y z, qw qx qy qz, joints in actuated order — the format
+  /// mindstep-render --run reads), one row every `record_every` steps; "" : not recorded.
+  std::filesystem::path record_file;
+  int record_every = 10;
   // hold process only
   std::vector<std::string> hold_surfaces{"LeftSole", "RightSole"};
   double hold_kp_max = 2000.0;
