@@ -1,0 +1,10 @@
+# Whole-body controller layer around the QP: contact plan, brain-steered way-point (eq. 8-9) and
+# the FSM of the paper's §3/§5. Free of DDS.
+add_library(mindstep_controller STATIC
+  contact_plan.cc
+  waypoint.cc
+  fsm.cc)
+target_include_directories(mindstep_controller PUBLIC ${PROJECT_SOURCE_DIR}/components)
+target_link_libraries(mindstep_controller
+  PUBLIC Eigen3::Eigen mindstep_robot
+  PRIVATE mindstep_options)

@@ -1,0 +1,289 @@
+#include "controller/fsm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mindstep::controller {
+
+namespace {
+void require(bool ok, const char* field, double value, const char* expected) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("FsmConfig.") + field + " = " + std::to_string(value) +
+                                ": expected " + expected);
+  }
+}
+bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
+bool finite_pos(double v) { return std::isfinite(v) && v > 0.0; }
+}  // namespace
+
+void FsmConfig::validate() const {
+  require(finite_nonneg(release_force), "release_force", release_force, "a finite value >= 0 (N)");
+  require(finite_pos(contact_force) && contact_force > release_force, "contact_force",
+          contact_force, "a finite value > release_force (N)");
+  require(finite_pos(contact_speed), "contact_speed", contact_speed, "a finite value > 0 (m/s)");
+  require(finite_nonneg(confirm_time), "confirm_time", confirm_time, "a finite value >= 0 (s)");
+  require(finite_pos(stall_speed), "stall_speed", stall_speed, "a finite value > 0 (m/s)");
+  require(finite_pos(stall_time), "stall_time", stall_time, "a finite value > 0 (s)");
+  require(finite_pos(stall_distance), "stall_distance", stall_distance, "a finite value > 0 (m)");
+  waypoint.validate();
+}
+
+const char* fsm_phase_name(FsmPhase phase) {
+  switch (phase) {
+    case FsmPhase::ShiftCom:
+      return "Shift CoM";
+    case FsmPhase::MoveToWaypoint:
+      return "Move contact link to way-point";
+    case FsmPhase::MoveToGoal:
+      return "Move contact link to goal";
+    case FsmPhase::Done:
+      return "Done";
+  }
+  return "?";
+}
+
+const char* command_result_name(CommandResult result) {
+  switch (result) {
+    case CommandResult::None:
+      return "none";
+    case CommandResult::Applied:
+      return "applied";
+    case CommandResult::NotMoving:
+      return "ignored: not in Move contact link";
+    case CommandResult::Paused:
+      return "ignored: paused";
+    case CommandResult::Invalid:
+      return "ignored: not in {-1, 0, +1}";
+  }
+  return "?";
+}
+
+FsmInput::FsmInput(const robot::RobotModel& robot)
+    : normal_force(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(robot.surfaces.size()))),
+      surface_position(robot.surfaces.size(), Eigen::Vector3d::Zero()),
+      surface_velocity(robot.surfaces.size(), Eigen::Vector3d::Zero()) {}
+
+Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::Scene& scene,
+         const FsmConfig& config)
+    : plan_(plan), config_(config), waypoint_((config.validate(), config.waypoint)) {
+  validate_contact_plan(plan_, robot, scene);
+  for (const robot::ContactSurface& s : robot.surfaces) {
+    robot_surfaces_.push_back(s.name);
+  }
+  n_surfaces_ = robot_surfaces_.size();
+  const auto scene_index = [&scene](const std::string& name) {
+    for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+      if (scene.surfaces[i].name == name) return static_cast<int>(i);
+    }
+    return -1;  // unreachable: the plan was validated
+  };
+  for (const PlanState& s : plan_.states) {
+    StateContacts sc;
+    for (const ContactPlacement& c : s.contacts) {
+      sc.contacts.push_back({robot_surface_index(c.robot_surface), scene_index(c.scene_surface),
+                             placement_pose(scene, c)});
+    }
+    max_contacts_ = std::max(max_contacts_, sc.contacts.size());
+    state_contacts_.push_back(std::move(sc));
+    moved_index_.push_back(s.moved_surface.empty() ? -1 : robot_surface_index(s.moved_surface));
+    const ContactPlacement* moved = s.find_contact(s.moved_surface);
+    if (moved != nullptr) {
+      const Eigen::Isometry3d surface = scene.surface_in_world(moved->scene_surface);
+      moved_goal_.push_back(placement_pose(scene, *moved));
+      moved_normal_.push_back(surface.linear().col(2));
+      moved_x_.push_back(surface.linear().col(0));
+    } else {
+      moved_goal_.push_back(Eigen::Isometry3d::Identity());
+      moved_normal_.push_back(Eigen::Vector3d::UnitZ());
+      moved_x_.push_back(Eigen::Vector3d::UnitX());
+    }
+  }
+  if (plan_.states.size() > 1) {
+    k_ = 1;
+    phase_ = plan_.states[1].transition == TransitionType::RemoveContact ? FsmPhase::ShiftCom
+                                                                         : FsmPhase::MoveToWaypoint;
+  }
+}
+
+int Fsm::robot_surface_index(const std::string& name) const {
+  for (std::size_t i = 0; i < robot_surfaces_.size(); ++i) {
+    if (robot_surfaces_[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+FsmOutput Fsm::make_output() const {
+  FsmOutput out;
+  out.active_contacts.reserve(max_contacts_);
+  out.posture_joint_target = Eigen::VectorXd::Zero(plan_.states.front().joint_position.size());
+  return out;
+}
+
+void Fsm::begin_transition(const FsmInput& in) {
+  started_ = true;
+  condition_since_ = -1.0;
+  slow_since_ = -1.0;
+  stalled_ = false;
+  if (phase_ == FsmPhase::MoveToWaypoint) {
+    const auto m = static_cast<std::size_t>(moved_index_[k_]);
+    waypoint_.reset(in.surface_position[m], moved_goal_[k_].translation(), moved_normal_[k_],
+                    moved_x_[k_]);
+    hold_position_ = in.surface_position[m];
+  }
+}
+
+void Fsm::finish_transition(const FsmInput& in, FsmOutput& out) {
+  if (phase_ == FsmPhase::ShiftCom) {
+    out.contact_removed = moved_index_[k_];
+  } else {
+    out.contact_added = moved_index_[k_];
+  }
+  ++k_;
+  if (k_ >= plan_.states.size()) {
+    k_ = plan_.states.size() - 1;
+    phase_ = FsmPhase::Done;
+    stalled_ = false;
+    return;
+  }
+  phase_ = plan_.states[k_].transition == TransitionType::RemoveContact ? FsmPhase::ShiftCom
+                                                                        : FsmPhase::MoveToWaypoint;
+  begin_transition(in);
+}
+
+void Fsm::tick(const FsmInput& in, FsmOutput& out) {
+  const auto n = static_cast<Eigen::Index>(n_surfaces_);
+  if (in.normal_force.size() != n || in.surface_position.size() != n_surfaces_ ||
+      in.surface_velocity.size() != n_surfaces_) {
+    throw std::invalid_argument(
+        "Fsm::tick: input sized for " + std::to_string(in.normal_force.size()) + " forces, " +
+        std::to_string(in.surface_position.size()) + " positions, " +
+        std::to_string(in.surface_velocity.size()) + " velocities; the robot has " +
+        std::to_string(n_surfaces_) + " surfaces");
+  }
+  out.command = CommandResult::None;
+  out.waypoint_status = WaypointStatus{};
+  out.contact_removed = out.contact_added = -1;
+  out.threshold_crossed = out.stall_detected = out.forced = false;
+
+  if (phase_ != FsmPhase::Done && !started_) {
+    begin_transition(in);
+  }
+  const bool moving = phase_ == FsmPhase::MoveToWaypoint || phase_ == FsmPhase::MoveToGoal;
+  const int m = moving ? moved_index_[k_] : -1;
+
+  if (pause_request_ && !paused_ && phase_ != FsmPhase::Done) {
+    paused_ = true;
+    if (m >= 0) hold_position_ = in.surface_position[static_cast<std::size_t>(m)];
+  }
+  if (resume_request_ && paused_) {
+    paused_ = false;
+    // Time spent paused must not count towards completion or stall.
+    condition_since_ = -1.0;
+    slow_since_ = -1.0;
+  }
+  pause_request_ = resume_request_ = false;
+
+  if (in.has_command) {
+    if (paused_) {
+      out.command = CommandResult::Paused;
+    } else if (!moving) {
+      out.command = CommandResult::NotMoving;
+    } else {
+      out.waypoint_status = waypoint_.apply_command(in.command);
+      out.command = out.waypoint_status.clip == WaypointClip::InvalidCommand
+                        ? CommandResult::Invalid
+                        : CommandResult::Applied;
+    }
+  }
+
+  if (next_step_request_ && phase_ != FsmPhase::Done) {
+    next_step_request_ = false;
+    out.forced = true;
+    finish_transition(in, out);  // a new move latches its hold position in begin_transition
+  } else if (!paused_ && phase_ != FsmPhase::Done) {
+    next_step_request_ = false;
+    bool condition = false;
+    if (phase_ == FsmPhase::ShiftCom) {
+      condition = in.normal_force[moved_index_[k_]] < config_.release_force;
+    } else {
+      const auto mi = static_cast<std::size_t>(m);
+      const Eigen::Vector3d& p = in.surface_position[mi];
+      const double speed = in.surface_velocity[mi].norm();
+      if (phase_ == FsmPhase::MoveToWaypoint && waypoint_.crossed(p)) {
+        phase_ = FsmPhase::MoveToGoal;
+        out.threshold_crossed = true;
+      }
+      if (phase_ == FsmPhase::MoveToGoal) {
+        condition = in.normal_force[m] > config_.contact_force && speed < config_.contact_speed;
+      }
+      const Eigen::Vector3d& target =
+          phase_ == FsmPhase::MoveToGoal ? moved_goal_[k_].translation() : waypoint_.position();
+      if (speed < config_.stall_speed && (p - target).norm() > config_.stall_distance) {
+        if (slow_since_ < 0.0) slow_since_ = in.time;
+        if (!stalled_ && in.time - slow_since_ >= config_.stall_time) {
+          stalled_ = true;
+          out.stall_detected = true;
+        }
+      } else {
+        slow_since_ = -1.0;
+        stalled_ = false;
+      }
+    }
+    if (condition) {
+      if (condition_since_ < 0.0) condition_since_ = in.time;
+      if (in.time - condition_since_ >= config_.confirm_time) {
+        finish_transition(in, out);
+      }
+    } else {
+      condition_since_ = -1.0;
+    }
+  } else {
+    next_step_request_ = false;
+  }
+  fill_output(in, out);
+}
+
+void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
+  out.phase = phase_;
+  out.paused = paused_;
+  out.stalled = stalled_;
+  out.target_state = static_cast<int>(k_);
+  const std::size_t active = phase_ == FsmPhase::Done ? k_ : k_ - 1;
+  const std::vector<ActiveContact>& contacts = state_contacts_[active].contacts;
+  out.active_contacts.assign(contacts.begin(), contacts.end());
+
+  const PlanState& target = plan_.states[k_];
+  out.com_target = target.com;
+  out.com_error = (in.com - target.com).norm();
+  out.posture_base_target.linear() = target.base_orientation.toRotationMatrix();
+  out.posture_base_target.translation() = target.base_position;
+  out.posture_joint_target = target.joint_position;
+
+  const bool moving = phase_ == FsmPhase::MoveToWaypoint || phase_ == FsmPhase::MoveToGoal;
+  out.moving_surface = moving ? moved_index_[k_] : -1;
+  if (moving) {
+    const Eigen::Isometry3d& goal = moved_goal_[k_];
+    out.moving_goal_position = goal.translation();
+    out.moving_target_orientation = Eigen::Quaterniond(goal.linear());
+    if (paused_) {
+      out.moving_target_position = hold_position_;
+    } else if (phase_ == FsmPhase::MoveToWaypoint) {
+      out.moving_target_position = waypoint_.position();
+    } else {
+      out.moving_target_position = goal.translation();
+    }
+    out.moving_distance = (in.surface_position[static_cast<std::size_t>(out.moving_surface)] -
+                           out.moving_target_position)
+                              .norm();
+    out.waypoint = waypoint_.position();
+    out.threshold_point = waypoint_.threshold_point();
+    out.threshold_normal = waypoint_.threshold_normal();
+    out.waypoint_height = waypoint_.height();
+  } else {
+    out.moving_distance = 0.0;
+  }
+}
+
+}  // namespace mindstep::controller

@@ -1,0 +1,186 @@
+#pragma once
+// The controller's finite-state machine (paper §3 and §5): it walks a contact plan transition by
+// transition, "Shift CoM" for a removing transition and "Move contact link" (sub-states "to
+// way-point" and "to goal", switched at the way-point's threshold plane) for an adding one, and
+// decides from measured contact forces and link motion when a contact leaves or joins the
+// constraint set. It tells the QP which contacts are active and what to track; it computes no
+// torques. Operator pause / next step and stall detection (Figure 9) are part of it. "Stalled" is
+// a flag over the "Move contact link" sub-states rather than a phase of its own, because the
+// brain command must keep acting on the way-point to free the link.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "controller/contact_plan.h"
+#include "controller/waypoint.h"
+#include "robot/robot_model.h"
+#include "robot/scene.h"
+
+namespace mindstep::controller {
+
+struct FsmConfig {
+  /// "Shift CoM" ends when the normal force on the contact to remove stays below this, N.
+  double release_force = 5.0;
+  /// "Move contact link" ends when the normal force on the moving surface stays above this, N ...
+  double contact_force = 20.0;
+  /// ... while the moving surface's speed stays below this, m/s.
+  double contact_speed = 0.02;
+  /// How long a release / contact condition must hold before it counts, s (0: one tick).
+  double confirm_time = 0.01;
+  /// Stall: moving-surface speed below stall_speed (m/s) for stall_time (s) while farther than
+  /// stall_distance (m) from its current target.
+  double stall_speed = 0.005;
+  double stall_time = 1.0;
+  double stall_distance = 0.02;
+  WaypointConfig waypoint;
+
+  /// Throws std::invalid_argument naming the field and the value.
+  void validate() const;
+};
+
+enum class FsmPhase {
+  ShiftCom,        ///< removing transition: track the next CoM until the contact unloads
+  MoveToWaypoint,  ///< adding transition, lift-off: track the way-point
+  MoveToGoal,      ///< adding transition, touch-down: track the planned placement
+  Done,            ///< the last plan state is reached
+};
+const char* fsm_phase_name(FsmPhase phase);
+
+/// Why a decoder command did not move the way-point.
+enum class CommandResult {
+  None,       ///< no command this tick
+  Applied,    ///< moved the way-point (possibly clipped: see Fsm output waypoint_status)
+  NotMoving,  ///< ignored: the FSM is not in "Move contact link"
+  Paused,     ///< ignored: the operator paused the FSM
+  Invalid,    ///< ignored: c_t not in {-1, 0, +1}
+};
+const char* command_result_name(CommandResult result);
+
+/// Measurements of one tick. Vectors are indexed like RobotModel::surfaces (every surface, so the
+/// link that starts moving in this very tick is measured too: forward kinematics of the measured
+/// state); size them once with FsmInput(robot) and refill in place.
+struct FsmInput {
+  FsmInput() = default;
+  explicit FsmInput(const robot::RobotModel& robot);
+
+  double time = 0.0;             ///< s, monotonic (the robot state's time)
+  Eigen::VectorXd normal_force;  ///< N, measured normal contact force per robot surface
+  std::vector<Eigen::Vector3d> surface_position;  ///< world, m, origin of each robot surface
+  std::vector<Eigen::Vector3d> surface_velocity;  ///< world, m/s, of the same points
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< measured CoM, world, m
+  bool has_command = false;  ///< a new decoder command arrived since the last tick
+  int command = 0;           ///< c_t ∈ {-1, 0, +1} (eq. 7), valid when has_command
+};
+
+/// An active contact: robot surface index (RobotModel::surfaces), scene surface index
+/// (Scene::surfaces) and the planned world pose of the robot surface frame.
+struct ActiveContact {
+  int robot_surface = -1;
+  int scene_surface = -1;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/// What the QP must do this tick, and the FSM's status (for the controller status topic).
+struct FsmOutput {
+  FsmPhase phase = FsmPhase::ShiftCom;
+  bool paused = false;
+  bool stalled = false;
+  /// Plan state being reached (1 .. n-1; n-1 when Done).
+  int target_state = 0;
+  std::vector<ActiveContact> active_contacts;  ///< the constraint set (capacity preallocated)
+
+  Eigen::Vector3d com_target = Eigen::Vector3d::Zero();  ///< world, m
+  Eigen::Isometry3d posture_base_target = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd posture_joint_target;  ///< rad, actuated order
+
+  /// Robot surface index of the moving link, -1 outside "Move contact link"; the moving_* and
+  /// way-point fields below are meaningful only when it is >= 0.
+  int moving_surface = -1;
+  Eigen::Vector3d moving_target_position = Eigen::Vector3d::Zero();               ///< world, m
+  Eigen::Quaterniond moving_target_orientation = Eigen::Quaterniond::Identity();  ///< -> world
+  Eigen::Vector3d moving_goal_position = Eigen::Vector3d::Zero();                 ///< P_g, world, m
+  double moving_distance = 0.0;  ///< m, moving surface to its current target
+
+  Eigen::Vector3d waypoint = Eigen::Vector3d::Zero();  ///< P_w, world, m
+  Eigen::Vector3d threshold_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d threshold_normal = Eigen::Vector3d::UnitX();
+  double waypoint_height = 0.0;  ///< m along v
+
+  double com_error = 0.0;  ///< m, |measured CoM - target|
+
+  // Events of this tick.
+  CommandResult command = CommandResult::None;
+  WaypointStatus waypoint_status;  ///< of the command applied this tick
+  int contact_removed = -1;        ///< robot surface that left the constraint set this tick
+  int contact_added = -1;          ///< robot surface that joined it this tick
+  bool threshold_crossed = false;  ///< switched to "to goal" this tick
+  bool stall_detected = false;     ///< became stalled this tick
+  bool forced = false;             ///< a transition was forced by "next step" this tick
+};
+
+class Fsm {
+ public:
+  /// Validates `config` and the plan against robot and scene (throws std::invalid_argument naming
+  /// the field), precomputes every state's contacts, and starts at the first transition (Done
+  /// right away for a plan with a single state). The robot, scene and plan are copied from.
+  Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::Scene& scene,
+      const FsmConfig& config = {});
+
+  /// One control tick (200 Hz - 1 kHz): consumes measurements and operator requests, takes at most
+  /// one transition, and fills `out` (made by make_output()). No allocation. Throws
+  /// std::invalid_argument when `in` is not sized for the robot (both sizes in the message).
+  void tick(const FsmInput& in, FsmOutput& out);
+
+  /// An output sized for this FSM (allocates; call once).
+  FsmOutput make_output() const;
+
+  /// Operator commands, honoured at the next tick. Pause holds the current transition (no
+  /// transition is taken, the moving link holds where it is, decoder commands are ignored);
+  /// resume continues; next_step completes the current transition even when its condition is
+  /// not met (the paper's "next step" after its 300-s controlled phase), paused or not.
+  void request_pause() { pause_request_ = true; }
+  void request_resume() { resume_request_ = true; }
+  void request_next_step() { next_step_request_ = true; }
+
+  FsmPhase phase() const { return phase_; }
+  int target_state() const { return static_cast<int>(k_); }
+  bool paused() const { return paused_; }
+  bool stalled() const { return stalled_; }
+  const Waypoint& waypoint() const { return waypoint_; }
+  const ContactPlan& plan() const { return plan_; }
+  std::size_t num_surfaces() const { return n_surfaces_; }
+
+ private:
+  struct StateContacts {
+    std::vector<ActiveContact> contacts;
+  };
+  void begin_transition(const FsmInput& in);
+  void finish_transition(const FsmInput& in, FsmOutput& out);
+  void fill_output(const FsmInput& in, FsmOutput& out) const;
+  int robot_surface_index(const std::string& name) const;
+
+  ContactPlan plan_;
+  FsmConfig config_;
+  std::vector<std::string> robot_surfaces_;
+  std::size_t n_surfaces_ = 0;
+  std::size_t max_contacts_ = 0;
+  std::vector<StateContacts> state_contacts_;  // per plan state
+  std::vector<int> moved_index_;               // per plan state: robot surface index or -1
+  std::vector<Eigen::Isometry3d> moved_goal_;  // per plan state: placement pose of the moved one
+  std::vector<Eigen::Vector3d> moved_normal_;  // per plan state: scene surface normal (world)
+  std::vector<Eigen::Vector3d> moved_x_;       // per plan state: scene surface x axis (world)
+
+  Waypoint waypoint_;
+  std::size_t k_ = 0;  // plan state being reached
+  FsmPhase phase_ = FsmPhase::Done;
+  bool started_ = false;  // the current transition's start has been latched
+  bool paused_ = false;
+  bool stalled_ = false;
+  bool pause_request_ = false, resume_request_ = false, next_step_request_ = false;
+  double condition_since_ = -1.0;  // s, when the completion condition started to hold (-1: not)
+  double slow_since_ = -1.0;       // s, when the moving link became slow and far (-1: not)
+  Eigen::Vector3d hold_position_ = Eigen::Vector3d::Zero();  // moving link target while paused
+};
+
+}  // namespace mindstep::controller

@@ -1,0 +1,20 @@
+# Tests of the controller layer: contact plan, way-point (eq. 8-9), FSM, and the committed plans.
+add_library(mindstep_controller_test_support STATIC stance_ik.cc)
+target_include_directories(mindstep_controller_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mindstep_controller_test_support
+  PUBLIC mindstep_controller mindstep_robot
+  PRIVATE mindstep_options)
+
+# Generator of models/plans/stair*.yaml (not a test; run by hand from the repository root).
+add_executable(controller_make_step_plan make_step_plan.cc)
+target_link_libraries(controller_make_step_plan PRIVATE mindstep_controller_test_support mindstep_options)
+
+mindstep_add_test(controller_contact_plan_test SOURCES contact_plan_test.cc
+  LIBS mindstep_controller GTest::gmock)
+mindstep_add_test(controller_waypoint_test SOURCES waypoint_test.cc
+  LIBS mindstep_controller GTest::gmock)
+mindstep_add_test(controller_fsm_test SOURCES fsm_test.cc LIBS mindstep_controller GTest::gmock)
+mindstep_add_test(controller_stair_plan_test SOURCES stair_plan_test.cc LIBS mindstep_controller fcl)
+# Own binary: it replaces malloc and friends with counting wrappers.
+mindstep_add_test(controller_fsm_allocation_test SOURCES fsm_allocation_test.cc
+  LIBS mindstep_controller)

@@ -1,0 +1,424 @@
+#include "controller/fsm.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "support/shared_data.h"
+
+namespace mindstep::controller {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+struct World {
+  robot::RobotModel robot;
+  robot::Scene scene;
+  ContactPlan plan;
+  explicit World(const std::string& name)
+      : robot(robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml")),
+        scene(robot::load_scene(mindstep::test::source_dir() / "models/scenes" / (name + ".yaml"),
+                                robot)),
+        plan(load_contact_plan(mindstep::test::source_dir() / "models/plans" / (name + ".yaml"))) {}
+  int surface(const std::string& name) const {
+    for (std::size_t i = 0; i < robot.surfaces.size(); ++i) {
+      if (robot.surfaces[i].name == name) return static_cast<int>(i);
+    }
+    return -1;
+  }
+};
+
+// A scripted stand-in for plant + QP: contacts to be removed unload at a constant rate, the
+// moving surface moves towards the FSM's target with a first-order response (speed capped), and
+// a surface that reaches its planned placement takes load. `jam` can freeze the moving surface.
+class SyntheticRobot {
+ public:
+  SyntheticRobot(const World& w, double dt) : world_(w), in_(w.robot), dt_(dt) {
+    weight_ = w.robot.total_mass() * 9.81;
+    for (const ContactPlacement& c : w.plan.states.front().contacts) {
+      const int i = w.surface(c.robot_surface);
+      in_.surface_position[static_cast<std::size_t>(i)] = placement_pose(w.scene, c).translation();
+      in_.normal_force[i] = weight_ / static_cast<double>(w.plan.states.front().contacts.size());
+    }
+  }
+  FsmInput& input() { return in_; }
+  double weight() const { return weight_; }
+  std::function<bool(const Eigen::Vector3d& p, const FsmOutput& out)> jam;
+
+  // Advances by one tick answering the FSM's last output.
+  void step(const FsmOutput& out) {
+    in_.time += dt_;
+    for (auto& v : in_.surface_velocity) v.setZero();
+    std::set<int> active;
+    for (const ActiveContact& c : out.active_contacts) active.insert(c.robot_surface);
+    if (out.phase == FsmPhase::ShiftCom) {
+      // The surface to remove is the active one not in the next state.
+      const PlanState& next = world_.plan.states[static_cast<std::size_t>(out.target_state)];
+      for (int s : active) {
+        if (next.find_contact(world_.robot.surfaces[static_cast<std::size_t>(s)].name) == nullptr) {
+          in_.normal_force[s] = std::max(0.0, in_.normal_force[s] - weight_ * dt_ / 0.8);
+        }
+      }
+    }
+    for (Eigen::Index s = 0; s < in_.normal_force.size(); ++s) {
+      if (!active.count(static_cast<int>(s)) && s != out.moving_surface) in_.normal_force[s] = 0.0;
+    }
+    if (out.moving_surface >= 0) {
+      const auto m = static_cast<std::size_t>(out.moving_surface);
+      Eigen::Vector3d& p = in_.surface_position[m];
+      Eigen::Vector3d v = 4.0 * (out.moving_target_position - p);
+      if (v.norm() > 0.5) v *= 0.5 / v.norm();
+      if (jam && jam(p, out)) v.setZero();
+      in_.surface_velocity[m] = v;
+      p += v * dt_;
+      const bool touching = (p - out.moving_goal_position).norm() < 0.002;
+      in_.normal_force[out.moving_surface] = touching ? 0.3 * weight_ : 0.0;
+    }
+  }
+
+ private:
+  const World& world_;
+  FsmInput in_;
+  double dt_;
+  double weight_ = 0.0;
+};
+
+struct Trace {
+  std::vector<FsmPhase> phases;                 // collapsed
+  std::vector<std::set<std::string>> contacts;  // active set at each phase change
+  std::vector<std::string> removed, added;
+  double max_moving_z = -1.0;
+  int ticks = 0;
+};
+
+std::set<std::string> names(const World& w, const FsmOutput& out) {
+  std::set<std::string> s;
+  for (const ActiveContact& c : out.active_contacts) {
+    s.insert(w.robot.surfaces[static_cast<std::size_t>(c.robot_surface)].name + "@" +
+             w.scene.surfaces[static_cast<std::size_t>(c.scene_surface)].name);
+  }
+  return s;
+}
+
+Trace run(const World& w, Fsm& fsm, SyntheticRobot& robot, FsmOutput& out, int max_ticks,
+          const std::function<void(int, Fsm&, SyntheticRobot&, const FsmOutput&)>& hook = {}) {
+  Trace t;
+  for (int i = 0; i < max_ticks; ++i) {
+    fsm.tick(robot.input(), out);
+    robot.input().has_command = false;  // each decoder command is delivered once
+    ++t.ticks;
+    if (t.phases.empty() || t.phases.back() != out.phase) {
+      t.phases.push_back(out.phase);
+      t.contacts.push_back(names(w, out));
+    }
+    if (out.contact_removed >= 0) t.removed.push_back(w.robot.surfaces[out.contact_removed].name);
+    if (out.contact_added >= 0) t.added.push_back(w.robot.surfaces[out.contact_added].name);
+    if (out.moving_surface >= 0) {
+      t.max_moving_z = std::max(
+          t.max_moving_z,
+          robot.input().surface_position[static_cast<std::size_t>(out.moving_surface)].z());
+    }
+    if (out.phase == FsmPhase::Done) break;
+    if (hook) hook(i, fsm, robot, out);
+    robot.step(out);
+  }
+  return t;
+}
+
+TEST(Fsm, WalksTheWholeStairPlan) {
+  const World w("stair");
+  Fsm fsm(w.plan, w.robot, w.scene);
+  SyntheticRobot robot(w, 0.005);
+  FsmOutput out = fsm.make_output();
+  int crossings = 0;
+  const Trace t =
+      run(w, fsm, robot, out, 20000, [&](int, Fsm& f, SyntheticRobot& r, const FsmOutput& o) {
+        if (o.threshold_crossed) {
+          ++crossings;
+          const Eigen::Vector3d& p =
+              r.input().surface_position[static_cast<std::size_t>(o.moving_surface)];
+          EXPECT_GE(f.waypoint().threshold_distance(p), 0.0);
+          // One tick earlier (p - v dt) it had not crossed.
+          const Eigen::Vector3d before = p - r.input().surface_velocity[o.moving_surface] * 0.005;
+          EXPECT_LT(f.waypoint().threshold_distance(before), 0.0);
+        }
+        if (o.phase == FsmPhase::MoveToWaypoint) {
+          EXPECT_LT((o.moving_target_position - o.waypoint).norm(), 1e-12);
+        }
+        if (o.phase == FsmPhase::MoveToGoal) {
+          EXPECT_LT((o.moving_target_position - o.moving_goal_position).norm(), 1e-12);
+        }
+        EXPECT_LT(
+            (o.com_target - w.plan.states[static_cast<std::size_t>(o.target_state)].com).norm(),
+            1e-15);
+      });
+  ASSERT_EQ(out.phase, FsmPhase::Done) << "stopped after " << t.ticks << " ticks";
+  EXPECT_EQ(crossings, 2);
+  EXPECT_THAT(t.phases,
+              ElementsAre(FsmPhase::ShiftCom, FsmPhase::MoveToWaypoint, FsmPhase::MoveToGoal,
+                          FsmPhase::ShiftCom, FsmPhase::MoveToWaypoint, FsmPhase::MoveToGoal,
+                          FsmPhase::Done));
+  using S = std::set<std::string>;
+  const S both_floor{"LeftSole@floor_top", "RightSole@floor_top"};
+  const S right{"RightSole@floor_top"};
+  const S split{"LeftSole@step_top", "RightSole@floor_top"};
+  const S left{"LeftSole@step_top"};
+  const S both_step{"LeftSole@step_top", "RightSole@step_top"};
+  EXPECT_THAT(t.contacts, ElementsAre(both_floor, right, right, split, left, left, both_step));
+  EXPECT_THAT(t.removed, ElementsAre("LeftSole", "RightSole"));
+  EXPECT_THAT(t.added, ElementsAre("LeftSole", "RightSole"));
+  // The swing foot went higher than the step top on its way via the way-point.
+  EXPECT_GT(t.max_moving_z, 0.15 + 0.02);
+  EXPECT_EQ(out.target_state, 4);
+  EXPECT_EQ(out.moving_surface, -1);
+  EXPECT_FALSE(out.stalled);
+}
+
+TEST(Fsm, ShiftComWaitsForTheForceToVanish) {
+  const World w("stair");
+  FsmConfig config;
+  config.confirm_time = 0.05;
+  Fsm fsm(w.plan, w.robot, w.scene, config);
+  FsmInput in(w.robot);
+  const int left = w.surface("LeftSole");
+  const int right = w.surface("RightSole");
+  in.normal_force[left] = in.normal_force[right] = 280.0;
+  FsmOutput out = fsm.make_output();
+  fsm.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::ShiftCom);
+  EXPECT_EQ(out.active_contacts.size(), 2u);
+  EXPECT_EQ(out.moving_surface, -1);
+  in.normal_force[left] = 4.0;  // below release_force (5 N) ...
+  in.time = 1.0;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::ShiftCom);  // ... but not yet for confirm_time
+  in.normal_force[left] = 6.0;               // a bounce resets the timer
+  in.time = 1.03;
+  fsm.tick(in, out);
+  in.normal_force[left] = 1.0;
+  in.time = 1.06;
+  fsm.tick(in, out);
+  in.time = 1.10;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::ShiftCom);  // 0.04 s < 0.05 s
+  in.time = 1.111;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::MoveToWaypoint);
+  EXPECT_EQ(out.contact_removed, left);
+  ASSERT_EQ(out.active_contacts.size(), 1u);
+  EXPECT_EQ(out.active_contacts[0].robot_surface, right);
+  EXPECT_EQ(out.moving_surface, left);
+  // The way-point starts from where the left sole is now (all zero in this input).
+  EXPECT_LT(fsm.waypoint().start().norm(), 1e-15);
+}
+
+TEST(Fsm, PauseHoldsAndNextStepForces) {
+  const World w("stair");
+  Fsm fsm(w.plan, w.robot, w.scene);
+  SyntheticRobot robot(w, 0.005);
+  FsmOutput out = fsm.make_output();
+  // Pause at once: the shift completes physically, but the FSM must not move on.
+  fsm.request_pause();
+  for (int i = 0; i < 400; ++i) {
+    fsm.tick(robot.input(), out);
+    ASSERT_EQ(out.phase, FsmPhase::ShiftCom);
+    ASSERT_TRUE(out.paused);
+    robot.step(out);
+  }
+  EXPECT_LT(robot.input().normal_force[w.surface("LeftSole")], 1.0);
+  fsm.request_resume();
+  fsm.tick(robot.input(), out);
+  EXPECT_FALSE(out.paused);
+  for (int i = 0; i < 5 && out.phase == FsmPhase::ShiftCom; ++i) {
+    robot.step(out);
+    fsm.tick(robot.input(), out);
+  }
+  ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
+  // Move a little, then pause: the link target freezes where it is, commands are ignored.
+  for (int i = 0; i < 20; ++i) {
+    robot.step(out);
+    fsm.tick(robot.input(), out);
+  }
+  fsm.request_pause();
+  robot.step(out);
+  fsm.tick(robot.input(), out);
+  const Eigen::Vector3d held = robot.input().surface_position[w.surface("LeftSole")];
+  EXPECT_TRUE(out.paused);
+  EXPECT_LT((out.moving_target_position - held).norm(), 1e-15);
+  const double height = fsm.waypoint().height();
+  robot.step(out);
+  robot.input().has_command = true;
+  robot.input().command = 1;
+  fsm.tick(robot.input(), out);
+  EXPECT_EQ(out.command, CommandResult::Paused);
+  EXPECT_DOUBLE_EQ(fsm.waypoint().height(), height);
+  // The operator's "next step" forces the contact to be added even though the foot is in the air.
+  fsm.request_next_step();
+  robot.step(out);
+  fsm.tick(robot.input(), out);
+  EXPECT_TRUE(out.forced);
+  EXPECT_EQ(out.contact_added, w.surface("LeftSole"));
+  EXPECT_EQ(out.phase, FsmPhase::ShiftCom);
+  EXPECT_EQ(out.target_state, 3);
+  EXPECT_TRUE(out.paused);  // still paused: next step does not resume
+  EXPECT_EQ(out.active_contacts.size(), 2u);
+  // Forcing twice more finishes the plan.
+  fsm.request_next_step();
+  fsm.tick(robot.input(), out);
+  EXPECT_EQ(out.phase, FsmPhase::MoveToWaypoint);
+  EXPECT_EQ(out.contact_removed, w.surface("RightSole"));
+  fsm.request_next_step();
+  fsm.tick(robot.input(), out);
+  EXPECT_EQ(out.phase, FsmPhase::Done);
+  EXPECT_EQ(out.active_contacts.size(), 2u);
+  // Further requests are harmless.
+  fsm.request_next_step();
+  fsm.request_pause();
+  fsm.tick(robot.input(), out);
+  EXPECT_EQ(out.phase, FsmPhase::Done);
+  EXPECT_FALSE(out.forced);
+}
+
+TEST(Fsm, StallIsDetectedAndTheBrainCommandUnblocksIt) {
+  // Figure 9: on stair_close the toe meets the step face below its top. The synthetic robot jams
+  // the foot there (the QP's collision-avoidance equilibrium) until the way-point is at least
+  // 0.16 m high; the user then raises it with +1 commands.
+  const World w("stair_close");
+  FsmConfig config;
+  config.stall_time = 0.5;
+  Fsm fsm(w.plan, w.robot, w.scene, config);
+  SyntheticRobot robot(w, 0.005);
+  const double face_x = 0.235, top_z = 0.20, toe = 0.125;
+  robot.jam = [&](const Eigen::Vector3d& p, const FsmOutput& out) {
+    return p.x() + toe >= face_x && p.z() < top_z && out.waypoint_height < 0.16;
+  };
+  FsmOutput out = fsm.make_output();
+  int stall_events = 0, applied = 0;
+  double stalled_at = -1.0, jammed_since = -1.0;
+  bool user_raising = false;
+  const Trace t =
+      run(w, fsm, robot, out, 20000, [&](int, Fsm&, SyntheticRobot& r, const FsmOutput& o) {
+        if (o.moving_surface >= 0 && jammed_since < 0.0 &&
+            r.input().surface_velocity[o.moving_surface].norm() == 0.0 &&
+            o.phase == FsmPhase::MoveToWaypoint &&
+            r.input().surface_position[o.moving_surface].x() > 0.05) {
+          jammed_since = r.input().time;
+        }
+        if (o.stall_detected) {
+          ++stall_events;
+          stalled_at = r.input().time;
+          user_raising = true;
+        }
+        if (o.command == CommandResult::Applied) {
+          ++applied;
+          EXPECT_FALSE(o.waypoint_status.clipped());
+        }
+        // The user answers the stall with "up" commands, one per tick.
+        if (user_raising && o.waypoint_height < 0.17 && r.input().time > stalled_at + 0.2) {
+          r.input().has_command = true;  // consumed at the next tick
+          r.input().command = +1;
+        }
+      });
+  ASSERT_EQ(out.phase, FsmPhase::Done);
+  EXPECT_EQ(stall_events, 1);
+  ASSERT_GT(jammed_since, 0.0);
+  EXPECT_NEAR(stalled_at - jammed_since, config.stall_time, 0.011);
+  EXPECT_GE(applied, 12);  // 0.10 -> 0.16 m at 5 mm per command
+  EXPECT_THAT(t.added, ElementsAre("LeftSole", "RightSole"));
+  EXPECT_GT(t.max_moving_z, top_z);
+}
+
+TEST(Fsm, CommandsOutsideMoveContactLinkAreIgnored) {
+  const World w("stair");
+  Fsm fsm(w.plan, w.robot, w.scene);
+  FsmInput in(w.robot);
+  in.normal_force.setConstant(200.0);
+  FsmOutput out = fsm.make_output();
+  in.has_command = true;
+  in.command = 1;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::ShiftCom);
+  EXPECT_EQ(out.command, CommandResult::NotMoving);
+  EXPECT_STREQ(command_result_name(out.command), "ignored: not in Move contact link");
+  in.has_command = false;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.command, CommandResult::None);
+  fsm.request_next_step();
+  fsm.tick(in, out);
+  ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
+  const double h0 = fsm.waypoint().height();
+  in.has_command = true;
+  in.command = 1;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.command, CommandResult::Applied);
+  EXPECT_DOUBLE_EQ(fsm.waypoint().height(), h0 + FsmConfig{}.waypoint.height_step);
+  EXPECT_DOUBLE_EQ(out.waypoint_height, fsm.waypoint().height());
+  in.command = 3;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.command, CommandResult::Invalid);
+  EXPECT_DOUBLE_EQ(fsm.waypoint().height(), h0 + FsmConfig{}.waypoint.height_step);
+  for (int i = 0; i < 3; ++i) {
+    fsm.request_next_step();
+    fsm.tick(in, out);
+  }
+  ASSERT_EQ(out.phase, FsmPhase::Done);
+  in.command = -1;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.command, CommandResult::NotMoving);
+}
+
+TEST(Fsm, RejectsMisSizedInputAndBadConfig) {
+  const World w("stair");
+  Fsm fsm(w.plan, w.robot, w.scene);
+  FsmInput in(w.robot);
+  in.normal_force.resize(2);
+  FsmOutput out = fsm.make_output();
+  try {
+    fsm.tick(in, out);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("2 forces"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("has " + std::to_string(w.robot.surfaces.size()) + " surfaces"));
+  }
+  FsmConfig c;
+  c.contact_force = 1.0;  // below release_force
+  EXPECT_THROW(Fsm(w.plan, w.robot, w.scene, c), std::invalid_argument);
+  c = {};
+  c.waypoint.height_step = -1.0;
+  EXPECT_THROW(Fsm(w.plan, w.robot, w.scene, c), std::invalid_argument);
+  c = {};
+  c.stall_time = 0.0;
+  try {
+    Fsm bad(w.plan, w.robot, w.scene, c);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("FsmConfig.stall_time"));
+  }
+  ContactPlan broken = w.plan;
+  broken.states[2].moved_surface = "RightSole";
+  EXPECT_THROW(Fsm(broken, w.robot, w.scene), std::invalid_argument);
+}
+
+TEST(Fsm, SingleStatePlanIsDoneAtOnce) {
+  const World w("stair");
+  ContactPlan plan = w.plan;
+  plan.states.resize(1);
+  Fsm fsm(plan, w.robot, w.scene);
+  FsmInput in(w.robot);
+  FsmOutput out = fsm.make_output();
+  fsm.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::Done);
+  EXPECT_EQ(out.active_contacts.size(), 2u);
+  EXPECT_EQ(out.target_state, 0);
+}
+
+}  // namespace
+}  // namespace mindstep::controller
