@@ -1,8 +1,14 @@
 # Helpers shared by all tests (locating ../shared, skipping with a message when it is absent).
-add_library(mindstep_test_support STATIC support/shared_data.cc)
+add_library(mindstep_test_support STATIC support/shared_data.cc support/shared_data.h
+  support/child_process.cc support/child_process.h)
 target_include_directories(mindstep_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(mindstep_test_support PRIVATE MINDSTEP_DEFAULT_SHARED_DIR="${MINDSTEP_SHARED_DIR}")
 target_link_libraries(mindstep_test_support PUBLIC GTest::gtest mindstep_options)
+
+# Linked only by the tests of "no allocation" contracts: it replaces malloc and friends.
+add_library(mindstep_allocation_counter OBJECT support/allocation_counter.cc support/allocation_counter.h)
+target_include_directories(mindstep_allocation_counter PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(mindstep_allocation_counter PRIVATE mindstep_options)
 
 foreach(component idl common runtime eeg decoder source qp robot plant controller planner launcher integration)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt" AND

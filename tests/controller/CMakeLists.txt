@@ -17,4 +17,4 @@ mindstep_add_test(controller_fsm_test SOURCES fsm_test.cc LIBS mindstep_controll
 mindstep_add_test(controller_stair_plan_test SOURCES stair_plan_test.cc LIBS mindstep_controller fcl)
 # Own binary: it replaces malloc and friends with counting wrappers.
 mindstep_add_test(controller_fsm_allocation_test SOURCES fsm_allocation_test.cc
-  LIBS mindstep_controller)
+  LIBS mindstep_controller mindstep_allocation_counter)

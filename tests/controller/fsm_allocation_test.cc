@@ -3,67 +3,27 @@
 // counters, drives the FSM through the whole stair plan and counts what the loop allocated.
 
 #include <gtest/gtest.h>
-#include <malloc.h>
 
 #include <atomic>
 #include <cstddef>
 
 #include "controller/fsm.h"
+#include "support/allocation_counter.h"
 #include "support/shared_data.h"
-
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* ptr, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t size) {
-  count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* ptr, std::size_t size) {
-  count();
-  return __libc_realloc(ptr, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) {
-  count();
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  count();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  count();
-  *out = __libc_memalign(alignment, size);
-  return *out == nullptr ? 12 /* ENOMEM */ : 0;
-}
-}
 
 namespace mindstep::controller {
 namespace {
 
 TEST(FsmAllocation, CounterSeesAnEigenAllocation) {
-  g_allocations = 0;
-  g_counting = true;
-  Eigen::VectorXd v(1000);
-  v.setOnes();
-  g_counting = false;
-  EXPECT_GT(g_allocations.load(), 0);
+  long seen = 0;
+  Eigen::VectorXd v;
+  {
+    test::AllocationCounter counter;
+    v.resize(1000);
+    v.setOnes();
+    seen = counter.count();
+  }
+  EXPECT_GT(seen, 0);
   EXPECT_EQ(v.sum(), 1000.0);
 }
 
@@ -77,11 +37,12 @@ TEST(FsmAllocation, TickAllocatesNothingOverAWholePlan) {
   in.normal_force.setConstant(100.0);
   FsmOutput out = fsm.make_output();
 
-  g_allocations = 0;
-  g_counting = true;
+  long allocations = 0;
+  int ticks = 0;
+  {
+  test::AllocationCounter counter;
   // Every phase, with commands, pause/resume and forced steps (each transition is forced after
   // the link moved a little so that both way-point sub-states are exercised).
-  int ticks = 0;
   while (fsm.phase() != FsmPhase::Done && ticks < 10000) {
     in.time += 0.005;
     in.has_command = (ticks % 2) == 0;
@@ -97,10 +58,11 @@ TEST(FsmAllocation, TickAllocatesNothingOverAWholePlan) {
     fsm.tick(in, out);
     ++ticks;
   }
-  g_counting = false;
+  allocations = counter.count();
+  }
   EXPECT_EQ(fsm.phase(), FsmPhase::Done);
   EXPECT_GT(ticks, 100);
-  EXPECT_EQ(g_allocations.load(), 0) << "over " << ticks << " ticks";
+  EXPECT_EQ(allocations, 0) << "over " << ticks << " ticks";
 }
 
 }  // namespace

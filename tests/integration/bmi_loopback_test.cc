@@ -4,9 +4,6 @@
 //   NO_INPUT, still at 128 Hz, until a new source streams again, without a decoder restart.
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <atomic>
 #include <chrono>
@@ -19,42 +16,18 @@
 #include "mindstep/msg/DecoderOutputPubSubTypes.h"
 #include "runtime/participant.h"
 #include "runtime/reader.h"
+#include "support/child_process.h"
 #include "support/shared_data.h"
-
-extern char** environ;
 
 using namespace mindstep;
 using namespace std::chrono_literals;
+using test::Reaper;
+using test::spawn;
+using test::stop;
 
 namespace {
 
 constexpr int kDomain = 150;
-
-pid_t spawn(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  EXPECT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0) << args[0];
-  return pid;
-}
-
-int stop(pid_t& pid, int sig = SIGTERM) {
-  kill(pid, sig);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  pid = -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-// Kills a child the test did not stop (a failed assertion returns early), so no process outlives
-// the test and holds CTest's output pipe.
-struct Reaper {
-  pid_t& pid;
-  ~Reaper() {
-    if (pid > 0) stop(pid, SIGKILL);
-  }
-};
 
 std::string write_file(const std::string& name, const std::string& text) {
   const auto p = std::filesystem::temp_directory_path() / ("mindstep_loopback_" + name);

@@ -4,45 +4,16 @@
 // - lockstep: the same 5-s run twice gives bit-identical final states.
 
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "support/child_process.h"
 #include "support/shared_data.h"
 
-extern char** environ;
-
 namespace {
-
-pid_t spawn(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  EXPECT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0) << args[0];
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-struct Reaper {
-  pid_t pid;
-  ~Reaper() {
-    if (pid > 0) {
-      kill(pid, SIGTERM);
-      wait_exit(pid);
-    }
-  }
-};
 
 // Runs plant + hold; returns the plant's final-state file lines keyed by their first word.
 std::map<std::string, std::string> run(const std::string& mode, double duration, int domain, const std::string& tag) {
@@ -52,12 +23,14 @@ std::map<std::string, std::string> run(const std::string& mode, double duration,
   const std::string out = (std::filesystem::temp_directory_path() / ("mindstep_plant_" + tag + ".txt")).string();
   std::filesystem::remove(out);
   const std::string dom = std::to_string(domain);
-  Reaper hold{spawn({MINDSTEP_HOLD_EXE, "--config", cfg + "/hold_hrp2.yaml", "--set", "hold.mode=" + mode,
-                     "--domain", dom, "--qos", qos, "--log-level", "warn"})};
-  const pid_t plant = spawn({MINDSTEP_PLANT_EXE, "--config", cfg + "/plant_flat_ground.yaml", "--set",
+  pid_t hold = mindstep::test::spawn({MINDSTEP_HOLD_EXE, "--config", cfg + "/hold_hrp2.yaml", "--set", "hold.mode=" + mode,
+                     "--domain", dom, "--qos", qos, "--log-level", "warn"});
+  mindstep::test::Reaper reap_hold{hold};
+  pid_t plant = mindstep::test::spawn({MINDSTEP_PLANT_EXE, "--config", cfg + "/plant_flat_ground.yaml", "--set",
                              "plant.mode=" + mode, "--set", "plant.duration_s=" + std::to_string(duration), "--set",
                              "plant.final_state_file=" + out, "--domain", dom, "--qos", qos, "--log-level", "warn"});
-  EXPECT_EQ(wait_exit(plant), 0);
+  EXPECT_EQ(mindstep::test::stop(plant, 0), 0);
+  EXPECT_EQ(mindstep::test::stop(hold), 0);
   std::map<std::string, std::string> lines;
   std::ifstream in(out);
   for (std::string line; std::getline(in, line);) {

@@ -7,7 +7,7 @@ mindstep_add_test(qp_dense_qp_solver_test
 # Own binary: it replaces malloc and friends with counting wrappers.
 mindstep_add_test(qp_dense_qp_solver_allocation_test
   SOURCES dense_qp_solver_allocation_test.cc qp_test_problems.cc
-  LIBS mindstep_qp)
+  LIBS mindstep_qp mindstep_allocation_counter)
 
 mindstep_add_test(qp_dense_kernels_test
   SOURCES dense_kernels_test.cc

@@ -1,6 +1,5 @@
-// DenseQpSolver::solve() must not touch the heap. This binary replaces the C allocation functions
-// (which operator new and Eigen's aligned_malloc both end in) with counting wrappers around glibc's
-// own implementations, so any allocation from the solver, Eigen or the standard library is seen.
+// DenseQpSolver::solve() must not touch the heap: any allocation from the solver, Eigen or the
+// standard library is counted (support/allocation_counter.h).
 
 #include <malloc.h>
 
@@ -15,64 +14,12 @@
 
 #include "qp/dense_qp_solver.h"
 #include "qp_test_problems.h"
+#include "support/allocation_counter.h"
 
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* ptr, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-}
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t size) {
-  count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* ptr, std::size_t size) {
-  count();
-  return __libc_realloc(ptr, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) {
-  count();
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) {
-  count();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
-  count();
-  *out = __libc_memalign(alignment, size);
-  return *out == nullptr ? 12 /* ENOMEM */ : 0;
-}
-}
+using mindstep::test::AllocationCounter;
 
 namespace mindstep::qp {
 namespace {
-
-// Counts allocations made while it is alive.
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations.store(0);
-    g_counting.store(true);
-  }
-  ~AllocationCounter() { g_counting.store(false); }
-  long count() const { return g_allocations.load(); }
-};
 
 TEST(DenseQpSolverAllocation, CounterSeesHeapAllocations) {
   long seen = 0;
