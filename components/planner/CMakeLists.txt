@@ -1,0 +1,11 @@
+# Multi-contact planner core (DDS-free): the posture generator (IK + static equilibrium with
+# friction pyramids, joint/torque limits, FCL collision margins) solved with Ceres.
+add_library(mindstep_planner STATIC
+  friction_cone.cc
+  static_torques.cc
+  collision_checker.cc
+  posture_generator.cc)
+target_include_directories(mindstep_planner PUBLIC ${PROJECT_SOURCE_DIR}/components)
+target_link_libraries(mindstep_planner
+  PUBLIC mindstep_robot Eigen3::Eigen
+  PRIVATE fcl Ceres::ceres mindstep_options)

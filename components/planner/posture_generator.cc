@@ -1,0 +1,580 @@
+#include "planner/posture_generator.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+#include "planner/friction_cone.h"
+
+namespace mindstep::planner {
+
+namespace {
+
+constexpr int kBaseSize = 6;       // position (m) + rotation vector (rad), world frame
+constexpr int kEdgesPerCorner = 4;
+constexpr int kWeightsPerContact = 4 * kEdgesPerCorner;
+constexpr double kSmoothStep = 1e-6;    // finite-difference step for kinematics and statics
+constexpr double kDistanceStep = 1e-4;  // for FCL distances (GJK/EPA accurate to ~1e-7 m)
+
+Eigen::Isometry3d base_from_params(const double* x) {
+  const Eigen::Vector3d r(x[3], x[4], x[5]);
+  const double angle = r.norm();
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(x[0], x[1], x[2]);
+  if (angle > 0.0) {
+    base.linear() = Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
+  }
+  return base;
+}
+
+/// Rotation vector of a rotation matrix (log map), accurate near identity.
+Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& r) {
+  Eigen::Quaterniond q(r);
+  if (q.w() < 0.0) {
+    q.coeffs() = -q.coeffs();
+  }
+  const double s = q.vec().norm();
+  if (s < 1e-12) {
+    return 2.0 * q.vec();
+  }
+  return 2.0 * std::atan2(s, q.w()) / s * q.vec();
+}
+
+/// Everything about one contact the residuals need, resolved once per solve().
+struct ContactData {
+  std::size_t link = 0;
+  Eigen::Isometry3d surface_in_link = Eigen::Isometry3d::Identity();
+  std::array<Eigen::Vector3d, 4> corners_in_link;
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();  // robot surface pose wanted, world
+  std::array<Eigen::Vector3d, 4> edges;                      // friction pyramid, world, unit
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();         // scene normal, world
+  double mu = 0.0;
+};
+
+/// Constant data of one solve shared by the cost functors.
+struct SolveContext {
+  const robot::KinematicTree* tree = nullptr;
+  const StaticTorques* torques = nullptr;
+  const CollisionChecker* collisions = nullptr;
+  const PostureGeneratorConfig* config = nullptr;
+  std::vector<ContactData> contacts;
+  std::vector<std::size_t> active_pairs;
+  Eigen::VectorXd effort;  // N·m per actuated joint
+  double weight = 0.0;  // m g, N
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+};
+
+/// Kinematics workspace of one functor (Ceres calls functors sequentially in one solve).
+class Kinematics {
+ public:
+  explicit Kinematics(const SolveContext& ctx)
+      : ctx_(ctx), poses_(ctx.tree->num_links()), q_(ctx.tree->num_actuated()) {}
+  const std::vector<Eigen::Isometry3d>& update(const double* base, const double* joints) {
+    q_ = Eigen::Map<const Eigen::VectorXd>(joints, q_.size());
+    ctx_.tree->forward(base_from_params(base), q_, poses_);
+    return poses_;
+  }
+
+ private:
+  const SolveContext& ctx_;
+  std::vector<Eigen::Isometry3d> poses_;
+  Eigen::VectorXd q_;
+};
+
+/// Contact placement: per contact 3 position + 3 orientation residuals in the target frame.
+struct ContactFunctor {
+  explicit ContactFunctor(const SolveContext& c) : ctx(c), kin(c) {}
+  bool operator()(double const* const* x, double* r) const {
+    const auto& poses = kin.update(x[0], x[1]);
+    for (std::size_t i = 0; i < ctx.contacts.size(); ++i) {
+      const ContactData& c = ctx.contacts[i];
+      const Eigen::Isometry3d actual = poses[c.link] * c.surface_in_link;
+      const Eigen::Vector3d dp =
+          c.target.linear().transpose() * (actual.translation() - c.target.translation());
+      const Eigen::Vector3d dr =
+          rotation_vector(c.target.linear().transpose() * actual.linear());
+      Eigen::Map<Eigen::Vector3d>(r + 6 * i) = ctx.config->weight_position * dp;
+      Eigen::Map<Eigen::Vector3d>(r + 6 * i + 3) = ctx.config->weight_orientation * dr;
+    }
+    return true;
+  }
+  const SolveContext& ctx;
+  mutable Kinematics kin;
+};
+
+/// Static equilibrium (6 residuals, wrench about the CoM normalized by m g) and torque-limit
+/// hinges (one per actuated joint, normalized by its effort). Parameters: base, joints, then the
+/// edge-weight parameters s of each contact (force = m g * s² * edge).
+struct StaticsFunctor {
+  explicit StaticsFunctor(const SolveContext& c)
+      : ctx(c), kin(c), forces(4 * c.contacts.size()), tau(c.tree->num_actuated()) {}
+  bool operator()(double const* const* x, double* r) const {
+    const auto& poses = kin.update(x[0], x[1]);
+    const Eigen::Vector3d com = ctx.tree->center_of_mass(poses);
+    Eigen::Vector3d f_sum = ctx.tree->total_mass() * ctx.gravity;
+    Eigen::Vector3d m_sum = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < ctx.contacts.size(); ++i) {
+      const ContactData& c = ctx.contacts[i];
+      const double* w = x[2 + i];
+      for (int k = 0; k < 4; ++k) {
+        Eigen::Vector3d f = Eigen::Vector3d::Zero();
+        for (int e = 0; e < kEdgesPerCorner; ++e) {
+          const double s = w[k * kEdgesPerCorner + e];
+          f += s * s * c.edges[static_cast<std::size_t>(e)];
+        }
+        f *= ctx.weight;
+        PointForce& pf = forces[4 * i + static_cast<std::size_t>(k)];
+        pf.link = c.link;
+        pf.point = poses[c.link] * c.corners_in_link[static_cast<std::size_t>(k)];
+        pf.force = f;
+        f_sum += f;
+        m_sum += (pf.point - com).cross(f);
+      }
+    }
+    const double we = ctx.config->weight_equilibrium / ctx.weight;
+    Eigen::Map<Eigen::Vector3d>{r} = we * f_sum;
+    Eigen::Map<Eigen::Vector3d>(r + 3) = we * m_sum;  // per m g · 1 m
+    ctx.torques->compute(poses, forces, tau);
+    for (Eigen::Index j = 0; j < tau.size(); ++j) {
+      const double excess = std::max(0.0, std::abs(tau[j]) - ctx.effort[j]);
+      r[6 + j] = ctx.config->weight_torque * excess / ctx.effort[j];
+    }
+    return true;
+  }
+  const SolveContext& ctx;
+  mutable Kinematics kin;
+  mutable std::vector<PointForce> forces;
+  mutable Eigen::VectorXd tau;
+};
+
+/// Collision hinges: weight * max(0, margin - d) per active pair.
+struct CollisionFunctor {
+  explicit CollisionFunctor(const SolveContext& c) : ctx(c), kin(c) {}
+  bool operator()(double const* const* x, double* r) const {
+    const auto& poses = kin.update(x[0], x[1]);
+    const double margin = ctx.config->collision_margin;
+    for (std::size_t i = 0; i < ctx.active_pairs.size(); ++i) {
+      const double d = ctx.collisions->distance(ctx.active_pairs[i], poses, margin);
+      r[i] = ctx.config->weight_collision * std::max(0.0, margin - d);
+    }
+    return true;
+  }
+  const SolveContext& ctx;
+  mutable Kinematics kin;
+};
+
+/// Linear residual scale * (x - offset), exact Jacobian (reference posture, weight regularization).
+class LinearCost : public ceres::CostFunction {
+ public:
+  LinearCost(double scale, Eigen::VectorXd offset) : scale_(scale), offset_(std::move(offset)) {
+    set_num_residuals(static_cast<int>(offset_.size()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(offset_.size()));
+  }
+  bool Evaluate(double const* const* x, double* r, double** jac) const override {
+    const Eigen::Index n = offset_.size();
+    Eigen::Map<Eigen::VectorXd>(r, n) =
+        scale_ * (Eigen::Map<const Eigen::VectorXd>(x[0], n) - offset_);
+    if (jac != nullptr && jac[0] != nullptr) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          jac[0], n, n) = scale_ * Eigen::MatrixXd::Identity(n, n);
+    }
+    return true;
+  }
+
+ private:
+  double scale_;
+  Eigen::VectorXd offset_;
+};
+
+/// Central finite differences with an absolute step per parameter (m, rad or unit weight). Ceres'
+/// relative steps shrink to 1.5e-8 at parameters equal to 0 (most joints at half-sitting), far
+/// below the accuracy of the GJK/EPA distances.
+template <typename Functor>
+class FiniteDiffCost : public ceres::CostFunction {
+ public:
+  FiniteDiffCost(std::unique_ptr<Functor> functor, int num_residuals, std::vector<int> blocks,
+                 double step)
+      : functor_(std::move(functor)), step_(step), plus_(static_cast<std::size_t>(num_residuals)),
+        minus_(plus_.size()) {
+    set_num_residuals(num_residuals);
+    *mutable_parameter_block_sizes() = std::move(blocks);
+    int largest = 0;
+    for (int b : parameter_block_sizes()) {
+      largest = std::max(largest, b);
+    }
+    scratch_.resize(static_cast<std::size_t>(largest));
+  }
+  bool Evaluate(double const* const* x, double* r, double** jac) const override {
+    if (!(*functor_)(x, r)) {
+      return false;
+    }
+    if (jac == nullptr) {
+      return true;
+    }
+    const auto& sizes = parameter_block_sizes();
+    std::vector<const double*>& params = params_;
+    params.assign(x, x + sizes.size());
+    const int m = num_residuals();
+    for (std::size_t b = 0; b < sizes.size(); ++b) {
+      if (jac[b] == nullptr) {
+        continue;
+      }
+      std::copy(x[b], x[b] + sizes[b], scratch_.begin());
+      params[b] = scratch_.data();
+      for (int c = 0; c < sizes[b]; ++c) {
+        const double x0 = scratch_[static_cast<std::size_t>(c)];
+        scratch_[static_cast<std::size_t>(c)] = x0 + step_;
+        if (!(*functor_)(params.data(), plus_.data())) {
+          return false;
+        }
+        scratch_[static_cast<std::size_t>(c)] = x0 - step_;
+        if (!(*functor_)(params.data(), minus_.data())) {
+          return false;
+        }
+        scratch_[static_cast<std::size_t>(c)] = x0;
+        for (int i = 0; i < m; ++i) {
+          jac[b][i * sizes[b] + c] = (plus_[static_cast<std::size_t>(i)] -
+                                      minus_[static_cast<std::size_t>(i)]) /
+                                     (2.0 * step_);
+        }
+      }
+      params[b] = x[b];
+    }
+    return true;
+  }
+
+ private:
+  std::unique_ptr<Functor> functor_;
+  double step_;
+  mutable std::vector<double> plus_, minus_, scratch_;
+  mutable std::vector<const double*> params_;
+};
+
+}  // namespace
+
+void PostureGeneratorConfig::validate() const {
+  auto positive = [](const char* field, double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("PostureGeneratorConfig.") + field + " = " +
+                                  std::to_string(v) + ": expected a finite value > 0");
+    }
+  };
+  auto nonnegative = [](const char* field, double v) {
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      throw std::invalid_argument(std::string("PostureGeneratorConfig.") + field + " = " +
+                                  std::to_string(v) + ": expected a finite value >= 0");
+    }
+  };
+  nonnegative("collision_margin", collision_margin);
+  positive("weight_position", weight_position);
+  positive("weight_orientation", weight_orientation);
+  positive("weight_equilibrium", weight_equilibrium);
+  positive("weight_torque", weight_torque);
+  positive("weight_collision", weight_collision);
+  nonnegative("weight_posture", weight_posture);
+  positive("weight_force_regularization", weight_force_regularization);
+  if (max_iterations < 1) {
+    throw std::invalid_argument("PostureGeneratorConfig.max_iterations = " +
+                                std::to_string(max_iterations) + ": expected >= 1");
+  }
+  positive("tolerance_position", tolerance_position);
+  positive("tolerance_orientation", tolerance_orientation);
+  positive("tolerance_force", tolerance_force);
+  positive("tolerance_moment", tolerance_moment);
+  positive("tolerance_torque", tolerance_torque);
+  nonnegative("tolerance_penetration", tolerance_penetration);
+}
+
+PostureGenerator::PostureGenerator(const robot::RobotModel& model, const robot::Scene& scene,
+                                   PostureGeneratorConfig config)
+    : model_(model), scene_(scene), config_(config), tree_(model), torques_(model, tree_),
+      collisions_(model, scene, tree_) {
+  config_.validate();
+  const std::size_t n = model.actuated_joints.size();
+  lower_.resize(static_cast<Eigen::Index>(n));
+  upper_.resize(lower_.size());
+  effort_.resize(lower_.size());
+  for (std::size_t j = 0; j < n; ++j) {
+    const robot::JointInfo& info = model.joint(model.actuated_joints[j]);
+    const auto idx = static_cast<Eigen::Index>(j);
+    lower_[idx] = info.lower;
+    upper_[idx] = info.upper;
+    if (!(info.effort > 0.0)) {
+      throw std::invalid_argument("PostureGenerator: joint '" + info.name +
+                                  "' has effort limit " + std::to_string(info.effort) +
+                                  ", expected > 0");
+    }
+    effort_[idx] = info.effort;
+  }
+  reference_ = model.half_sitting_vector();
+}
+
+Posture PostureGenerator::reference() const { return {scene_.base_pose, reference_}; }
+
+std::vector<std::size_t> PostureGenerator::active_pairs(
+    const std::vector<Contact>& contacts) const {
+  std::set<std::pair<std::string, std::string>> touching;  // (link, scene body)
+  for (const Contact& c : contacts) {
+    touching.insert({model_.surface(c.robot_surface).frame,
+                     scene_.surface(c.scene_surface).frame});
+  }
+  std::vector<std::size_t> active;
+  const auto& pairs = collisions_.pairs();
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (pairs[i].self || touching.count({pairs[i].link, pairs[i].other_name}) == 0) {
+      active.push_back(i);
+    }
+  }
+  return active;
+}
+
+namespace {
+
+std::vector<ContactData> resolve_contacts(const robot::RobotModel& model,
+                                          const robot::Scene& scene,
+                                          const robot::KinematicTree& tree,
+                                          const std::vector<Contact>& contacts) {
+  if (contacts.empty()) {
+    throw std::invalid_argument("PostureGenerator: a contact state needs at least one contact");
+  }
+  std::set<std::string> used;
+  std::vector<ContactData> out;
+  for (const Contact& c : contacts) {
+    if (!used.insert(c.robot_surface).second) {
+      throw std::invalid_argument("PostureGenerator: robot surface '" + c.robot_surface +
+                                  "' appears twice in the contact state");
+    }
+    const robot::ContactSurface* rs = robot::find_surface(model.surfaces, c.robot_surface);
+    if (rs == nullptr) {
+      throw std::invalid_argument("PostureGenerator: unknown robot surface '" + c.robot_surface +
+                                  "'");
+    }
+    const robot::ContactSurface* ss = robot::find_surface(scene.surfaces, c.scene_surface);
+    if (ss == nullptr) {
+      throw std::invalid_argument("PostureGenerator: unknown scene surface '" + c.scene_surface +
+                                  "' in scene '" + scene.name + "'");
+    }
+    ContactData d;
+    d.link = tree.link_index(rs->frame);
+    d.surface_in_link = rs->pose;
+    d.corners_in_link = rs->corners_in_frame();
+    d.target = scene.goal_robot_surface_pose(c);
+    const Eigen::Isometry3d scene_frame = scene.surface_in_world(c.scene_surface);
+    d.edges = friction_pyramid(scene_frame, ss->friction);
+    d.normal = scene_frame.linear().col(2);
+    d.mu = ss->friction;
+    out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace
+
+PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts) const {
+  return solve(contacts, reference());
+}
+
+PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
+                                      const Posture& initial) const {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = static_cast<int>(tree_.num_actuated());
+  if (initial.joints.size() != n) {
+    throw std::invalid_argument("PostureGenerator::solve: initial joints have " +
+                                std::to_string(initial.joints.size()) + " entries, expected " +
+                                std::to_string(n));
+  }
+  SolveContext ctx;
+  ctx.tree = &tree_;
+  ctx.torques = &torques_;
+  ctx.collisions = &collisions_;
+  ctx.config = &config_;
+  ctx.contacts = resolve_contacts(model_, scene_, tree_, contacts);
+  ctx.active_pairs = active_pairs(contacts);
+  ctx.effort = effort_;
+  ctx.weight = tree_.total_mass() * 9.81;
+  const std::size_t k = ctx.contacts.size();
+
+  std::array<double, kBaseSize> base{};
+  Eigen::Map<Eigen::Vector3d>(base.data()) = initial.base.translation();
+  Eigen::Map<Eigen::Vector3d>(base.data() + 3) = rotation_vector(initial.base.linear());
+  Eigen::VectorXd q = initial.joints.cwiseMax(lower_).cwiseMin(upper_);
+  // Edge weights are squares of the parameters: nonnegative by construction. (Ceres' projection
+  // of LM steps onto bounds stalls when most of the 16 weights per contact sit at zero.) Start
+  // with the weight shared evenly over all edges.
+  std::vector<Eigen::VectorXd> w(
+      k, Eigen::VectorXd::Constant(kWeightsPerContact,
+                                   std::sqrt(1.0 / static_cast<double>(kWeightsPerContact * k))));
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = config_.max_iterations;
+  options.function_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-12;
+  options.logging_type = ceres::SILENT;
+  options.num_threads = 1;
+
+  PostureResult result;
+  // Stage 1 reaches the contacts and equilibrium; stage 2 adds the collision hinges, whose
+  // signed-distance gradients are only informative near a sensible posture.
+  for (int stage = 0; stage < 3; ++stage) {
+    ceres::Problem problem;
+    problem.AddParameterBlock(base.data(), kBaseSize);
+    problem.AddParameterBlock(q.data(), n);
+    for (int j = 0; j < n; ++j) {
+      problem.SetParameterLowerBound(q.data(), j, lower_[j]);
+      problem.SetParameterUpperBound(q.data(), j, upper_[j]);
+    }
+    for (Eigen::VectorXd& wc : w) {
+      problem.AddParameterBlock(wc.data(), kWeightsPerContact);
+    }
+    {
+      problem.AddResidualBlock(
+          new FiniteDiffCost<ContactFunctor>(std::make_unique<ContactFunctor>(ctx),
+                                             static_cast<int>(6 * k), {kBaseSize, n}, kSmoothStep),
+          nullptr, {base.data(), q.data()});
+    }
+    {
+      std::vector<int> sizes{kBaseSize, n};
+      std::vector<double*> blocks{base.data(), q.data()};
+      for (Eigen::VectorXd& wc : w) {
+        sizes.push_back(kWeightsPerContact);
+        blocks.push_back(wc.data());
+      }
+      problem.AddResidualBlock(
+          new FiniteDiffCost<StaticsFunctor>(std::make_unique<StaticsFunctor>(ctx), 6 + n,
+                                             std::move(sizes), kSmoothStep),
+          nullptr, blocks);
+    }
+    if (stage >= 1 && !ctx.active_pairs.empty()) {
+      problem.AddResidualBlock(
+          new FiniteDiffCost<CollisionFunctor>(std::make_unique<CollisionFunctor>(ctx),
+                                               static_cast<int>(ctx.active_pairs.size()),
+                                               {kBaseSize, n}, kDistanceStep),
+          nullptr, {base.data(), q.data()});
+    }
+    if (config_.weight_posture > 0.0) {
+      problem.AddResidualBlock(new LinearCost(config_.weight_posture, reference_), nullptr,
+                               q.data());
+    }
+    for (Eigen::VectorXd& wc : w) {
+      problem.AddResidualBlock(new LinearCost(config_.weight_force_regularization,
+                                              Eigen::VectorXd::Zero(kWeightsPerContact)),
+                               nullptr, wc.data());
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    result.iterations += static_cast<int>(summary.iterations.size());
+    result.solver_report += (stage == 0 ? "stage 1: " : "; stage " + std::to_string(stage + 1) + ": ") + summary.BriefReport();
+  }
+
+  result.posture.base = base_from_params(base.data());
+  result.posture.joints = q;
+  const double weight = ctx.weight;
+  for (std::size_t i = 0; i < k; ++i) {
+    const ContactData& c = ctx.contacts[i];
+    for (std::size_t corner = 0; corner < 4; ++corner) {
+      CornerForce cf;
+      cf.contact = i;
+      cf.link = c.link;
+      for (std::size_t e = 0; e < kEdgesPerCorner; ++e) {
+        const double s = w[i][static_cast<Eigen::Index>(corner * kEdgesPerCorner + e)];
+        cf.force += weight * s * s * c.edges[e];
+      }
+      result.forces.push_back(cf);
+    }
+  }
+  std::vector<Eigen::Isometry3d> poses(tree_.num_links());
+  tree_.forward(result.posture.base, q, poses);
+  for (std::size_t i = 0; i < result.forces.size(); ++i) {
+    CornerForce& cf = result.forces[i];
+    cf.point = poses[cf.link] * ctx.contacts[cf.contact].corners_in_link[i % 4];
+  }
+  result.residuals = evaluate(contacts, result.posture, result.forces);
+  result.torques.resize(n);
+  std::vector<PointForce> pf;
+  for (const CornerForce& cf : result.forces) {
+    pf.push_back({cf.link, cf.point, cf.force});
+  }
+  torques_.compute(poses, pf, result.torques);
+  const PostureResiduals& r = result.residuals;
+  result.feasible = r.contact_position <= config_.tolerance_position &&
+                    r.contact_orientation <= config_.tolerance_orientation &&
+                    r.equilibrium_force <= config_.tolerance_force &&
+                    r.equilibrium_moment <= config_.tolerance_moment &&
+                    r.friction_violation <= config_.tolerance_force &&
+                    r.joint_limit <= 1e-9 && r.torque_limit <= config_.tolerance_torque &&
+                    r.min_distance >= -config_.tolerance_penetration;
+  result.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+PostureResiduals PostureGenerator::evaluate(const std::vector<Contact>& contacts,
+                                            const Posture& posture,
+                                            const std::vector<CornerForce>& forces) const {
+  const std::vector<ContactData> data = resolve_contacts(model_, scene_, tree_, contacts);
+  if (posture.joints.size() != static_cast<Eigen::Index>(tree_.num_actuated())) {
+    throw std::invalid_argument("PostureGenerator::evaluate: joints have " +
+                                std::to_string(posture.joints.size()) + " entries, expected " +
+                                std::to_string(tree_.num_actuated()));
+  }
+  std::vector<Eigen::Isometry3d> poses(tree_.num_links());
+  tree_.forward(posture.base, posture.joints, poses);
+  PostureResiduals r;
+  for (const ContactData& c : data) {
+    const Eigen::Isometry3d actual = poses[c.link] * c.surface_in_link;
+    r.contact_position = std::max(r.contact_position,
+                                  (actual.translation() - c.target.translation()).norm());
+    r.contact_orientation = std::max(
+        r.contact_orientation,
+        rotation_vector(c.target.linear().transpose() * actual.linear()).norm());
+  }
+  const Eigen::Vector3d com = tree_.center_of_mass(poses);
+  Eigen::Vector3d f_sum = tree_.total_mass() * Eigen::Vector3d(0.0, 0.0, -9.81);
+  Eigen::Vector3d m_sum = Eigen::Vector3d::Zero();
+  std::vector<PointForce> pf;
+  for (const CornerForce& cf : forces) {
+    if (cf.contact >= data.size()) {
+      throw std::invalid_argument("PostureGenerator::evaluate: force of contact " +
+                                  std::to_string(cf.contact) + ", only " +
+                                  std::to_string(data.size()) + " contacts");
+    }
+    f_sum += cf.force;
+    m_sum += (cf.point - com).cross(cf.force);
+    const ContactData& c = data[cf.contact];
+    r.friction_violation =
+        std::max(r.friction_violation, friction_cone_violation(cf.force, c.normal, c.mu));
+    pf.push_back({cf.link, cf.point, cf.force});
+  }
+  r.equilibrium_force = f_sum.norm();
+  r.equilibrium_moment = m_sum.norm();
+  for (Eigen::Index j = 0; j < posture.joints.size(); ++j) {
+    r.joint_limit = std::max({r.joint_limit, lower_[j] - posture.joints[j],
+                              posture.joints[j] - upper_[j]});
+  }
+  Eigen::VectorXd tau(posture.joints.size());
+  torques_.compute(poses, pf, tau);
+  for (Eigen::Index j = 0; j < tau.size(); ++j) {
+    r.torque_limit = std::max(r.torque_limit, std::abs(tau[j]) - effort_[j]);
+  }
+  r.min_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i : active_pairs(contacts)) {
+    const double d = collisions_.distance(i, poses);
+    if (d < r.min_distance) {
+      r.min_distance = d;
+      const CollisionPair& p = collisions_.pairs()[i];
+      r.closest_pair = p.link + " / " + p.other_name;
+    }
+  }
+  return r;
+}
+
+}  // namespace mindstep::planner
