@@ -15,13 +15,18 @@ source:
       seed: 7
     script: |
       # time after the calibration [s]  intent
+      # The first 20 s of rest cover the decoder's training (a few seconds) and its warm-up.
       0   rest
-      4   left
-      8   rest
-      12  right
-      16  rest
       20  left
       24  rest
       28  right
       32  rest
-      36  end
+      36  left
+      40  rest
+      44  right
+      48  rest
+      52  left
+      56  rest
+      60  right
+      64  rest
+      68  end

@@ -2,8 +2,14 @@
 // decoder's output; at the end prints the decoded command timeline against the intended one
 // (intent segments announced by the source as "intent:<left|right|rest>" markers), with command
 // accuracy and end-to-end latency (EEG chunk publication -> decoder output received here).
-// Exits 0 when the run looked right (no wrong-direction command, a command in most intended
-// segments, no gap in the 128-Hz output), 4 otherwise, so batch runs can count failures.
+// Scoring allows for physiology and the decoder's memory: ERD develops with a ~0.5-s time
+// constant, the covariance of eq. 6 forgets with N/128 s (1 s by default) and the resampler adds
+// ~0.11 s, so the cascade reaches ~80 % of a new intent about 2 s after it starts; during the
+// first `grace` seconds of a segment the previous intent may still show, and commands there are
+// listed but not scored.
+// Rest segments are not scored either: the paper's two-class decoder has no rest class.
+// Exits 0 when every intended segment got its command and none went the wrong way, 4 otherwise,
+// so batch runs can count failures.
 
 #include <spdlog/spdlog.h>
 
@@ -42,7 +48,7 @@ double percentile(std::vector<double> v, double p) {
   return v[lo] + (v[hi] - v[lo]) * (idx - lo);
 }
 
-int run(runtime::ComponentContext& ctx, double duration_s, const std::string& stream_id) {
+int run(runtime::ComponentContext& ctx, double duration_s, const std::string& stream_id, double grace_s) {
   ctx.config.finish();
   runtime::Participant participant(ctx.dds, "bmi-monitor");
   std::mutex m;
@@ -93,14 +99,18 @@ int run(runtime::ComponentContext& ctx, double duration_s, const std::string& st
     const int expected = s.intent == "left" ? +1 : (s.intent == "right" ? -1 : 0);
     std::string cmds;
     bool got_expected = false;
+    std::size_t listed = 0, ups = 0, downs = 0;
     for (const auto& c : commands) {
-      // A command belongs to the segment it was decoded in (covariance lag allowed: +1 s).
-      if (c.t_s >= s.start_s && c.t_s < s.end_s + (expected != 0 ? 1.0 : 0.0)) {
-        cmds += fmt::format(" {:.2f}:{:+d}", c.t_s, c.c);
-        if (expected != 0 && c.c == -expected) ++wrong;
-        if (expected != 0 && c.c == expected) got_expected = true;
-      }
+      if (c.t_s < s.start_s || c.t_s >= s.end_s) continue;
+      const bool scored = expected != 0 && c.t_s >= s.start_s + grace_s;
+      if (scored && c.c == -expected) ++wrong;
+      if (scored && c.c == expected) got_expected = true;
+      ++listed;
+      (c.c > 0 ? ups : downs) += 1;
+      if (listed <= 6) cmds += fmt::format(" {:.2f}:{:+d}{}", c.t_s, c.c, scored ? "" : "*");
     }
+    if (listed > 6) cmds += " ...";
+    if (listed > 0) cmds += fmt::format("  [+1 x {}, -1 x {}]", ups, downs);
     if (expected != 0) {
       ++active;
       hit += got_expected ? 1 : 0;
@@ -108,7 +118,8 @@ int run(runtime::ComponentContext& ctx, double duration_s, const std::string& st
     std::printf("%-10.2f %-10.2f %-8s %-10s%s\n", s.start_s, s.end_s, s.intent.c_str(),
                 expected == 0 ? "none" : (expected > 0 ? "+1 (up)" : "-1 (down)"), cmds.empty() ? " -" : cmds.c_str());
   }
-  std::printf("\nintended commands reproduced: %d of %d segments; wrong-direction commands: %d; total commands %zu\n",
+  std::printf("(* = within %.1f s of the segment start: not scored)\n", grace_s);
+  std::printf("\nintended commands reproduced: %d of %d segments; wrong-direction commands (scored): %d; total commands %zu\n",
               hit, active, wrong, commands.size());
   std::printf("latency EEG chunk published -> decoder output received: median %.0f us, p99 %.0f us, max %.0f us (n = %zu)\n",
               percentile(latency_us, 0.5), percentile(latency_us, 0.99), percentile(latency_us, 1.0), latency_us.size());
@@ -122,12 +133,14 @@ int run(runtime::ComponentContext& ctx, double duration_s, const std::string& st
 int main(int argc, char** argv) {
   auto duration = std::make_shared<double>(0.0);
   auto stream = std::make_shared<std::string>("eeg");
+  auto grace = std::make_shared<double>(2.0);
   runtime::ComponentMain main{
       "bmi-monitor", "Prints decoded commands against intended ones, with accuracy and latency",
       [=](CLI::App& app) {
         app.add_option("--duration", *duration, "seconds to monitor (0: until stopped)");
         app.add_option("--stream", *stream, "EEG stream id");
+        app.add_option("--grace", *grace, "seconds at the start of a segment that are not scored");
       },
-      [=](runtime::ComponentContext& ctx) { return run(ctx, *duration, *stream); }};
+      [=](runtime::ComponentContext& ctx) { return run(ctx, *duration, *stream, *grace); }};
   return runtime::run_component(main, argc, argv);
 }
