@@ -8,23 +8,16 @@
 
 #include <cmath>
 #include <limits>
+
+#include "robot/fcl_geometry.h"
 #include <stdexcept>
 
 namespace mindstep::planner {
 
 namespace {
 
-std::shared_ptr<fcl::CollisionGeometry<double>> make_geometry(const robot::CollisionShape& s) {
-  switch (s.type) {
-    case robot::CollisionShape::Type::Box:
-      return std::make_shared<fcl::Boxd>(2.0 * s.half_extents);
-    case robot::CollisionShape::Type::Cylinder:
-      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-    case robot::CollisionShape::Type::Sphere:
-      return std::make_shared<fcl::Sphered>(s.radius);
-    case robot::CollisionShape::Type::Mesh:
-      break;
-  }
+std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const robot::CollisionShape& s) {
+  if (auto g = robot::fcl_geometry(s)) return g;
   throw std::invalid_argument("CollisionChecker: link '" + s.link + "' has a mesh collision shape ('" +
                               s.mesh_filename + "'); the planner handles boxes, cylinders and spheres");
 }

@@ -7,10 +7,11 @@ add_library(mindstep_robot STATIC
   robot_model.cc
   kinematics.cc
   collision_geometry.cc
+  fcl_geometry.cc fcl_geometry.h
   scene.cc)
 target_include_directories(mindstep_robot PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_include_directories(mindstep_robot SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mindstep_robot
-  PUBLIC Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES}
+  PUBLIC Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} fcl
   PRIVATE tinyxml2::tinyxml2 mindstep_options)
 set_target_properties(mindstep_robot PROPERTIES POSITION_INDEPENDENT_CODE ON)

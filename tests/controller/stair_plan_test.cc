@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "robot/fcl_geometry.h"
 #include "controller/contact_plan.h"
 #include "robot/collision_geometry.h"
 #include "robot/kinematics.h"
@@ -76,19 +77,6 @@ Polygon support(const robot::RobotModel& robot, const robot::Scene& scene, const
   return convex_hull(pts);
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> geometry(const robot::CollisionShape& s) {
-  switch (s.type) {
-    case robot::CollisionShape::Type::Box:
-      return std::make_shared<fcl::Boxd>(2.0 * s.half_extents);
-    case robot::CollisionShape::Type::Cylinder:
-      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-    case robot::CollisionShape::Type::Sphere:
-      return std::make_shared<fcl::Sphered>(s.radius);
-    case robot::CollisionShape::Type::Mesh:
-      break;
-  }
-  return nullptr;
-}
 
 bool collide(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
   fcl::CollisionRequestd request;
@@ -144,7 +132,7 @@ TEST_P(StairPlan, PosturesAreStaticallyPlausible) {
     std::vector<fcl::CollisionObjectd> parts;
     std::vector<std::string> part_link;
     for (const robot::CollisionShape& shape : shapes) {
-      auto g = geometry(shape);
+      auto g = robot::fcl_geometry(shape);
       if (!g) continue;
       parts.emplace_back(g, poses[tree.link_index(shape.link)] * shape.origin);
       part_link.push_back(shape.link);

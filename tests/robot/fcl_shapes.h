@@ -12,32 +12,24 @@
 #include <stdexcept>
 
 #include "robot/collision_geometry.h"
+#include "robot/fcl_geometry.h"
 #include "robot/scene.h"
 
 namespace mindstep::robot::test {
 
-inline std::shared_ptr<fcl::CollisionGeometryd> fcl_geometry(const CollisionShape& s) {
-  switch (s.type) {
-    case CollisionShape::Type::Box:
-      return std::make_shared<fcl::Boxd>(2.0 * s.half_extents);
-    case CollisionShape::Type::Cylinder:
-      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-    case CollisionShape::Type::Sphere:
-      return std::make_shared<fcl::Sphered>(s.radius);
-    case CollisionShape::Type::Mesh:
-      break;
-  }
-  throw std::invalid_argument("fcl_geometry: meshes are not handled in these tests");
+inline std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const CollisionShape& s) {
+  if (auto g = robot::fcl_geometry(s)) return g;
+  throw std::invalid_argument("primitive_geometry: meshes are not handled in these tests");
 }
 
 /// The shape placed in world, given its link's world pose.
 inline fcl::CollisionObjectd fcl_object(const CollisionShape& s,
                                         const Eigen::Isometry3d& world_from_link) {
-  return fcl::CollisionObjectd(fcl_geometry(s), world_from_link * s.origin);
+  return fcl::CollisionObjectd(primitive_geometry(s), world_from_link * s.origin);
 }
 
 inline fcl::CollisionObjectd fcl_object(const SceneBody& b) {
-  return fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(2.0 * b.half_extents), b.pose);
+  return fcl::CollisionObjectd(robot::fcl_geometry(b), b.pose);
 }
 
 inline bool intersect(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
