@@ -145,6 +145,7 @@ class DecoderNode {
     ctx_.health.add_in();
     if (!info_ || c.stream_id().to_string() != cfg_.stream_id) return;
     last_chunk_ns_ = common::monotonic_ns();
+    last_source_ns_ = c.source_time_ns();
     const auto n = static_cast<Eigen::Index>(c.sample_count());
     const auto ch = static_cast<Eigen::Index>(c.channel_count());
     if (ch != static_cast<Eigen::Index>(labels_.size()) || c.samples().size() != std::size_t(n * ch)) {
@@ -300,7 +301,10 @@ class DecoderNode {
         spdlog::warn("no EEG for {} s; c_t = 0 until data returns", cfg_.stale_after_s);
         input_lost_ = true;
       }
-      publish_safe(msg::DECODER_NO_INPUT, common::wall_time_ns(), 0);
+      // Stamp on the stream's clock: the last source time seen, advanced by the time since.
+      const std::int64_t source_ns =
+          last_source_ns_ == 0 ? 0 : last_source_ns_ + (common::monotonic_ns() - last_chunk_ns_);
+      publish_safe(msg::DECODER_NO_INPUT, source_ns, 0);
       ++published_no_input_;
     }
   }
@@ -320,7 +324,8 @@ class DecoderNode {
   Eigen::MatrixXd chunk_;
   msg::DecoderOutput out_;
   std::uint64_t seq_ = 0, published_ = 0, published_no_input_ = 0, rejected_ = 0, bad_shape_ = 0;
-  std::int64_t last_chunk_ns_ = 0;
+  std::int64_t last_chunk_ns_ = 0;   // monotonic receive time of the last chunk
+  std::int64_t last_source_ns_ = 0;  // source time of the last chunk
   std::optional<std::uint64_t> expected_sample_;
   bool input_lost_ = false;
 
