@@ -8,3 +8,9 @@ target_include_directories(mindstep_controller PUBLIC ${PROJECT_SOURCE_DIR}/comp
 target_link_libraries(mindstep_controller
   PUBLIC Eigen3::Eigen mindstep_robot
   PRIVATE mindstep_options)
+
+# Whole-body QP (paper §3): needs the controller's own Simbody model and the dense QP solver.
+if(TARGET mindstep_plant AND TARGET mindstep_qp)
+  target_sources(mindstep_controller PRIVATE whole_body_qp.cc self_collision_dampers.cc)
+  target_link_libraries(mindstep_controller PUBLIC mindstep_plant mindstep_qp PRIVATE fcl)
+endif()

@@ -1,0 +1,136 @@
+#include "controller/self_collision_dampers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <fcl/narrowphase/distance.h>
+
+#include "robot/collision_geometry.h"
+#include "robot/fcl_geometry.h"
+
+namespace mindstep::controller {
+
+namespace {
+
+void require(bool ok, const char* field, double value, const char* expected) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("SelfCollisionConfig.") + field + " = " +
+                                std::to_string(value) + ": expected " + expected);
+  }
+}
+
+
+}  // namespace
+
+void SelfCollisionConfig::validate() const {
+  require(std::isfinite(safety_distance) && safety_distance >= 0.0, "safety_distance",
+          safety_distance, ">= 0 m");
+  require(std::isfinite(influence_distance) && influence_distance > safety_distance,
+          "influence_distance", influence_distance, "> safety_distance");
+  require(std::isfinite(gain) && gain > 0.0, "gain", gain, "> 0 m/s");
+  require(std::isfinite(max_acceleration) && max_acceleration > 0.0, "max_acceleration",
+          max_acceleration, "> 0 m/s²");
+}
+
+struct SelfCollisionDampers::Impl {
+  struct Shape {
+    int link = -1;
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+    std::shared_ptr<fcl::CollisionGeometry<double>> geometry;
+    double radius = 0.0;  // bounding sphere about the shape origin, m
+  };
+  std::vector<Shape> shapes;
+  std::vector<std::pair<int, int>> pairs;  // indices into shapes
+  Eigen::MatrixXd Ja, Jb;
+};
+
+SelfCollisionDampers::SelfCollisionDampers(const robot::RobotModel& model,
+                                           const plant::SimbodyRobot& robot,
+                                           const SelfCollisionConfig& config)
+    : impl_(std::make_unique<Impl>()), config_(config) {
+  config_.validate();
+  for (const auto& [link_a, link_b] : model.self_collision_pairs) {
+    std::vector<int> a, b;
+    for (const auto& [link, ids] : {std::pair{&link_a, &a}, std::pair{&link_b, &b}}) {
+      for (const robot::CollisionShape& s : robot::collision_shapes(model, *link)) {
+        auto geometry = robot::fcl_geometry(s);
+        if (!geometry) continue;
+        ids->push_back(static_cast<int>(impl_->shapes.size()));
+        double radius = s.radius;
+        if (s.type == robot::CollisionShape::Type::Box) radius = s.half_extents.norm();
+        if (s.type == robot::CollisionShape::Type::Cylinder) {
+          radius = std::hypot(s.radius, 0.5 * s.length);
+        }
+        impl_->shapes.push_back({robot.link_index(s.link), s.origin, std::move(geometry), radius});
+      }
+    }
+    for (int i : a) {
+      for (int j : b) impl_->pairs.emplace_back(i, j);
+    }
+  }
+  impl_->Ja = Eigen::MatrixXd::Zero(6, robot.num_velocities());
+  impl_->Jb = Eigen::MatrixXd::Zero(6, robot.num_velocities());
+}
+
+SelfCollisionDampers::~SelfCollisionDampers() = default;
+
+int SelfCollisionDampers::num_shape_pairs() const { return static_cast<int>(impl_->pairs.size()); }
+
+int SelfCollisionDampers::assemble(const plant::SimbodyRobot& robot,
+                                   const Eigen::Ref<const Eigen::VectorXd>& nu, double dt,
+                                   Eigen::Ref<Eigen::MatrixXd> C,
+                                   Eigen::Ref<Eigen::VectorXd> lower) {
+  const double di = config_.influence_distance;
+  const double ds = config_.safety_distance;
+  min_distance_ = std::numeric_limits<double>::infinity();
+  int rows = 0;
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.enable_signed_distance = false;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  for (const auto& [ia, ib] : impl_->pairs) {
+    const Impl::Shape& a = impl_->shapes[static_cast<std::size_t>(ia)];
+    const Impl::Shape& b = impl_->shapes[static_cast<std::size_t>(ib)];
+    const Eigen::Isometry3d pose_a = robot.link_pose(a.link);
+    const Eigen::Isometry3d pose_b = robot.link_pose(b.link);
+    const Eigen::Isometry3d shape_a = pose_a * a.origin;
+    const Eigen::Isometry3d shape_b = pose_b * b.origin;
+    // Bounding spheres farther apart than d_i: no constraint, and no GJK query.
+    const double bound =
+        (shape_b.translation() - shape_a.translation()).norm() - a.radius - b.radius;
+    if (bound >= di) {
+      min_distance_ = std::min(min_distance_, bound);
+      continue;
+    }
+    const fcl::Transform3d ta(shape_a.matrix());
+    const fcl::Transform3d tb(shape_b.matrix());
+    fcl::DistanceResultd result;
+    fcl::distance(a.geometry.get(), ta, b.geometry.get(), tb, request, result);
+    const double d = result.min_distance;
+    min_distance_ = std::min(min_distance_, d);
+    // In penetration the nearest points are not meaningful: nothing a damper can use.
+    if (!(d > 1e-6) || d >= di) continue;
+    const Eigen::Vector3d pa = result.nearest_points[0];
+    const Eigen::Vector3d pb = result.nearest_points[1];
+    const Eigen::Vector3d n = (pb - pa) / (pb - pa).norm();
+    if (!n.allFinite()) continue;
+    const Eigen::Vector3d la = pose_a.inverse() * pa;
+    const Eigen::Vector3d lb = pose_b.inverse() * pb;
+    robot.frame_jacobian(a.link, la, impl_->Ja);
+    robot.frame_jacobian(b.link, lb, impl_->Jb);
+    const Eigen::Vector3d bias = robot.frame_bias_acceleration(b.link, lb).head<3>() -
+                                 robot.frame_bias_acceleration(a.link, la).head<3>();
+    auto row = C.row(rows);
+    row.noalias() = n.transpose() * (impl_->Jb.topRows<3>() - impl_->Ja.topRows<3>());
+    const double d_dot = row.dot(nu);
+    const double wanted = (-config_.gain * (d - ds) / (di - ds) - d_dot) / dt - n.dot(bias);
+    lower[rows] = std::min(wanted, config_.max_acceleration);
+    ++rows;
+  }
+  return rows;
+}
+
+}  // namespace mindstep::controller

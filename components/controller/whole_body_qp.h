@@ -1,0 +1,249 @@
+#pragma once
+// The whole-body QP of the controller (paper §3): each control tick, from the measured robot state
+// and the FSM's targets, one strictly convex QP in the accelerations and the contact forces, whose
+// solution gives the joint torques.
+//
+// Decision variables x = [nudot (6+n), w (16 per active contact)]. nudot is the generalized
+// acceleration in the wire order of plant::FloatingBaseState. Each active contact carries a force
+// at each of the robot surface's 4 corners, and each corner force is a non-negative combination of
+// the 4 edges of the friction pyramid inscribed in the Coulomb cone of the scene surface,
+//   f_corner = s Σ_i w_i g_i,  g_i = (n ± μ' t₁ or n ± μ' t₂) / |·|,  w_i ≥ 0,
+// with s = WholeBodyQpConfig::force_scale_fraction · m g (so that w is O(1), the solver's
+// tolerances being distances in x) and μ' = friction_margin · μ. The cone constraint is therefore
+// just the simple bounds w ≥ 0, and any w gives a force inside the (inner-pyramid) cone.
+//
+// Equalities:
+//  - the first 6 rows (base rows) of the floating-base equations of motion,
+//      M_b nudot + h_b = Σ_c (J_cᵀ Γ_c s w_c)_b,
+//    where J_c is the 6-D Jacobian of the contact's surface frame (origin at its centre, world
+//    axes) and Γ_c maps w_c to the contact wrench (force; moment about the surface origin);
+//  - non-sliding contacts: J_c nudot + J̇_c nu = −contact_damping · J_c nu (6 rows per contact;
+//    the damping pulls back the small velocity the compliant plant contact produces).
+// The joint rows of the equations of motion are not constraints: they define the torques,
+//      τ = (M nudot + h − Σ_c J_cᵀ Γ_c s w_c)_joints,
+// after the solve. Every (nudot, w) pair satisfying the base rows is realisable by exactly that τ
+// (the joints are fully actuated), so keeping τ out of x loses nothing and makes the QP n
+// variables smaller (the dense solver's cost grows with the cube of its size).
+//
+// Inequalities:
+//  - torque limits on x: −τ_max − h_j ≤ M_j nudot − (Σ J_cᵀ Γ_c s)_j w ≤ τ_max − h_j;
+//  - joint position limits as velocity dampers (paper eq. 5 with d the distance to the limit):
+//      q̇ + Δt q̈ ≥ −ξ (d − d_s) / (d_i − d_s) when d < d_i (mirror for the upper limit),
+//    which are simple bounds on the joint accelerations;
+//  - friction cones: w ≥ 0 (simple bounds);
+//  - self-collision velocity dampers (self_collision_dampers.h), rows on nudot.
+//
+// Objective (weights and gains in WholeBodyQpConfig), ½ Σ_t w_t |A_t x − b_t|² + regularisation:
+//  - CoM: c̈ = c̈* with c̈* = k_p (c* − c) − k_d ċ. The base translation rows of the equations of
+//    motion are exactly the total linear momentum balance m c̈ = Σ f + m g (base linear velocity is
+//    the world velocity of the base origin), so the task is written on the forces,
+//    A = Σ_c (force rows of Γ_c) s / m, b = c̈* − g, which needs no J̇_com nu (without any
+//    contact c̈ = g whatever x is, and the task is absent). ċ is likewise read from the momentum:
+//    m ċ = (M nu)_0..2.
+//  - moving link (the FSM's moving surface, if any): 6-D surface-frame acceleration to a PD on its
+//    position and orientation target;
+//  - base orientation toward the posture's base orientation (keeps the trunk upright);
+//  - posture: q̈_j = k_p (q*_j − q_j) − k_d q̇_j for every joint;
+//  - regularisation: ε_a |nudot|² + ε_w |w|².
+// Every joint is in the posture task and every variable is regularised, so H is positive definite
+// whatever tasks are active.
+// Collision dampers between robot links and the scene's bodies are not part of this formulation
+// (only self-collision pairs are).
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "controller/fsm.h"
+#include "controller/self_collision_dampers.h"
+#include "plant/floating_base_state.h"
+#include "plant/simbody_robot.h"
+#include "qp/dense_qp_solver.h"
+#include "robot/robot_model.h"
+#include "robot/scene.h"
+
+namespace mindstep::controller {
+
+/// Weights, gains and limits of the whole-body QP (plain data; the lead maps YAML onto it).
+/// Gains are per unit mass/inertia (the QP tracks accelerations), in 1/s² (k_p) and 1/s (k_d).
+struct WholeBodyQpConfig {
+  /// Control period, s: the step the velocity dampers look ahead by.
+  double time_step = 1e-3;
+  /// Maximum number of simultaneously active contacts (the QP workspaces are sized for it).
+  int max_contacts = 4;
+
+  double com_weight = 1000.0;
+  double com_kp = 40.0;
+  double com_kd = 12.0;
+
+  double moving_weight = 1000.0;
+  double moving_position_kp = 100.0;
+  double moving_position_kd = 20.0;
+  double moving_orientation_kp = 100.0;
+  double moving_orientation_kd = 20.0;
+
+  double base_orientation_weight = 100.0;
+  double base_orientation_kp = 100.0;
+  double base_orientation_kd = 20.0;
+
+  double posture_weight = 1.0;
+  double posture_kp = 40.0;
+  double posture_kd = 12.0;
+
+  /// ε_a, on |nudot|² ((rad/s²)⁻² or (m/s²)⁻²).
+  double acceleration_regularization = 1e-4;
+  /// ε_w, on |w|² (w dimensionless, see force_scale_fraction).
+  double force_regularization = 1e-3;
+
+  /// Scale of the force variables: s = force_scale_fraction · m g, N.
+  double force_scale_fraction = 1.0 / 16.0;
+  /// μ' = friction_margin · μ of the scene surface (0 < margin ≤ 1).
+  double friction_margin = 0.9;
+  /// Gain pulling the contact surface velocity back to zero, 1/s.
+  double contact_damping = 20.0;
+
+  /// Velocity damper of the joint position limits: influence distance d_i, safety distance d_s
+  /// (rad or m, 0 ≤ d_s < d_i) and ξ (rad/s or m/s).
+  double limit_influence_distance = 0.1;
+  double limit_safety_distance = 0.01;
+  double limit_damper_gain = 0.5;
+  /// The damper's acceleration bound is clipped to ± this, rad/s², so that a joint entering the
+  /// influence zone fast asks for a finite deceleration (the torque limits may still bind).
+  double limit_max_acceleration = 500.0;
+
+  /// Torque limits used by the QP: torque_limit_fraction · the URDF effort limits (0 < f ≤ 1).
+  double torque_limit_fraction = 1.0;
+
+  /// Self-collision velocity dampers on the manifest's self_collision_pairs (FCL distances).
+  bool self_collision_avoidance = true;
+  SelfCollisionConfig self_collision;
+
+  qp::QpSettings qp;
+
+  /// Throws std::invalid_argument naming the field and the value.
+  void validate() const;
+};
+
+/// Outcome of one tick.
+enum class WbcStatus {
+  kOk,            ///< QP optimal; torque computed from its solution.
+  kInvalidState,  ///< non-finite or wrongly sized state: torque held.
+  kInvalidTarget, ///< non-finite target, too many contacts or a bad surface index: torque held.
+  kQpFailed,      ///< QP not optimal (see qp_status): torque held.
+};
+const char* to_string(WbcStatus status);
+
+/// The wrench one active contact exerts on the robot (from the QP solution).
+struct ContactForces {
+  int robot_surface = -1;
+  std::array<Eigen::Vector3d, 4> corner_position;  ///< world, m (ContactSurface corner order)
+  std::array<Eigen::Vector3d, 4> corner_force;     ///< world, N, applied on the robot
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< scene surface normal, world
+  double friction = 0.0;                              ///< μ' used
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();    ///< Σ corner forces, world, N
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();   ///< about the surface origin, world, N·m
+};
+
+/// Result of one tick. Sized once by WholeBodyQp::make_output().
+struct WholeBodyQpOutput {
+  Eigen::VectorXd torque;        ///< N·m, actuated order (held on failure)
+  Eigen::VectorXd acceleration;  ///< nudot, wire order (of the last successful solve)
+  int num_contacts = 0;
+  std::vector<ContactForces> contacts;  ///< first num_contacts entries valid (max_contacts)
+
+  WbcStatus status = WbcStatus::kOk;
+  bool holding = false;  ///< the torque is the last valid one (status != kOk)
+  qp::QpStatus qp_status = qp::QpStatus::kOptimal;
+  int num_variables = 0;
+  int num_equalities = 0;
+  int num_inequalities = 0;  ///< general rows (torque limits, collision dampers); bounds not counted
+  /// Smallest self-collision shape distance, m (+inf when avoidance is off).
+  double min_self_distance = std::numeric_limits<double>::infinity();
+  int iterations = 0;
+  double solve_time = 0.0;  ///< s, QP solve only
+  double tick_time = 0.0;   ///< s, model update + assembly + solve
+  double objective = 0.0;
+  /// Task errors at the measured state (for the controller status topic).
+  double com_error = 0.0;                   ///< m, |c* − c|
+  double moving_position_error = 0.0;       ///< m, moving surface to its target (0 if none)
+  double moving_orientation_error = 0.0;    ///< rad (0 if none)
+  double base_orientation_error = 0.0;      ///< rad, base to the posture's base orientation
+};
+
+class WholeBodyQp {
+ public:
+  /// Builds the controller's own SimbodyRobot from `robot` (it never reads the plant) and sizes
+  /// every workspace; the scene gives the friction and normals of the contacts. Throws
+  /// std::invalid_argument for a bad config.
+  WholeBodyQp(const robot::RobotModel& robot, const robot::Scene& scene,
+              const WholeBodyQpConfig& config = {},
+              const plant::SimbodyRobotOptions& model_options = {});
+  ~WholeBodyQp();
+  WholeBodyQp(const WholeBodyQp&) = delete;
+  WholeBodyQp& operator=(const WholeBodyQp&) = delete;
+
+  /// An output sized for this controller (allocates; call once).
+  WholeBodyQpOutput make_output() const;
+
+  /// One control tick (1 kHz): sets the model to `state`, assembles and solves the QP for the
+  /// targets' active contacts and tasks, fills `out`. Never throws; bad input or a failed solve is
+  /// reported in out.status and the last valid torque is held (zero before the first success).
+  /// No heap allocation in this class's code (the workspaces are sized at construction).
+  void update(const plant::FloatingBaseState& state, const FsmOutput& targets,
+              WholeBodyQpOutput& out);
+
+  /// The controller's model (at the last valid state).
+  const plant::SimbodyRobot& model() const { return *robot_; }
+  const WholeBodyQpConfig& config() const { return config_; }
+  /// Torque limits used, N·m, actuated order.
+  const Eigen::VectorXd& torque_limits() const { return tau_max_; }
+
+ private:
+  struct SurfaceInfo {
+    int link = -1;
+    Eigen::Vector3d origin_in_link = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d rotation_in_link = Eigen::Matrix3d::Identity();
+    std::array<Eigen::Vector3d, 4> corners_in_link;
+  };
+
+  bool state_valid(const plant::FloatingBaseState& state) const;
+  bool targets_valid(const FsmOutput& targets) const;
+  void hold(WbcStatus status, WholeBodyQpOutput& out) const;
+
+  WholeBodyQpConfig config_;
+  robot::Scene scene_;
+  std::unique_ptr<plant::SimbodyRobot> robot_;
+  int n_ = 0;   // actuated joints
+  int nv_ = 0;  // 6 + n
+  double mass_ = 0.0;
+  double force_scale_ = 1.0;
+  Eigen::Vector3d gravity_;
+  std::vector<SurfaceInfo> surfaces_;  // per robot surface
+  std::vector<Eigen::Vector3d> scene_normal_;  // per scene surface: outward normal, world
+  std::vector<double> scene_friction_;         // per scene surface: μ
+  Eigen::VectorXd q_lower_, q_upper_, tau_max_;
+
+  // One solver per number of active contacts (the solver's variable count is fixed).
+  std::vector<std::unique_ptr<qp::DenseQpSolver>> solvers_;
+  std::unique_ptr<SelfCollisionDampers> dampers_;  // null when avoidance is off
+  int max_damper_rows_ = 0;
+
+  // Workspaces sized for max_contacts.
+  Eigen::MatrixXd M_;
+  Eigen::VectorXd h_, nu_;
+  Eigen::MatrixXd J_;       // 6 x nv scratch
+  Eigen::MatrixXd Gamma_;   // 6 x 16 scratch
+  Eigen::MatrixXd JtG_;     // nv x 16 max_contacts, Σ J_cᵀ Γ_c s
+  Eigen::MatrixXd H_, A_eq_, C_;
+  Eigen::VectorXd g_, b_eq_, c_lower_, c_upper_, x_lower_, x_upper_;
+  std::vector<std::array<Eigen::Vector3d, 4>> generators_;  // per active contact: pyramid edges
+  Eigen::MatrixXd A_com_;   // 3 x 16 max_contacts, total contact force / m per unit w
+  Eigen::VectorXd b_task_;  // 6 scratch
+  Eigen::VectorXd last_torque_;
+};
+
+}  // namespace mindstep::controller
