@@ -22,7 +22,7 @@ void read_trainer_config(common::ConfigNode t, TrainerConfig& c) {
   }
 }
 
-DecoderNodeConfig read_decoder_config(common::ConfigNode& root) {
+DecoderNodeConfig read_decoder_config(common::ConfigNode& root, bool model_required) {
   DecoderNodeConfig c;
   auto d = root.child("decoder");
   d.get("decoder_id", c.decoder_id);
@@ -41,7 +41,7 @@ DecoderNodeConfig read_decoder_config(common::ConfigNode& root) {
   if (!model.empty()) {
     c.model = model;
   }
-  if (c.model.empty() && c.mode == DecoderMode::Online) {
+  if (c.model.empty() && c.mode == DecoderMode::Online && model_required) {
     throw common::ConfigError(d.where("model") + "online mode needs a trained model file");
   }
   // An input model is looked up next to the configuration file; an output model (calibration)
@@ -61,8 +61,10 @@ DecoderNodeConfig read_decoder_config(common::ConfigNode& root) {
   } catch (const std::invalid_argument& e) {
     throw common::ConfigError(h.where() + e.what());
   }
-  c.trainer.labels.plus_texts = {"left"};
-  c.trainer.labels.minus_texts = {"right"};
+  // Cue labels of both the synthetic paradigm ("left"/"right") and PhysioNet/BCI2000 files
+  // ("T1" left fist, "T2" right fist), so streams and recordings train without extra settings.
+  c.trainer.labels.plus_texts = {"left", "T1"};
+  c.trainer.labels.minus_texts = {"right", "T2"};
   read_trainer_config(d.child("training"), c.trainer);
   d.get("calibration_end_marker", c.calibration_end_marker);
   d.get("calibration_duration_s", c.calibration_duration_s);

@@ -27,7 +27,8 @@ struct DecoderNodeConfig {
   double calibration_duration_s = 0.0;  ///< 0: only the marker ends it
 };
 
-DecoderNodeConfig read_decoder_config(common::ConfigNode& root);
+/// model_required: the online mode needs decoder.model; the offline train/evaluate modes do not.
+DecoderNodeConfig read_decoder_config(common::ConfigNode& root, bool model_required = true);
 
 /// Shared by the process and the train tool: reads a trainer mapping (lambda, covariance_window,
 /// sample_stride, plus_labels, minus_labels, epoch_start_s, epoch_length_s).

@@ -14,6 +14,8 @@
 
 #include "common/clock.h"
 #include "decoder/decoder_model.h"
+#include "decoder/evaluation.h"
+#include "eeg/eeg_file_reader.h"
 #include "decoder/node/decoder_config.h"
 #include "decoder/online_decoder.h"
 #include "decoder/trainer.h"
@@ -341,15 +343,84 @@ class DecoderNode {
   runtime::Reader<msg::MarkerPubSubType> marker_reader_;
 };
 
+// Offline modes: `train` fits W, b (eq. 4-5) on calibration recordings and saves the model;
+// `evaluate` cross-validates the paper's classifier on a recording set. Both use the same
+// "decoder.training" settings as the online process.
+std::vector<eeg::Recording> read_all(const std::vector<std::string>& files) {
+  std::vector<eeg::Recording> out;
+  for (const auto& f : files) out.push_back(eeg::read_recording(f));
+  return out;
+}
+
+int train_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>& inputs, const std::string& output) {
+  const auto recs = read_all(inputs);
+  const auto t0 = common::monotonic_ns();
+  auto model = decoder::train(recs, cfg.trainer);
+  model.training.source_files.clear();
+  for (const auto& f : inputs) model.training.source_files.push_back(std::filesystem::path(f).filename().string());
+  decoder::save_model(model, output);
+  std::printf("trained on %zu recording(s) in %.2f s: %zu + / %zu - trials, %zu pairs, training accuracy %.3f, "
+              "rank %zu, lambda %g -> %s\n",
+              recs.size(), (common::monotonic_ns() - t0) * 1e-9, model.training.n_plus_trials,
+              model.training.n_minus_trials, model.training.n_samples, model.training.training_accuracy,
+              model.training.rank, model.training.lambda, output.c_str());
+  return 0;
+}
+
+int evaluate_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>& inputs, std::size_t folds,
+                   std::uint64_t seed) {
+  const auto recs = read_all(inputs);
+  decoder::EvaluationConfig ec;
+  ec.folds = folds;
+  ec.seed = seed;
+  ec.hysteresis = cfg.online.hysteresis;
+  const auto r = decoder::cross_validate(recs, cfg.trainer, ec);
+  std::printf("%zu-fold CV over %zu trials (%zu +, %zu -) of %zu recording(s)\n", folds, r.n_trials, r.n_plus,
+              r.n_minus, recs.size());
+  std::printf("trial-wise ROC AUC / accuracy: epoch covariance %.3f / %.3f, mean logit %.3f / %.3f, end logit %.3f / %.3f\n",
+              r.epoch_covariance.auc, r.epoch_covariance.accuracy, r.mean_logit.auc, r.mean_logit.accuracy,
+              r.end_logit.auc, r.end_logit.accuracy);
+  std::printf("sample-wise accuracy %.3f; commands at P_thresh %.2f: %.1f per minute, %zu of %zu in the wrong direction\n",
+              r.sample_accuracy, ec.hysteresis.p_thresh, r.commands_per_minute, r.wrong_direction_commands, r.commands);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  runtime::ComponentMain main{"decoder", "Motor-imagery EEG decoder (paper section 4)", {},
-                              [](runtime::ComponentContext& ctx) {
-                                auto cfg = decoder::read_decoder_config(ctx.config);
-                                ctx.config.finish();
-                                DecoderNode node(ctx, std::move(cfg));
-                                return node.run();
-                              }};
+  struct Offline {
+    std::vector<std::string> inputs;
+    std::string output;
+    std::size_t folds = 5;
+    std::uint64_t seed = 1;
+    CLI::App* train = nullptr;
+    CLI::App* evaluate = nullptr;
+  };
+  auto off = std::make_shared<Offline>();
+  runtime::ComponentMain main{
+      "decoder", "Motor-imagery EEG decoder (paper section 4): online, train, evaluate",
+      [off](CLI::App& app) {
+        off->train = app.add_subcommand("train", "fit W, b (eq. 4-5) on calibration recordings and save the model");
+        off->train->fallthrough();  // --config/--set after the subcommand still reach the main options
+        off->train->add_option("inputs", off->inputs, "EDF/BDF/GDF recordings with cue annotations")
+            ->required()
+            ->check(CLI::ExistingFile);
+        off->train->add_option("-o,--output", off->output, "model file to write")->required();
+        off->evaluate = app.add_subcommand("evaluate", "cross-validate the classifier on recordings");
+        off->evaluate->fallthrough();
+        off->evaluate->add_option("inputs", off->inputs, "EDF/BDF/GDF recordings with cue annotations")
+            ->required()
+            ->check(CLI::ExistingFile);
+        off->evaluate->add_option("--folds", off->folds, "number of folds")->check(CLI::Range(2, 100));
+        off->evaluate->add_option("--seed", off->seed, "seed of the fold assignment");
+      },
+      [off](runtime::ComponentContext& ctx) {
+        auto cfg = decoder::read_decoder_config(ctx.config, /*model_required=*/!(*off->train || *off->evaluate));
+        ctx.config.finish();
+        if (*off->train) return train_files(cfg, off->inputs, off->output);
+        if (*off->evaluate) return evaluate_files(cfg, off->inputs, off->folds, off->seed);
+        DecoderNode node(ctx, std::move(cfg));
+        return node.run();
+      }};
   return runtime::run_component(main, argc, argv);
 }
