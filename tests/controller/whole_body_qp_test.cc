@@ -54,6 +54,22 @@ Eigen::Isometry3d surface_pose(const plant::SimbodyRobot& model, const robot::Co
   return model.link_pose(model.link_index(s.frame)) * s.pose;
 }
 
+// Smooth 0 -> 1 ramp (cubic smoothstep) of x clamped to [0, 1]: targets that start and end at rest.
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+// Takes `surface` out of the contact set and makes it the moving link, holding `orientation`.
+void release_contact(FsmOutput& targets, int surface, const Eigen::Quaterniond& orientation) {
+  targets.active_contacts.erase(
+      std::remove_if(targets.active_contacts.begin(), targets.active_contacts.end(),
+                     [&](const ActiveContact& c) { return c.robot_surface == surface; }),
+      targets.active_contacts.end());
+  targets.moving_surface = surface;
+  targets.moving_target_orientation = orientation;
+}
+
 // Targets of quiet standing on the scene's initial contacts, at the model's current state.
 FsmOutput standing_targets(const World& w, const plant::SimbodyRobot& model) {
   FsmOutput t;
@@ -163,16 +179,11 @@ TEST(WholeBodyQpTest, SingleSupportWithAMovingFootSatisfiesTheEquationsOfMotion)
   FsmOutput targets = standing_targets(w, ref);
   const int left = w.robot_surface("LeftSole");
   const int right = w.robot_surface("RightSole");
-  targets.active_contacts.erase(
-      std::remove_if(targets.active_contacts.begin(), targets.active_contacts.end(),
-                     [&](const ActiveContact& c) { return c.robot_surface == left; }),
-      targets.active_contacts.end());
+  const Eigen::Isometry3d left_pose = surface_pose(ref, w.robot.surface("LeftSole"));
+  release_contact(targets, left, Eigen::Quaterniond(left_pose.linear()));
   ASSERT_EQ(targets.active_contacts.size(), 1u);
   ASSERT_EQ(targets.active_contacts[0].robot_surface, right);
-  const Eigen::Isometry3d left_pose = surface_pose(ref, w.robot.surface("LeftSole"));
-  targets.moving_surface = left;
   targets.moving_target_position = left_pose.translation() + Eigen::Vector3d(0.0, 0.0, 0.05);
-  targets.moving_target_orientation = Eigen::Quaterniond(left_pose.linear());
   targets.com_target = surface_pose(ref, w.robot.surface("RightSole")).translation();
   targets.com_target.z() = ref.center_of_mass().z();
   wbc.update(state, targets, out);
@@ -254,9 +265,7 @@ TEST(WholeBodyQpTest, ClosedLoopShiftsTheComOverTheRightSole) {
   // Smoothstep from the initial CoM to the point above the right sole's centre over 2 s.
   const LoopResult r = run_closed_loop(w, 4.0, [&](double t, const Eigen::Vector3d& com0) {
     goal = Eigen::Vector3d(right.x(), right.y(), com0.z());
-    const double a = std::clamp(t / 2.0, 0.0, 1.0);
-    const double s = a * a * (3.0 - 2.0 * a);
-    return Eigen::Vector3d(com0 + s * (goal - com0));
+    return Eigen::Vector3d(com0 + smoothstep(t / 2.0) * (goal - com0));
   });
   EXPECT_EQ(r.failures, 0);
   EXPECT_LT((r.final_com - goal).head<2>().norm(), 0.02)
@@ -287,20 +296,10 @@ TEST(WholeBodyQpTest, ClosedLoopLiftsTheLeftFootInSingleSupport) {
   double max_tilt = 0.0;
   for (int k = 0; k < 4000; ++k) {
     const double t = sim.state().time;
-    const double a = std::clamp(t / 2.0, 0.0, 1.0);
-    targets.com_target = com0 + a * a * (3.0 - 2.0 * a) * (goal - com0);
-    if (k == 2500) {
-      targets.active_contacts.erase(
-          std::remove_if(targets.active_contacts.begin(), targets.active_contacts.end(),
-                         [&](const ActiveContact& c) { return c.robot_surface == left; }),
-          targets.active_contacts.end());
-      targets.moving_surface = left;
-      targets.moving_target_orientation = Eigen::Quaterniond(left0.linear());
-    }
+    targets.com_target = com0 + smoothstep(t / 2.0) * (goal - com0);
+    if (k == 2500) release_contact(targets, left, Eigen::Quaterniond(left0.linear()));
     if (k >= 2500) {
-      const double b = std::clamp((t - 2.5) / 1.0, 0.0, 1.0);
-      targets.moving_target_position =
-          left0.translation() + b * b * (3.0 - 2.0 * b) * (lift - left0.translation());
+      targets.moving_target_position = left0.translation() + smoothstep(t - 2.5) * (lift - left0.translation());
     }
     wbc.update(sim.state().robot, targets, out);
     if (out.status != WbcStatus::kOk) ++failures;
@@ -349,23 +348,11 @@ double min_leg_distance_driving_the_left_foot_into_the_right_leg(bool avoidance)
   double min_distance = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 5000; ++k) {
     const double t = sim.state().time;
-    const double a = std::clamp(t / 2.0, 0.0, 1.0);
-    targets.com_target = com0 + a * a * (3.0 - 2.0 * a) * (goal - com0);
-    if (k == 2500) {
-      targets.active_contacts.erase(
-          std::remove_if(targets.active_contacts.begin(), targets.active_contacts.end(),
-                         [&](const ActiveContact& c) { return c.robot_surface == left; }),
-          targets.active_contacts.end());
-      targets.moving_surface = left;
-      targets.moving_target_orientation = Eigen::Quaterniond(left0.linear());
-    }
+    targets.com_target = com0 + smoothstep(t / 2.0) * (goal - com0);
+    if (k == 2500) release_contact(targets, left, Eigen::Quaterniond(left0.linear()));
     if (k >= 2500) {
-      const double b = std::clamp((t - 2.5) / 1.0, 0.0, 1.0);
-      const double sb = b * b * (3.0 - 2.0 * b);
-      const double c = std::clamp((t - 3.5) / 1.0, 0.0, 1.0);
-      const double sc = c * c * (3.0 - 2.0 * c);
-      targets.moving_target_position =
-          left0.translation() + sb * (lift - left0.translation()) + sc * (inside - lift);
+      targets.moving_target_position = left0.translation() + smoothstep(t - 2.5) * (lift - left0.translation()) +
+                                       smoothstep(t - 3.5) * (inside - lift);
     }
     wbc.update(sim.state().robot, targets, out);
     sim.step(out.torque);
