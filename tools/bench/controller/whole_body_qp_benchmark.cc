@@ -18,6 +18,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_support/sample_counters.h"
 #include "controller/whole_body_qp.h"
 #include "plant/plant_simulation.h"
 #include "robot/robot_model.h"
@@ -118,13 +119,7 @@ void run(benchmark::State& bench, bool shift, bool self_collision) {
     }
     i = (i + 1) % rec.states.size();
   }
-  std::sort(samples.begin(), samples.end());
-  const double mean =
-      samples.empty() ? 0.0
-                      : std::accumulate(samples.begin(), samples.end(), 0.0) / samples.size();
-  bench.counters["mean_us"] = mean;
-  bench.counters["p99_us"] = samples.empty() ? 0.0 : samples[samples.size() * 99 / 100];
-  bench.counters["max_us"] = samples.empty() ? 0.0 : samples.back();
+  mindstep::bench::report_samples(bench, samples);
   bench.counters["qp_solve_us"] = ticks ? 1e6 * solve_sum / static_cast<double>(ticks) : 0.0;
   bench.counters["qp_iterations"] = ticks ? iterations_sum / static_cast<double>(ticks) : 0.0;
   bench.counters["qp_variables"] = out.num_variables;

@@ -16,6 +16,7 @@
 #include <Eigen/Cholesky>
 #include <benchmark/benchmark.h>
 
+#include "bench_support/sample_counters.h"
 #include "plant/plant_simulation.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
@@ -80,13 +81,7 @@ void BM_PlantStepStandingHrp2(benchmark::State& bench) {
       samples.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     }
   }
-  std::sort(samples.begin(), samples.end());
-  const double mean =
-      samples.empty() ? 0.0
-                      : std::accumulate(samples.begin(), samples.end(), 0.0) / samples.size();
-  bench.counters["mean_us"] = mean;
-  bench.counters["p99_us"] = samples.empty() ? 0.0 : samples[samples.size() * 99 / 100];
-  bench.counters["max_us"] = samples.empty() ? 0.0 : samples.back();
+  const double mean = mindstep::bench::report_samples(bench, samples);
   bench.counters["real_time_factor"] = mean > 0.0 ? 1000.0 / mean : 0.0;
   bench.counters["base_z_m"] = sim.state().robot.base_position.z();
   bench.counters["diverged_steps"] = static_cast<double>(bad);
