@@ -177,17 +177,8 @@ EvaluationReport cross_validate(const CovarianceDataset& ds,
 
 EvaluationReport cross_validate(const std::vector<eeg::Recording>& recordings,
                                 const TrainerConfig& trainer, const EvaluationConfig& config) {
-  validate(trainer);
-  const auto channels = training_channels(recordings, trainer);
-  std::vector<PreprocessedSignal> signals;
-  std::vector<CalibrationTrial> trials;
-  for (std::size_t i = 0; i < recordings.size(); ++i) {
-    signals.push_back(preprocess_recording(trainer.preprocessing, channels, recordings[i]));
-    auto t = calibration_trials(recordings[i], trainer.labels, i);
-    trials.insert(trials.end(), t.begin(), t.end());
-  }
-  const auto ds = build_dataset(signals, trials, channels, trainer.dataset);
-  return cross_validate(ds, signals, trainer, config);
+  const CalibrationData data = prepare_calibration(recordings, trainer);
+  return cross_validate(data.dataset, data.signals, trainer, config);
 }
 
 }  // namespace mindstep::decoder

@@ -310,7 +310,7 @@ std::vector<std::string> training_channels(const std::vector<eeg::Recording>& ca
   return c;
 }
 
-DecoderModel train(const std::vector<eeg::Recording>& calibration, const TrainerConfig& config) {
+CalibrationData prepare_calibration(const std::vector<eeg::Recording>& calibration, const TrainerConfig& config) {
   validate(config);
   const auto channels = training_channels(calibration, config);
   std::vector<PreprocessedSignal> signals;
@@ -320,8 +320,13 @@ DecoderModel train(const std::vector<eeg::Recording>& calibration, const Trainer
     auto t = calibration_trials(calibration[i], config.labels, i);
     trials.insert(trials.end(), t.begin(), t.end());
   }
-  const CovarianceDataset ds = build_dataset(signals, trials, channels, config.dataset);
-  DecoderModel model = train_on_dataset(ds, {}, config);
+  CovarianceDataset ds = build_dataset(signals, trials, channels, config.dataset);
+  return {std::move(signals), std::move(ds)};
+}
+
+DecoderModel train(const std::vector<eeg::Recording>& calibration, const TrainerConfig& config) {
+  const CalibrationData data = prepare_calibration(calibration, config);
+  DecoderModel model = train_on_dataset(data.dataset, {}, config);
   for (const auto& r : calibration) model.training.source_files.push_back(r.source);
   return model;
 }

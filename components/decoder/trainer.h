@@ -78,6 +78,15 @@ DecoderModel train_on_dataset(const CovarianceDataset& dataset,
 std::vector<std::string> training_channels(const std::vector<eeg::Recording>& calibration,
                                            const TrainerConfig& config);
 
+/// Calibration recordings made ready for eq. 4: the online preprocessing of each recording and
+/// the (C_t, k_t) dataset of their cued trials. Shared by train() and cross-validation.
+struct CalibrationData {
+  std::vector<PreprocessedSignal> signals;  ///< one per recording
+  CovarianceDataset dataset;
+};
+/// Validates the config, picks the channels, preprocesses, extracts trials and builds the dataset.
+CalibrationData prepare_calibration(const std::vector<eeg::Recording>& calibration, const TrainerConfig& config);
+
 /// Whole training from calibration recordings: cue annotations -> trials, the online
 /// preprocessing and recursion -> (C_t, k_t), eq. 4. Throws std::invalid_argument if there are no
 /// trials of either class or the recordings lack channels.
