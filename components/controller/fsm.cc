@@ -20,9 +20,17 @@ bool finite_pos(double v) { return std::isfinite(v) && v > 0.0; }
 
 void FsmConfig::validate() const {
   require(finite_nonneg(release_force), "release_force", release_force, "a finite value >= 0 (N)");
+  require(finite_pos(release_com_distance), "release_com_distance", release_com_distance,
+          "a finite value > 0 (m)");
   require(finite_pos(contact_force) && contact_force > release_force, "contact_force",
           contact_force, "a finite value > release_force (N)");
   require(finite_pos(contact_speed), "contact_speed", contact_speed, "a finite value > 0 (m/s)");
+  require(finite_nonneg(touchdown_depth), "touchdown_depth", touchdown_depth,
+          "a finite value >= 0 (m)");
+  require(finite_pos(touchdown_radius), "touchdown_radius", touchdown_radius,
+          "a finite value > 0 (m)");
+  require(finite_nonneg(touchdown_clearance), "touchdown_clearance", touchdown_clearance,
+          "a finite value >= 0 (m)");
   require(finite_nonneg(confirm_time), "confirm_time", confirm_time, "a finite value >= 0 (s)");
   require(finite_pos(stall_speed), "stall_speed", stall_speed, "a finite value > 0 (m/s)");
   require(finite_pos(stall_time), "stall_time", stall_time, "a finite value > 0 (s)");
@@ -94,7 +102,9 @@ Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::S
       moved_goal_.push_back(placement_pose(scene, *moved));
       moved_normal_.push_back(surface.linear().col(2));
       moved_x_.push_back(surface.linear().col(0));
+      moved_scene_.push_back(scene_index(moved->scene_surface));
     } else {
+      moved_scene_.push_back(-1);
       moved_goal_.push_back(Eigen::Isometry3d::Identity());
       moved_normal_.push_back(Eigen::Vector3d::UnitZ());
       moved_x_.push_back(Eigen::Vector3d::UnitX());
@@ -206,7 +216,8 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
     next_step_request_ = false;
     bool condition = false;
     if (phase_ == FsmPhase::ShiftCom) {
-      condition = in.normal_force[moved_index_[k_]] < config_.release_force;
+      condition = in.normal_force[moved_index_[k_]] < config_.release_force &&
+                  (in.com - plan_.states[k_].com).norm() < config_.release_com_distance;
     } else {
       const auto mi = static_cast<std::size_t>(m);
       const Eigen::Vector3d& p = in.surface_position[mi];
@@ -256,6 +267,7 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
 
   const PlanState& target = plan_.states[k_];
   out.com_target = target.com;
+  out.com_velocity.setZero();
   out.com_error = (in.com - target.com).norm();
   out.posture_base_target.linear() = target.base_orientation.toRotationMatrix();
   out.posture_base_target.translation() = target.base_position;
@@ -263,6 +275,10 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
 
   const bool moving = phase_ == FsmPhase::MoveToWaypoint || phase_ == FsmPhase::MoveToGoal;
   out.moving_surface = moving ? moved_index_[k_] : -1;
+  out.moving_target_velocity.setZero();
+  out.moving_scene_surface = moving ? moved_scene_[k_] : -1;
+  out.releasing_surface = phase_ == FsmPhase::ShiftCom ? moved_index_[k_] : -1;
+  out.release_load_fraction = 1.0;
   if (moving) {
     const Eigen::Isometry3d& goal = moved_goal_[k_];
     out.moving_goal_position = goal.translation();
@@ -272,7 +288,15 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
     } else if (phase_ == FsmPhase::MoveToWaypoint) {
       out.moving_target_position = waypoint_.position();
     } else {
-      out.moving_target_position = goal.translation();
+      const Eigen::Vector3d& n = moved_normal_[k_];
+      const Eigen::Vector3d offset =
+          in.surface_position[static_cast<std::size_t>(out.moving_surface)] - goal.translation();
+      const double along_surface = (offset - offset.dot(n) * n).norm();
+      out.moving_target_position =
+          goal.translation() + (along_surface > config_.touchdown_radius
+                                    ? config_.touchdown_clearance
+                                    : -config_.touchdown_depth) *
+                                   n;
     }
     out.moving_distance = (in.surface_position[static_cast<std::size_t>(out.moving_surface)] -
                            out.moving_target_position)

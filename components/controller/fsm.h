@@ -20,12 +20,27 @@
 namespace mindstep::controller {
 
 struct FsmConfig {
-  /// "Shift CoM" ends when the normal force on the contact to remove stays below this, N.
+  /// "Shift CoM" ends when the normal force on the contact to remove stays below this, N ...
   double release_force = 5.0;
+  /// ... with the measured CoM within this distance of the next posture's CoM, m. The QP may
+  /// unload a contact transiently while it accelerates the CoM (the force distribution of a
+  /// double support is not unique); only an unloaded contact under a CoM that has arrived means
+  /// the remaining contacts carry the robot.
+  double release_com_distance = 0.02;
   /// "Move contact link" ends when the normal force on the moving surface stays above this, N ...
   double contact_force = 20.0;
   /// ... while the moving surface's speed stays below this, m/s.
   double contact_speed = 0.02;
+  /// "to goal" aims this far beneath the goal surface, m: a target exactly on the surface would
+  /// bring the link to rest touching it with no force, and the contact would never count as
+  /// established; aiming slightly inside presses it on with the tracking stiffness.
+  double touchdown_depth = 0.03;
+  /// ... but only once the link is within touchdown_radius (m, along the goal surface) of its
+  /// goal; farther away "to goal" aims touchdown_clearance (m) above the goal. The tracking lag
+  /// along a path that meets the surface at a grazing angle would otherwise set the link down
+  /// short of its placement, where friction then holds it.
+  double touchdown_radius = 0.01;
+  double touchdown_clearance = 0.03;
   /// How long a release / contact condition must hold before it counts, s (0: one tick).
   double confirm_time = 0.01;
   /// Stall: moving-surface speed below stall_speed (m/s) for stall_time (s) while farther than
@@ -91,15 +106,28 @@ struct FsmOutput {
   std::vector<ActiveContact> active_contacts;  ///< the constraint set (capacity preallocated)
 
   Eigen::Vector3d com_target = Eigen::Vector3d::Zero();  ///< world, m
+  /// Feed-forward velocity of com_target, m/s: zero from the FSM (its targets are steps); the
+  /// ReferenceShaper fills it when it smooths the target.
+  Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();
   Eigen::Isometry3d posture_base_target = Eigen::Isometry3d::Identity();
   Eigen::VectorXd posture_joint_target;  ///< rad, actuated order
+
+  /// "Shift CoM": the robot surface whose contact is being removed (-1 otherwise), and the upper
+  /// bound on its normal force as a fraction of the robot's weight (1 from the FSM; the
+  /// ReferenceShaper lowers it to 0 as the CoM reference reaches its target, so that the QP
+  /// unloads the contact instead of spreading the weight over every contact it is given).
+  int releasing_surface = -1;
+  double release_load_fraction = 1.0;
 
   /// Robot surface index of the moving link, -1 outside "Move contact link"; the moving_* and
   /// way-point fields below are meaningful only when it is >= 0.
   int moving_surface = -1;
   Eigen::Vector3d moving_target_position = Eigen::Vector3d::Zero();               ///< world, m
   Eigen::Quaterniond moving_target_orientation = Eigen::Quaterniond::Identity();  ///< -> world
+  /// Feed-forward velocity of moving_target_position, m/s (zero from the FSM, see com_velocity).
+  Eigen::Vector3d moving_target_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d moving_goal_position = Eigen::Vector3d::Zero();                 ///< P_g, world, m
+  int moving_scene_surface = -1;  ///< scene surface (Scene::surfaces index) of the goal placement
   double moving_distance = 0.0;  ///< m, moving surface to its current target
 
   Eigen::Vector3d waypoint = Eigen::Vector3d::Zero();  ///< P_w, world, m
@@ -170,6 +198,7 @@ class Fsm {
   std::vector<Eigen::Isometry3d> moved_goal_;  // per plan state: placement pose of the moved one
   std::vector<Eigen::Vector3d> moved_normal_;  // per plan state: scene surface normal (world)
   std::vector<Eigen::Vector3d> moved_x_;       // per plan state: scene surface x axis (world)
+  std::vector<int> moved_scene_;               // per plan state: scene surface of the moved one
 
   Waypoint waypoint_;
   std::size_t k_ = 0;  // plan state being reached

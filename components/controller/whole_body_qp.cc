@@ -56,6 +56,7 @@ void WholeBodyQpConfig::validate() const {
   non_negative("posture_kp", posture_kp);
   non_negative("posture_kd", posture_kd);
   non_negative("contact_damping", contact_damping);
+  non_negative("contact_tilt_gain", contact_tilt_gain);
   // Strict positivity of the regularisation makes H positive definite whatever the tasks are.
   require(std::isfinite(acceleration_regularization) && acceleration_regularization > 0.0,
           "acceleration_regularization", acceleration_regularization, "> 0");
@@ -132,6 +133,12 @@ WholeBodyQp::WholeBodyQp(const robot::RobotModel& robot, const robot::Scene& sce
     dampers_ = std::make_unique<SelfCollisionDampers>(robot, *robot_, config_.self_collision);
     max_damper_rows_ = dampers_->num_shape_pairs();
   }
+  if (config_.scene_collision_avoidance) {
+    scene_dampers_ =
+        std::make_unique<SceneCollisionDampers>(robot, *robot_, scene_, config_.scene_collision);
+    scene_exclusions_ = scene_dampers_->make_exclusions();
+    max_damper_rows_ += scene_dampers_->num_shape_pairs();
+  }
   for (int k = 0; k <= config_.max_contacts; ++k) {
     qp::QpDimensions dims;
     dims.num_variables = nv_ + kGenerators * k;
@@ -195,10 +202,16 @@ bool WholeBodyQp::targets_valid(const FsmOutput& t) const {
     if (c.robot_surface < 0 || c.robot_surface >= n_robot) return false;
     if (c.scene_surface < 0 || c.scene_surface >= n_scene) return false;
   }
-  if (!t.com_target.allFinite() || !finite(t.posture_base_target.matrix())) return false;
+  if (!std::isfinite(t.release_load_fraction)) return false;
+  if (!t.com_target.allFinite() || !t.com_velocity.allFinite() ||
+      !finite(t.posture_base_target.matrix())) {
+    return false;
+  }
   if (t.posture_joint_target.size() != n_ || !t.posture_joint_target.allFinite()) return false;
   if (t.moving_surface >= n_robot || t.moving_surface < -1) return false;
+  if (t.moving_scene_surface >= n_scene || t.moving_scene_surface < -1) return false;
   if (t.moving_surface >= 0 && (!t.moving_target_position.allFinite() ||
+                                !t.moving_target_velocity.allFinite() ||
                                 !t.moving_target_orientation.coeffs().allFinite() ||
                                 t.moving_target_orientation.norm() < 0.5)) {
     return false;
@@ -301,6 +314,13 @@ void WholeBodyQp::update(const plant::FloatingBaseState& state, const FsmOutput&
     Eigen::Matrix<double, 6, 1> velocity;
     velocity.noalias() = J_ * nu_;  // into fixed storage: a nested product would allocate
     b_eq.segment<6>(6 + 6 * c) = -bias - config_.contact_damping * velocity;
+    // Tilt alignment: a link set down slightly tilted touches with one edge, and holding it there
+    // (zero acceleration) would keep the QP distributing force over corners that do not touch.
+    // The rotational rows therefore also turn the surface normal onto the opposite of the scene
+    // normal (rotation about the touching edge is what the physical contact allows); flat on the
+    // surface the term vanishes.
+    const Eigen::Vector3d robot_normal = link_pose.linear() * si.rotation_in_link.col(2);
+    b_eq.segment<3>(6 + 6 * c + 3) += config_.contact_tilt_gain * robot_normal.cross(-normal);
   }
 
   // ---- base rows of the equations of motion: M_b nudot - (JᵀΓ s)_b w = -h_b ----
@@ -324,6 +344,30 @@ void WholeBodyQp::update(const plant::FloatingBaseState& state, const FsmOutput&
     c_upper_.segment(n, rows).setConstant(kInf);
     m_in = n + rows;
     out.min_self_distance = dampers_->min_distance();
+  }
+  // ---- scene-collision dampers: every link against every box, except the links standing on a
+  // body through an active contact, and the moving link coming down onto its goal surface ----
+  out.scene_closest_link = out.scene_closest_body = nullptr;
+  if (scene_dampers_) {
+    scene_exclusions_.clear();
+    for (const ActiveContact& c : targets.active_contacts) {
+      scene_dampers_->exclude_contact(scene_exclusions_, c.robot_surface, c.scene_surface);
+    }
+    if (targets.moving_surface >= 0 && targets.moving_scene_surface >= 0) {
+      scene_dampers_->allow_landing(scene_exclusions_, targets.moving_surface,
+                                    targets.moving_scene_surface);
+    }
+    const int free_rows = static_cast<int>(C_.rows()) - m_in;
+    const int rows = scene_dampers_->assemble(*robot_, nu_, config_.time_step, scene_exclusions_,
+                                              C_.block(m_in, 0, free_rows, nv),
+                                              c_lower_.segment(m_in, free_rows));
+    C_.block(m_in, nv, rows, nw).setZero();
+    c_upper_.segment(m_in, rows).setConstant(kInf);
+    m_in += rows;
+    const SceneCollisionDampers::ClosestPair& closest = scene_dampers_->closest_pair();
+    out.min_scene_distance = closest.distance;
+    out.scene_closest_link = closest.link;
+    out.scene_closest_body = closest.body;
   }
 
   // ---- simple bounds: free base, joint-limit dampers, w >= 0 ----
@@ -351,6 +395,21 @@ void WholeBodyQp::update(const plant::FloatingBaseState& state, const FsmOutput&
   }
   x_lower.tail(nw).setZero();
   x_upper.tail(nw).setConstant(kInf);
+  // A contact being removed ("Shift CoM") is unloaded through its weights: each of its 16
+  // generator weights is capped at 1/16 of the allowed normal force, so the contact's total
+  // normal force stays below release_load_fraction · m g (every generator has the same normal
+  // component 1/sqrt(1 + μ'²)). As bounds on w this costs the solver nothing.
+  for (int c = 0; c < nc; ++c) {
+    if (targets.active_contacts[static_cast<std::size_t>(c)].robot_surface !=
+        targets.releasing_surface) {
+      continue;
+    }
+    const double mu = out.contacts[static_cast<std::size_t>(c)].friction;
+    const double normal_per_unit_w = s / std::sqrt(1.0 + mu * mu);
+    const double cap = std::max(0.0, targets.release_load_fraction) * mass_ * gravity_.norm() /
+                       (kGenerators * normal_per_unit_w);
+    x_upper.segment(nv + kGenerators * c, kGenerators).setConstant(cap);
+  }
 
   // ---- objective ----
   H.diagonal().head(nv).setConstant(config_.acceleration_regularization);
@@ -383,8 +442,8 @@ void WholeBodyQp::update(const plant::FloatingBaseState& state, const FsmOutput&
     const Eigen::Vector3d com = robot_->center_of_mass();
     const Eigen::Vector3d com_velocity = (M_.topRows<3>() * nu_) / mass_;
     out.com_error = (targets.com_target - com).norm();
-    const Eigen::Vector3d b = config_.com_kp * (targets.com_target - com) -
-                              config_.com_kd * com_velocity - gravity_;
+    const Eigen::Vector3d b = config_.com_kp * (targets.com_target - com) +
+                              config_.com_kd * (targets.com_velocity - com_velocity) - gravity_;
     if (nw > 0) {
       const auto A = A_com_.leftCols(nw);
       H.bottomRightCorner(nw, nw).noalias() += w * A.transpose() * A;
@@ -407,8 +466,10 @@ void WholeBodyQp::update(const plant::FloatingBaseState& state, const FsmOutput&
     const Eigen::Vector3d rotation_error = orientation_error(target_rotation, rotation);
     out.moving_position_error = position_error.norm();
     out.moving_orientation_error = rotation_error.norm();
-    b_task_.head<3>() = config_.moving_position_kp * position_error -
-                        config_.moving_position_kd * velocity.head<3>() - bias.head<3>();
+    b_task_.head<3>() = config_.moving_position_kp * position_error +
+                        config_.moving_position_kd *
+                            (targets.moving_target_velocity - velocity.head<3>()) -
+                        bias.head<3>();
     b_task_.tail<3>() = config_.moving_orientation_kp * rotation_error -
                         config_.moving_orientation_kd * velocity.tail<3>() - bias.tail<3>();
     const double w = config_.moving_weight;

@@ -18,7 +18,9 @@
 //    where J_c is the 6-D Jacobian of the contact's surface frame (origin at its centre, world
 //    axes) and Γ_c maps w_c to the contact wrench (force; moment about the surface origin);
 //  - non-sliding contacts: J_c nudot + J̇_c nu = −contact_damping · J_c nu (6 rows per contact;
-//    the damping pulls back the small velocity the compliant plant contact produces).
+//    the damping pulls back the small velocity the compliant plant contact produces; the rotational
+//    rows add contact_tilt_gain · (n_robot × −n_scene), which turns a surface set down on one edge
+//    flat).
 // The joint rows of the equations of motion are not constraints: they define the torques,
 //      τ = (M nudot + h − Σ_c J_cᵀ Γ_c s w_c)_joints,
 // after the solve. Every (nudot, w) pair satisfying the base rows is realisable by exactly that τ
@@ -34,31 +36,35 @@
 //  - self-collision velocity dampers (self_collision_dampers.h), rows on nudot.
 //
 // Objective (weights and gains in WholeBodyQpConfig), ½ Σ_t w_t |A_t x − b_t|² + regularisation:
-//  - CoM: c̈ = c̈* with c̈* = k_p (c* − c) − k_d ċ. The base translation rows of the equations of
-//    motion are exactly the total linear momentum balance m c̈ = Σ f + m g (base linear velocity is
+//  - CoM: c̈ = c̈* with c̈* = k_p (c* − c) + k_d (ċ* − ċ), ċ* the target's feed-forward velocity.
+//    The base translation rows of the equations of motion are exactly the total linear momentum balance m c̈ = Σ f + m g (base linear velocity is
 //    the world velocity of the base origin), so the task is written on the forces,
 //    A = Σ_c (force rows of Γ_c) s / m, b = c̈* − g, which needs no J̇_com nu (without any
 //    contact c̈ = g whatever x is, and the task is absent). ċ is likewise read from the momentum:
 //    m ċ = (M nu)_0..2.
 //  - moving link (the FSM's moving surface, if any): 6-D surface-frame acceleration to a PD on its
-//    position and orientation target;
+//    position (with the target's feed-forward velocity) and orientation target;
 //  - base orientation toward the posture's base orientation (keeps the trunk upright);
 //  - posture: q̈_j = k_p (q*_j − q_j) − k_d q̇_j for every joint;
 //  - regularisation: ε_a |nudot|² + ε_w |w|².
 // Every joint is in the posture task and every variable is regularised, so H is positive definite
 // whatever tasks are active.
-// Collision dampers between robot links and the scene's bodies are not part of this formulation
-// (only self-collision pairs are).
+//  - scene-collision velocity dampers (scene_collision_dampers.h): every link against every scene
+//    box, rows on nudot, leaving out the links in an active contact with a body and letting the
+//    moving link come down onto its goal surface (but not through the goal body's other faces:
+//    that is what stalls the foot against a step edge in the paper's Figure 9).
 
 #include <array>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "controller/fsm.h"
+#include "controller/scene_collision_dampers.h"
 #include "controller/self_collision_dampers.h"
 #include "plant/floating_base_state.h"
 #include "plant/simbody_robot.h"
@@ -86,7 +92,9 @@ struct WholeBodyQpConfig {
   double moving_orientation_kp = 100.0;
   double moving_orientation_kd = 20.0;
 
-  double base_orientation_weight = 100.0;
+  /// Low against the CoM and moving-link weights on purpose: a long step up needs the pelvis to
+  /// pitch for reach, and a stiff trunk task made the swing foot land short of its placement.
+  double base_orientation_weight = 10.0;
   double base_orientation_kp = 100.0;
   double base_orientation_kd = 20.0;
 
@@ -105,6 +113,8 @@ struct WholeBodyQpConfig {
   double friction_margin = 0.9;
   /// Gain pulling the contact surface velocity back to zero, 1/s.
   double contact_damping = 20.0;
+  /// Gain turning a contact surface flat onto its scene surface (rotational rows), 1/s².
+  double contact_tilt_gain = 100.0;
 
   /// Velocity damper of the joint position limits: influence distance d_i, safety distance d_s
   /// (rad or m, 0 ≤ d_s < d_i) and ξ (rad/s or m/s).
@@ -121,6 +131,9 @@ struct WholeBodyQpConfig {
   /// Self-collision velocity dampers on the manifest's self_collision_pairs (FCL distances).
   bool self_collision_avoidance = true;
   SelfCollisionConfig self_collision;
+  /// Scene-collision velocity dampers (FCL distances between link shapes and scene boxes).
+  bool scene_collision_avoidance = true;
+  SceneCollisionConfig scene_collision;
 
   qp::QpSettings qp;
 
@@ -163,6 +176,11 @@ struct WholeBodyQpOutput {
   int num_inequalities = 0;  ///< general rows (torque limits, collision dampers); bounds not counted
   /// Smallest self-collision shape distance, m (+inf when avoidance is off).
   double min_self_distance = std::numeric_limits<double>::infinity();
+  /// Smallest link-to-scene distance, m (+inf when avoidance is off or nothing is near), and the
+  /// pair (names owned by the controller; nullptr when none).
+  double min_scene_distance = std::numeric_limits<double>::infinity();
+  const std::string* scene_closest_link = nullptr;
+  const std::string* scene_closest_body = nullptr;
   int iterations = 0;
   double solve_time = 0.0;  ///< s, QP solve only
   double tick_time = 0.0;   ///< s, model update + assembly + solve
@@ -230,6 +248,8 @@ class WholeBodyQp {
   // One solver per number of active contacts (the solver's variable count is fixed).
   std::vector<std::unique_ptr<qp::DenseQpSolver>> solvers_;
   std::unique_ptr<SelfCollisionDampers> dampers_;  // null when avoidance is off
+  std::unique_ptr<SceneCollisionDampers> scene_dampers_;  // null when avoidance is off
+  SceneCollisionDampers::Exclusions scene_exclusions_;
   int max_damper_rows_ = 0;
 
   // Workspaces sized for max_contacts.

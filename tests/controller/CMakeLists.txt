@@ -28,3 +28,22 @@ if(TARGET mindstep_plant AND TARGET mindstep_qp)
   mindstep_add_test(controller_whole_body_qp_allocation_test SOURCES whole_body_qp_allocation_test.cc
     LIBS mindstep_controller mindstep_allocation_counter)
 endif()
+if(TARGET mindstep_plant AND TARGET mindstep_qp)
+  # In-process closed loop of the controller and the plant (stair climb, Figure 8/9, pushes).
+  add_library(mindstep_closed_loop STATIC closed_loop.cc)
+  target_include_directories(mindstep_closed_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(mindstep_closed_loop PUBLIC mindstep_controller mindstep_plant
+    mindstep_test_support PRIVATE mindstep_options)
+  mindstep_add_test(controller_stair_climb_test SOURCES stair_climb_test.cc
+    LIBS mindstep_closed_loop TIMEOUT 300)
+endif()
+if(TARGET mindstep_plant AND TARGET mindstep_qp)
+  mindstep_add_test(controller_scene_collision_dampers_test SOURCES scene_collision_dampers_test.cc
+    LIBS mindstep_controller GTest::gmock)
+endif()
+if(TARGET mindstep_plant AND TARGET mindstep_qp)
+  # Own binary: it replaces malloc and friends with counting wrappers.
+  mindstep_add_test(controller_scene_collision_dampers_allocation_test
+    SOURCES scene_collision_dampers_allocation_test.cc
+    LIBS mindstep_controller mindstep_allocation_counter fcl)
+endif()

@@ -55,6 +55,7 @@ class SyntheticRobot {
   // Advances by one tick answering the FSM's last output.
   void step(const FsmOutput& out) {
     in_.time += dt_;
+    in_.com = out.com_target;  // the CoM follows its target at once
     for (auto& v : in_.surface_velocity) v.setZero();
     std::set<int> active;
     for (const ActiveContact& c : out.active_contacts) active.insert(c.robot_surface);
@@ -89,6 +90,13 @@ class SyntheticRobot {
   double dt_;
   double weight_ = 0.0;
 };
+
+// The synthetic robot lands exactly on the goal: no touch-down offsets (those serve the plant).
+FsmConfig synthetic_config(FsmConfig c = {}) {
+  c.touchdown_depth = 0.0;
+  c.touchdown_clearance = 0.0;
+  return c;
+}
 
 struct Trace {
   std::vector<FsmPhase> phases;                 // collapsed
@@ -134,7 +142,7 @@ Trace run(const World& w, Fsm& fsm, SyntheticRobot& robot, FsmOutput& out, int m
 
 TEST(Fsm, WalksTheWholeStairPlan) {
   const World w("stair");
-  Fsm fsm(w.plan, w.robot, w.scene);
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config());
   SyntheticRobot robot(w, 0.005);
   FsmOutput out = fsm.make_output();
   int crossings = 0;
@@ -185,7 +193,7 @@ TEST(Fsm, ShiftComWaitsForTheForceToVanish) {
   const World w("stair");
   FsmConfig config;
   config.confirm_time = 0.05;
-  Fsm fsm(w.plan, w.robot, w.scene, config);
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config(config));
   FsmInput in(w.robot);
   const int left = w.surface("LeftSole");
   const int right = w.surface("RightSole");
@@ -195,6 +203,16 @@ TEST(Fsm, ShiftComWaitsForTheForceToVanish) {
   EXPECT_EQ(out.phase, FsmPhase::ShiftCom);
   EXPECT_EQ(out.active_contacts.size(), 2u);
   EXPECT_EQ(out.moving_surface, -1);
+  // An unloaded contact under a CoM that has not arrived (3 cm > release_com_distance) is a
+  // transient of the force distribution, not a release.
+  in.normal_force[left] = 0.0;
+  in.com = w.plan.states[1].com + Eigen::Vector3d(0.0, 0.03, 0.0);
+  in.time = 0.5;
+  fsm.tick(in, out);
+  in.time = 0.9;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::ShiftCom);
+  in.com = w.plan.states[1].com + Eigen::Vector3d(0.0, 0.015, 0.0);
   in.normal_force[left] = 4.0;  // below release_force (5 N) ...
   in.time = 1.0;
   fsm.tick(in, out);
@@ -221,7 +239,7 @@ TEST(Fsm, ShiftComWaitsForTheForceToVanish) {
 
 TEST(Fsm, PauseHoldsAndNextStepForces) {
   const World w("stair");
-  Fsm fsm(w.plan, w.robot, w.scene);
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config());
   SyntheticRobot robot(w, 0.005);
   FsmOutput out = fsm.make_output();
   // Pause at once: the shift completes physically, but the FSM must not move on.
@@ -293,7 +311,7 @@ TEST(Fsm, StallIsDetectedAndTheBrainCommandUnblocksIt) {
   const World w("stair_close");
   FsmConfig config;
   config.stall_time = 0.5;
-  Fsm fsm(w.plan, w.robot, w.scene, config);
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config(config));
   SyntheticRobot robot(w, 0.005);
   const double face_x = 0.235, top_z = 0.20, toe = 0.125;
   robot.jam = [&](const Eigen::Vector3d& p, const FsmOutput& out) {
@@ -337,7 +355,7 @@ TEST(Fsm, StallIsDetectedAndTheBrainCommandUnblocksIt) {
 
 TEST(Fsm, CommandsOutsideMoveContactLinkAreIgnored) {
   const World w("stair");
-  Fsm fsm(w.plan, w.robot, w.scene);
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config());
   FsmInput in(w.robot);
   in.normal_force.setConstant(200.0);
   FsmOutput out = fsm.make_output();
@@ -376,7 +394,7 @@ TEST(Fsm, CommandsOutsideMoveContactLinkAreIgnored) {
 
 TEST(Fsm, RejectsMisSizedInputAndBadConfig) {
   const World w("stair");
-  Fsm fsm(w.plan, w.robot, w.scene);
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config());
   FsmInput in(w.robot);
   in.normal_force.resize(2);
   FsmOutput out = fsm.make_output();

@@ -52,6 +52,7 @@ TEST(WholeBodyQpAllocation, UpdateAllocatesNothingBeyondTheModelQueries) {
   const robot::Scene scene = robot::load_scene(root / "models/scenes/flat_ground.yaml", robot);
   WholeBodyQpConfig config;
   config.self_collision_avoidance = false;
+  config.scene_collision_avoidance = false;  // its FCL queries are counted in its own test
   WholeBodyQp wbc(robot, scene, config);
   WholeBodyQpOutput out = wbc.make_output();
 

@@ -1,0 +1,53 @@
+#include "closed_loop.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "support/shared_data.h"
+
+namespace mindstep::controller::test {
+
+namespace {
+std::filesystem::path models() { return mindstep::test::source_dir() / "models"; }
+}  // namespace
+
+ClosedLoop::ClosedLoop(const std::string& scene_name, const std::string& plan_file,
+                       const WholeBodyControllerConfig& config)
+    : robot(robot::load_robot(models() / "hrp2/robot.yaml")),
+      scene(robot::load_scene(models() / "scenes" / (scene_name + ".yaml"), robot)),
+      plan(load_contact_plan(models() / "plans" / plan_file)),
+      sim(robot, scene),
+      controller(plan, robot, scene, config),
+      in(robot),
+      out(controller.make_output()) {}
+
+void ClosedLoop::step(int command) {
+  const plant::PlantState& s = sim.state();
+  in.time = s.time;
+  in.state = s.robot;
+  for (std::size_t i = 0; i < s.contacts.size(); ++i) in.surface_force[i] = s.contacts[i].force;
+  in.has_command = command != 0;
+  in.command = command;
+  controller.update(in, out);
+  if (out.status != ControllerStatus::kOk) ++failures;
+  max_iterations = std::max(max_iterations, out.qp.iterations);
+  max_tick_time = std::max(max_tick_time, out.tick_time);
+  if (out.fsm.moving_surface >= 0) {
+    max_moving_error = std::max(max_moving_error, out.qp.moving_position_error);
+  }
+  sim.step(out.qp.torque);
+  const Eigen::Vector3d up = sim.state().robot.base_orientation * Eigen::Vector3d::UnitZ();
+  max_tilt = std::max(max_tilt, std::acos(std::clamp(up.z(), -1.0, 1.0)));
+  for (const plant::SurfaceContactState& c : sim.state().contacts) {
+    max_penetration = std::max(max_penetration, c.max_penetration);
+  }
+}
+
+Eigen::Isometry3d surface_pose(const plant::PlantSimulation& sim, const robot::RobotModel& robot,
+                               const std::string& surface) {
+  const robot::ContactSurface& s = robot.surface(surface);
+  const plant::SimbodyRobot& model = sim.robot();
+  return model.link_pose(model.link_index(s.frame)) * s.pose;
+}
+
+}  // namespace mindstep::controller::test
