@@ -1,7 +1,8 @@
-# mindstep_add_test(<name> SOURCES <files...> LIBS <targets...>)
-# One GoogleTest executable registered with CTest; each TEST() becomes a CTest test.
+# mindstep_add_test(<name> SOURCES <files...> LIBS <targets...> [TIMEOUT s] [LABELS ...] [RUN_SERIAL])
+# One GoogleTest executable registered with CTest; each TEST() becomes a CTest test. RUN_SERIAL:
+# CTest runs its tests alone (wall-clock-paced processes that a parallel test would starve).
 function(mindstep_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} mindstep_test_support GTest::gtest GTest::gtest_main mindstep_options)
   if(NOT ARG_TIMEOUT)
@@ -10,6 +11,9 @@ function(mindstep_add_test name)
   set(props TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "MINDSTEP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   if(ARG_LABELS)
     list(APPEND props LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_RUN_SERIAL)
+    list(APPEND props RUN_SERIAL TRUE)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()

@@ -489,7 +489,21 @@ void WholeBodyQp::update(const plant::FloatingBaseState& state, const FsmOutput&
                               x_lower,
                               x_upper};
   const auto t_solve = std::chrono::steady_clock::now();
-  const qp::QpResult& result = solver.solve(problem);
+  const qp::QpResult* solved = &solver.solve(problem);
+  out.dampers_relaxed = false;
+  if (!solved->optimal() && m_in > n) {
+    // The damper rows can contradict the torque limits (a link already inside its safety
+    // distance asks for more separating acceleration than the motors give). Holding a stale
+    // torque through a dynamic phase drops the robot, so the tick is solved again with the torque
+    // limits only: collision avoidance is lost for one tick instead of control.
+    const int iterations = solved->iterations();
+    const qp::QpProblem relaxed{H,          g,           A_eq,       b_eq,   C_.topLeftCorner(n, nx),
+                                c_lower_.head(n), c_upper_.head(n), x_lower, x_upper};
+    solved = &solver.solve(relaxed);
+    out.iterations_relaxed_first = iterations;
+    out.dampers_relaxed = true;
+  }
+  const qp::QpResult& result = *solved;
   out.solve_time = seconds_since(t_solve);
   out.qp_status = result.status();
   out.iterations = result.iterations();

@@ -182,6 +182,10 @@ struct WholeBodyQpOutput {
   const std::string* scene_closest_link = nullptr;
   const std::string* scene_closest_body = nullptr;
   int iterations = 0;
+  /// The full QP was infeasible and this tick was solved without the collision-damper rows
+  /// (torque limits only); iterations_relaxed_first: iterations of the failed first solve.
+  bool dampers_relaxed = false;
+  int iterations_relaxed_first = 0;
   double solve_time = 0.0;  ///< s, QP solve only
   double tick_time = 0.0;   ///< s, model update + assembly + solve
   double objective = 0.0;

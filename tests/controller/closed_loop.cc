@@ -30,6 +30,7 @@ void ClosedLoop::step(int command) {
   in.command = command;
   controller.update(in, out);
   if (out.status != ControllerStatus::kOk) ++failures;
+  if (out.qp.dampers_relaxed) ++relaxed;
   max_iterations = std::max(max_iterations, out.qp.iterations);
   max_tick_time = std::max(max_tick_time, out.tick_time);
   if (out.fsm.moving_surface >= 0) {

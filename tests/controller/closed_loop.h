@@ -34,6 +34,7 @@ struct ClosedLoop {
 
   // Statistics over the run.
   int failures = 0;               ///< ticks whose status was not kOk
+  int relaxed = 0;                ///< ticks solved without the collision dampers
   double max_tilt = 0.0;          ///< rad, base z axis to vertical
   double max_penetration = 0.0;   ///< m, deepest robot surface into the scene
   double max_moving_error = 0.0;  ///< m, moving link to its shaped target

@@ -20,3 +20,13 @@ if(TARGET mindstep-decoder)
   target_compile_definitions(decoder_cli_test PRIVATE MINDSTEP_DECODER_EXE="$<TARGET_FILE:mindstep-decoder>")
   add_dependencies(decoder_cli_test mindstep-decoder)
 endif()
+
+if(TARGET mindstep-plant AND TARGET mindstep-controller)
+  # Two lockstep climbs (~10 s wall each) and one real-time climb (~18 s), alone on the machine:
+  # the real-time plant and controller need a core each.
+  mindstep_add_test(stair_climb_loopback_test SOURCES stair_climb_loopback_test.cc TIMEOUT 400 RUN_SERIAL)
+  target_compile_definitions(stair_climb_loopback_test PRIVATE
+    MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
+    MINDSTEP_CONTROLLER_EXE="$<TARGET_FILE:mindstep-controller>")
+  add_dependencies(stair_climb_loopback_test mindstep-plant mindstep-controller)
+endif()

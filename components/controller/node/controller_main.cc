@@ -68,7 +68,8 @@ struct Summary {
   std::string outcome;  // done | stalled | not done | stopped
   double done_time = -1.0;
   double end_time = 0.0;
-  std::uint64_t ticks = 0, failures = 0, bad_states = 0, commands_applied = 0, commands_clipped = 0;
+  std::uint64_t ticks = 0, failures = 0, relaxed = 0, bad_states = 0, commands_applied = 0,
+                commands_clipped = 0;
   double tick_mean_us = 0.0, tick_max_us = 0.0;
   int qp_iterations_max = 0;
   std::string stall_report;
@@ -82,8 +83,9 @@ void write_summary(const std::filesystem::path& file, const Summary& s,
   if (f == nullptr) throw std::runtime_error(file.string() + ": cannot write the run summary");
   std::fprintf(f, "outcome: %s\ndone_time: %.6f\nend_time: %.6f\nplan_state: %d\n", s.outcome.c_str(),
                s.done_time, s.end_time, out.fsm.target_state);
-  std::fprintf(f, "ticks: %llu\nfailures: %llu\nbad_states: %llu\n", (unsigned long long)s.ticks,
-               (unsigned long long)s.failures, (unsigned long long)s.bad_states);
+  std::fprintf(f, "ticks: %llu\nfailures: %llu\nrelaxed: %llu\nbad_states: %llu\n",
+               (unsigned long long)s.ticks, (unsigned long long)s.failures,
+               (unsigned long long)s.relaxed, (unsigned long long)s.bad_states);
   std::fprintf(f, "commands_applied: %llu\ncommands_clipped: %llu\nwaypoint_height: %.6f\n",
                (unsigned long long)s.commands_applied, (unsigned long long)s.commands_clipped,
                out.fsm.waypoint_height);
@@ -168,7 +170,13 @@ int run(runtime::ComponentContext& ctx) {
   const auto start_deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg.start_timeout_s);
   if (!cfg.plan_file.empty()) {
-    plan = controller::load_contact_plan(cfg.plan_file);
+    try {
+      plan = controller::load_contact_plan(cfg.plan_file);
+      controller::validate_contact_plan(plan, model, scene, cfg.plan_file.filename().string());
+    } catch (const std::exception& e) {
+      // A bad plan file is a configuration error (exit code 2), like a bad key.
+      throw common::ConfigError(std::string("controller.plan_file: ") + e.what());
+    }
   } else {
     spdlog::info("waiting for a contact plan on '{}'", runtime::topics::kContactPlan.name);
     std::unique_lock lock(inbox.mutex);
@@ -213,12 +221,26 @@ int run(runtime::ComponentContext& ctx) {
     int command = 0;
     {
       std::unique_lock lock(inbox.mutex);
+      const auto waiting_since = std::chrono::steady_clock::now();
+      bool lost = false;
       while (inbox.states.empty() && !runtime::Shutdown::requested()) {
         if (first && std::chrono::steady_clock::now() > start_deadline) {
           throw std::runtime_error("no robot state from '" + cfg.robot_id + "' within controller.start_timeout_s = " +
                                    std::to_string(cfg.start_timeout_s) + " s");
         }
+        if (!first && std::chrono::steady_clock::now() - waiting_since >
+                          std::chrono::duration<double>(cfg.state_timeout_s)) {
+          lost = true;
+          break;
+        }
         inbox.cv.wait_for(lock, std::chrono::milliseconds(50));
+      }
+      if (lost) {
+        spdlog::error("robot state stream lost: no state for controller.state_timeout_s = {} s after t = {:.3f} s",
+                      cfg.state_timeout_s, summary.end_time);
+        summary.outcome = "state lost";
+        exit_code = 1;
+        break;
       }
       if (inbox.states.empty()) break;
       state_msg = std::move(inbox.states.front());
@@ -278,7 +300,14 @@ int run(runtime::ComponentContext& ctx) {
     wbc.update(in, out);
 
     ++summary.ticks;
-    if (out.status != controller::ControllerStatus::kOk) ++summary.failures;
+    if (out.qp.dampers_relaxed && summary.relaxed++ < 10) {
+      spdlog::warn("t = {:.3f} s: QP infeasible with the collision dampers ({} iterations), solved without them",
+                   in.time, out.qp.iterations_relaxed_first);
+    }
+    if (out.status != controller::ControllerStatus::kOk && summary.failures++ < 10) {
+      spdlog::warn("t = {:.3f} s: {} (QP {}, {} iterations); the last torque is held", in.time,
+                   controller::to_string(out.status), qp::to_string(out.qp.qp_status), out.qp.iterations);
+    }
     tick_sum_us += out.tick_time * 1e6;
     summary.tick_max_us = std::max(summary.tick_max_us, out.tick_time * 1e6);
     summary.qp_iterations_max = std::max(summary.qp_iterations_max, out.qp.iterations);
@@ -381,12 +410,12 @@ int run(runtime::ComponentContext& ctx) {
   {
     std::lock_guard lock(inbox.mutex);
     spdlog::info(
-        "summary: {} — plan '{}' state {}/{}, {} at t = {:.3f} s; {} ticks ({} failed), tick mean {:.0f} us max "
+        "summary: {} — plan '{}' state {}/{}, {} at t = {:.3f} s; {} ticks ({} failed, {} without dampers), tick mean {:.0f} us max "
         "{:.0f} us, QP iterations max {}; states received {} (dropped {}), decoder outputs {}, commands "
         "applied {} (clipped {}); CoM [{:.3f}, {:.3f}, {:.3f}] m",
         summary.outcome, plan.plan_id, out.fsm.target_state, plan.states.size() - 1,
         summary.done_time >= 0 ? "done" : "ended", summary.done_time >= 0 ? summary.done_time : summary.end_time,
-        summary.ticks, summary.failures, summary.tick_mean_us, summary.tick_max_us, summary.qp_iterations_max,
+        summary.ticks, summary.failures, summary.relaxed, summary.tick_mean_us, summary.tick_max_us, summary.qp_iterations_max,
         inbox.states_received, inbox.states_dropped, inbox.decoder_outputs, commands_applied, commands_clipped,
         com.x(), com.y(), com.z());
   }

@@ -46,6 +46,8 @@ ControllerNodeConfig read_controller_node_config(common::ConfigNode& root) {
   s.get("exit_after_done_s", c.exit_after_done_s);
   s.get("give_up_after_s", c.give_up_after_s);
   s.get("start_timeout_s", c.start_timeout_s);
+  s.get("state_timeout_s", c.state_timeout_s);
+  if (!(c.state_timeout_s > 0)) throw common::ConfigError(s.where("state_timeout_s") + "expected > 0");
   std::string summary;
   s.get("summary_file", summary);
   c.summary_file = summary;  // an output: relative to the working directory

@@ -32,6 +32,9 @@ struct ControllerNodeConfig {
   double give_up_after_s = 0.0;
   /// How long to wait for the first robot state (and the plan), s.
   double start_timeout_s = 30.0;
+  /// After the first state: the robot-state stream counts as lost (exit 1 with the summary) when
+  /// no state arrives for this long, s (wall clock).
+  double state_timeout_s = 5.0;
   /// Written at the end: outcome, timings and the final measured pose (key: value lines).
   std::filesystem::path summary_file;
   WholeBodyControllerConfig core;
