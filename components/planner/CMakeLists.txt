@@ -1,11 +1,14 @@
 # Multi-contact planner core (DDS-free): the posture generator (IK + static equilibrium with
-# friction pyramids, joint/torque limits, FCL collision margins) solved with Ceres.
+# friction pyramids, joint/torque limits, FCL collision margins) solved with Ceres, and the
+# contact-transition search whose output is the controller's ContactPlan.
 add_library(mindstep_planner STATIC
   friction_cone.cc
   static_torques.cc
   collision_checker.cc
-  posture_generator.cc)
+  posture_generator.cc
+  contact_state.cc
+  contact_planner.cc)
 target_include_directories(mindstep_planner PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_link_libraries(mindstep_planner
-  PUBLIC mindstep_robot Eigen3::Eigen
+  PUBLIC mindstep_robot mindstep_controller Eigen3::Eigen
   PRIVATE fcl Ceres::ceres mindstep_options)

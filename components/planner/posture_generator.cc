@@ -200,9 +200,9 @@ template <typename Functor>
 class FiniteDiffCost : public ceres::CostFunction {
  public:
   FiniteDiffCost(std::unique_ptr<Functor> functor, int num_residuals, std::vector<int> blocks,
-                 double step)
-      : functor_(std::move(functor)), step_(step), plus_(static_cast<std::size_t>(num_residuals)),
-        minus_(plus_.size()) {
+                 double step, bool central)
+      : functor_(std::move(functor)), step_(step), central_(central),
+        plus_(static_cast<std::size_t>(num_residuals)), minus_(plus_.size()) {
     set_num_residuals(num_residuals);
     *mutable_parameter_block_sizes() = std::move(blocks);
     int largest = 0;
@@ -234,15 +234,19 @@ class FiniteDiffCost : public ceres::CostFunction {
         if (!(*functor_)(params.data(), plus_.data())) {
           return false;
         }
-        scratch_[static_cast<std::size_t>(c)] = x0 - step_;
-        if (!(*functor_)(params.data(), minus_.data())) {
-          return false;
+        if (central_) {
+          scratch_[static_cast<std::size_t>(c)] = x0 - step_;
+          if (!(*functor_)(params.data(), minus_.data())) {
+            return false;
+          }
         }
         scratch_[static_cast<std::size_t>(c)] = x0;
+        // Forward differences reuse the residuals at x: half the evaluations, O(step) error.
+        const double* lower = central_ ? minus_.data() : r;
+        const double span = central_ ? 2.0 * step_ : step_;
         for (int i = 0; i < m; ++i) {
-          jac[b][i * sizes[b] + c] = (plus_[static_cast<std::size_t>(i)] -
-                                      minus_[static_cast<std::size_t>(i)]) /
-                                     (2.0 * step_);
+          jac[b][i * sizes[b] + c] =
+              (plus_[static_cast<std::size_t>(i)] - lower[i]) / span;
         }
       }
       params[b] = x[b];
@@ -253,6 +257,7 @@ class FiniteDiffCost : public ceres::CostFunction {
  private:
   std::unique_ptr<Functor> functor_;
   double step_;
+  bool central_;
   mutable std::vector<double> plus_, minus_, scratch_;
   mutable std::vector<const double*> params_;
 };
@@ -284,6 +289,7 @@ void PostureGeneratorConfig::validate() const {
     throw std::invalid_argument("PostureGeneratorConfig.max_iterations = " +
                                 std::to_string(max_iterations) + ": expected >= 1");
   }
+  positive("function_tolerance", function_tolerance);
   positive("tolerance_position", tolerance_position);
   positive("tolerance_orientation", tolerance_orientation);
   positive("tolerance_force", tolerance_force);
@@ -383,6 +389,21 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts) cons
 
 PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
                                       const Posture& initial) const {
+  return solve(contacts, initial, std::vector<bool>(contacts.size(), true));
+}
+
+PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
+                                      const Posture& initial,
+                                      const std::vector<bool>& loaded) const {
+  if (loaded.size() != contacts.size()) {
+    throw std::invalid_argument("PostureGenerator::solve: 'loaded' has " +
+                                std::to_string(loaded.size()) + " entries for " +
+                                std::to_string(contacts.size()) + " contacts");
+  }
+  if (!contacts.empty() && std::find(loaded.begin(), loaded.end(), true) == loaded.end()) {
+    throw std::invalid_argument(
+        "PostureGenerator::solve: no loaded contact, nothing could hold the robot");
+  }
   const auto start = std::chrono::steady_clock::now();
   const int n = static_cast<int>(tree_.num_actuated());
   if (initial.joints.size() != n) {
@@ -408,20 +429,69 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
   // Edge weights are squares of the parameters: nonnegative by construction. (Ceres' projection
   // of LM steps onto bounds stalls when most of the 16 weights per contact sit at zero.) Start
   // with the weight shared evenly over all edges.
+  const auto num_loaded =
+      static_cast<double>(std::count(loaded.begin(), loaded.end(), true));
   std::vector<Eigen::VectorXd> w(
       k, Eigen::VectorXd::Constant(kWeightsPerContact,
-                                   std::sqrt(1.0 / static_cast<double>(kWeightsPerContact * k))));
+                                   std::sqrt(1.0 / (kWeightsPerContact * num_loaded))));
+  for (std::size_t i = 0; i < k; ++i) {
+    if (!loaded[i]) {
+      w[i].setZero();  // held constant below: an unloaded contact exerts no force
+    }
+  }
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = config_.max_iterations;
-  options.function_tolerance = 1e-10;
+  options.function_tolerance = config_.function_tolerance;
   options.gradient_tolerance = 1e-12;
   options.parameter_tolerance = 1e-12;
   options.logging_type = ceres::SILENT;
   options.num_threads = 1;
 
   PostureResult result;
+  // The result at the current parameters (also the early-exit test of stop_when_feasible).
+  auto assemble = [&] {
+    result.forces.clear();
+    result.posture.base = base_from_params(base.data());
+    result.posture.joints = q;
+    const double weight = ctx.weight;
+    for (std::size_t i = 0; i < k; ++i) {
+      const ContactData& c = ctx.contacts[i];
+      for (std::size_t corner = 0; corner < 4; ++corner) {
+        CornerForce cf;
+        cf.contact = i;
+        cf.link = c.link;
+        for (std::size_t e = 0; e < kEdgesPerCorner; ++e) {
+          const double s = w[i][static_cast<Eigen::Index>(corner * kEdgesPerCorner + e)];
+          cf.force += weight * s * s * c.edges[e];
+        }
+        result.forces.push_back(cf);
+      }
+    }
+    std::vector<Eigen::Isometry3d> poses(tree_.num_links());
+    tree_.forward(result.posture.base, q, poses);
+    for (std::size_t i = 0; i < result.forces.size(); ++i) {
+      CornerForce& cf = result.forces[i];
+      cf.point = poses[cf.link] * ctx.contacts[cf.contact].corners_in_link[i % 4];
+    }
+    result.residuals = evaluate(contacts, result.posture, result.forces);
+    result.torques.resize(n);
+    std::vector<PointForce> pf;
+    for (const CornerForce& cf : result.forces) {
+      pf.push_back({cf.link, cf.point, cf.force});
+    }
+    torques_.compute(poses, pf, result.torques);
+    const PostureResiduals& r = result.residuals;
+    result.feasible = r.contact_position <= config_.tolerance_position &&
+                      r.contact_orientation <= config_.tolerance_orientation &&
+                      r.equilibrium_force <= config_.tolerance_force &&
+                      r.equilibrium_moment <= config_.tolerance_moment &&
+                      r.friction_violation <= config_.tolerance_force &&
+                      r.joint_limit <= 1e-9 && r.torque_limit <= config_.tolerance_torque &&
+                      r.min_distance >= -config_.tolerance_penetration;
+  };
+  bool assembled = false;
   // Stage 1 reaches the contacts and equilibrium; stage 2 adds the collision hinges, whose
   // signed-distance gradients are only informative near a sensible posture.
   for (int stage = 0; stage < 3; ++stage) {
@@ -432,13 +502,17 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
       problem.SetParameterLowerBound(q.data(), j, lower_[j]);
       problem.SetParameterUpperBound(q.data(), j, upper_[j]);
     }
-    for (Eigen::VectorXd& wc : w) {
-      problem.AddParameterBlock(wc.data(), kWeightsPerContact);
+    for (std::size_t i = 0; i < k; ++i) {
+      problem.AddParameterBlock(w[i].data(), kWeightsPerContact);
+      if (!loaded[i]) {
+        problem.SetParameterBlockConstant(w[i].data());
+      }
     }
     {
       problem.AddResidualBlock(
           new FiniteDiffCost<ContactFunctor>(std::make_unique<ContactFunctor>(ctx),
-                                             static_cast<int>(6 * k), {kBaseSize, n}, kSmoothStep),
+                                             static_cast<int>(6 * k), {kBaseSize, n}, kSmoothStep,
+                                             config_.central_differences),
           nullptr, {base.data(), q.data()});
     }
     {
@@ -450,14 +524,16 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
       }
       problem.AddResidualBlock(
           new FiniteDiffCost<StaticsFunctor>(std::make_unique<StaticsFunctor>(ctx), 6 + n,
-                                             std::move(sizes), kSmoothStep),
+                                             std::move(sizes), kSmoothStep,
+                                             config_.central_differences),
           nullptr, blocks);
     }
     if (stage >= 1 && !ctx.active_pairs.empty()) {
       problem.AddResidualBlock(
           new FiniteDiffCost<CollisionFunctor>(std::make_unique<CollisionFunctor>(ctx),
                                                static_cast<int>(ctx.active_pairs.size()),
-                                               {kBaseSize, n}, kDistanceStep),
+                                               {kBaseSize, n}, kDistanceStep,
+                                               config_.central_differences),
           nullptr, {base.data(), q.data()});
     }
     if (config_.weight_posture > 0.0) {
@@ -473,45 +549,21 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
     ceres::Solve(options, &problem, &summary);
     result.iterations += static_cast<int>(summary.iterations.size());
     result.solver_report += (stage == 0 ? "stage 1: " : "; stage " + std::to_string(stage + 1) + ": ") + summary.BriefReport();
-  }
-
-  result.posture.base = base_from_params(base.data());
-  result.posture.joints = q;
-  const double weight = ctx.weight;
-  for (std::size_t i = 0; i < k; ++i) {
-    const ContactData& c = ctx.contacts[i];
-    for (std::size_t corner = 0; corner < 4; ++corner) {
-      CornerForce cf;
-      cf.contact = i;
-      cf.link = c.link;
-      for (std::size_t e = 0; e < kEdgesPerCorner; ++e) {
-        const double s = w[i][static_cast<Eigen::Index>(corner * kEdgesPerCorner + e)];
-        cf.force += weight * s * s * c.edges[e];
+    if (config_.stop_when_feasible) {
+      // Done once feasible with no collision hinge active: the later stages would only trade
+      // the reference-posture term against hinges that are all zero.
+      assemble();
+      assembled = true;
+      if (result.feasible && (stage >= 1 || result.residuals.min_distance >= config_.collision_margin)) {
+        break;
       }
-      result.forces.push_back(cf);
+      assembled = stage == 2;
     }
   }
-  std::vector<Eigen::Isometry3d> poses(tree_.num_links());
-  tree_.forward(result.posture.base, q, poses);
-  for (std::size_t i = 0; i < result.forces.size(); ++i) {
-    CornerForce& cf = result.forces[i];
-    cf.point = poses[cf.link] * ctx.contacts[cf.contact].corners_in_link[i % 4];
+
+  if (!assembled) {
+    assemble();
   }
-  result.residuals = evaluate(contacts, result.posture, result.forces);
-  result.torques.resize(n);
-  std::vector<PointForce> pf;
-  for (const CornerForce& cf : result.forces) {
-    pf.push_back({cf.link, cf.point, cf.force});
-  }
-  torques_.compute(poses, pf, result.torques);
-  const PostureResiduals& r = result.residuals;
-  result.feasible = r.contact_position <= config_.tolerance_position &&
-                    r.contact_orientation <= config_.tolerance_orientation &&
-                    r.equilibrium_force <= config_.tolerance_force &&
-                    r.equilibrium_moment <= config_.tolerance_moment &&
-                    r.friction_violation <= config_.tolerance_force &&
-                    r.joint_limit <= 1e-9 && r.torque_limit <= config_.tolerance_torque &&
-                    r.min_distance >= -config_.tolerance_penetration;
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

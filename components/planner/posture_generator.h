@@ -45,6 +45,14 @@ struct PostureGeneratorConfig {
   /// twice with the collision hinges added, the restart recovering from stalls at the
   /// non-smooth box-box distances).
   int max_iterations = 200;
+  /// Ceres' relative cost-decrease stop of each stage.
+  double function_tolerance = 1e-10;
+  /// Stop after a stage whose result is feasible with no collision pair within the margin (after
+  /// stage 1) or after stage 2, instead of always running the three stages (the planner's
+  /// search: a feasible posture is all it needs, the rest only polishes the reference term).
+  bool stop_when_feasible = false;
+  /// Central finite differences for the Jacobians (false: forward, half the evaluations).
+  bool central_differences = true;
   /// Feasibility tolerances applied to the reported residuals.
   double tolerance_position = 1e-3;      ///< m
   double tolerance_orientation = 1e-2;   ///< rad
@@ -105,6 +113,13 @@ class PostureGenerator {
   /// its residuals.
   PostureResult solve(const std::vector<Contact>& contacts) const;
   PostureResult solve(const std::vector<Contact>& contacts, const Posture& initial) const;
+  /// As above, but only the contacts with `loaded[i]` true carry force: the others are realized
+  /// kinematically and must hold no load. The planner's "add contact" states use this (paper
+  /// Figure 5): the new contact touches its surface while the previous contacts still hold the
+  /// whole weight, so the controller can move the link there with the CoM of this posture.
+  /// Throws std::invalid_argument when `loaded` has the wrong size or no contact is loaded.
+  PostureResult solve(const std::vector<Contact>& contacts, const Posture& initial,
+                      const std::vector<bool>& loaded) const;
 
   /// Residuals of a given posture and corner forces for `contacts` (used by solve()).
   PostureResiduals evaluate(const std::vector<Contact>& contacts, const Posture& posture,

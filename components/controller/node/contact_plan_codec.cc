@@ -52,36 +52,58 @@ ContactPlan plan_from_message(const msg::ContactPlan& in) {
   return plan;
 }
 
+namespace {
+
+// Bounded IDL strings: a longer value is an error naming the field, never silently cut.
+template <std::size_t N>
+void set_bounded(eprosima::fastrtps::fixed_string<N>& out, const std::string& value,
+                 const std::string& field) {
+  if (value.size() > N) {
+    throw std::invalid_argument("ContactPlan message: " + field + " '" + value +
+                                "' is longer than " + std::to_string(N) + " characters");
+  }
+  out = value;
+}
+
+}  // namespace
+
 void plan_to_message(const ContactPlan& plan, msg::ContactPlan& out) {
   if (plan.states.size() > msg::MAX_PLAN_STATES || plan.joint_names.size() > msg::MAX_JOINTS) {
-    throw std::length_error("plan '" + plan.plan_id + "': " + std::to_string(plan.states.size()) +
-                            " states / " + std::to_string(plan.joint_names.size()) +
-                            " joints exceed the IDL bounds (MAX_PLAN_STATES, MAX_JOINTS)");
+    throw std::invalid_argument("ContactPlan message: " + std::to_string(plan.states.size()) +
+                                " states / " + std::to_string(plan.joint_names.size()) +
+                                " joints exceed the IDL bounds (" +
+                                std::to_string(msg::MAX_PLAN_STATES) + " / " +
+                                std::to_string(msg::MAX_JOINTS) + ")");
   }
-  for (const PlanState& s : plan.states) {
-    if (s.contacts.size() > msg::MAX_CONTACTS) {
-      throw std::length_error("plan '" + plan.plan_id + "': a state has " +
-                              std::to_string(s.contacts.size()) + " contacts (MAX_CONTACTS)");
-    }
-  }
-  out.plan_id(plan.plan_id);
-  out.robot(plan.robot);
-  out.scene(plan.scene);
+  set_bounded(out.plan_id(), plan.plan_id, "plan_id");
+  set_bounded(out.robot(), plan.robot, "robot");
+  set_bounded(out.scene(), plan.scene, "scene");
   out.joint_names().clear();
-  for (const std::string& j : plan.joint_names) out.joint_names().push_back(j);
+  for (const std::string& j : plan.joint_names) {
+    out.joint_names().emplace_back();
+    set_bounded(out.joint_names().back(), j, "joint name");
+  }
   out.complete(plan.complete);
-  out.report(plan.report.substr(0, 500));
+  // The report is free text for people: cut, and marked as cut, at the IDL bound.
+  std::string report = plan.report;
+  if (report.size() > 512) report = report.substr(0, 509) + "...";
+  out.report() = report;
   out.states().clear();
   for (const PlanState& s : plan.states) {
+    if (s.contacts.size() > msg::MAX_CONTACTS) {
+      throw std::invalid_argument("ContactPlan message: a state has " +
+                                  std::to_string(s.contacts.size()) + " contacts, the IDL holds " +
+                                  std::to_string(msg::MAX_CONTACTS));
+    }
     msg::PlanState m;
     m.transition(s.transition == TransitionType::Initial         ? msg::TRANSITION_INITIAL
                  : s.transition == TransitionType::RemoveContact ? msg::TRANSITION_REMOVE_CONTACT
                                                                  : msg::TRANSITION_ADD_CONTACT);
-    m.moved_surface(s.moved_surface);
+    set_bounded(m.moved_surface(), s.moved_surface, "moved_surface");
     for (const ContactPlacement& c : s.contacts) {
       msg::ContactPlacement p;
-      p.robot_surface(c.robot_surface);
-      p.scene_surface(c.scene_surface);
+      set_bounded(p.robot_surface(), c.robot_surface, "robot_surface");
+      set_bounded(p.scene_surface(), c.scene_surface, "scene_surface");
       p.x(c.x);
       p.y(c.y);
       p.yaw(c.yaw);
@@ -93,7 +115,7 @@ void plan_to_message(const ContactPlan& plan, msg::ContactPlan& out) {
     m.joint_position().assign(s.joint_position.data(),
                               s.joint_position.data() + s.joint_position.size());
     m.com({s.com.x(), s.com.y(), s.com.z()});
-    out.states().push_back(m);
+    out.states().push_back(std::move(m));
   }
 }
 

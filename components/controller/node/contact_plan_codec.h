@@ -13,7 +13,9 @@ namespace mindstep::controller {
 /// unknown transition value or a joint count that differs from joint_names.
 ContactPlan plan_from_message(const msg::ContactPlan& in);
 
-/// Fills a plan message (sizes must fit the IDL bounds: throws std::length_error otherwise).
+/// Fills a plan message (all but publish_time_ns). Throws std::invalid_argument naming the field
+/// when the plan exceeds a bound of the IDL (a report longer than 512 characters is cut with
+/// "...", being free text).
 void plan_to_message(const ContactPlan& plan, msg::ContactPlan& out);
 
 }  // namespace mindstep::controller

@@ -152,17 +152,29 @@ int run(runtime::ComponentContext& ctx) {
        },
        {},
        {}});
+  // Without a plan file the controller asks the planner: a PlanRequest (keyed by the controller
+  // id) from the scene's initial contacts to the scene's goal, answered by the ContactPlan of the
+  // same id (transient-local both ways, so start order does not matter).
   std::optional<runtime::Reader<msg::ContactPlanPubSubType>> plan_reader;
+  std::optional<runtime::Writer<msg::PlanRequestPubSubType>> request_writer;
   if (cfg.plan_file.empty()) {
     plan_reader.emplace(participant, runtime::topics::kContactPlan,
                         runtime::Reader<msg::ContactPlanPubSubType>::Callbacks{
                             [&](const msg::ContactPlan& p, const auto&) {
+                              if (p.plan_id().to_string() != cfg.controller_id) return;
                               std::lock_guard lock(inbox.mutex);
-                              if (!inbox.plan) inbox.plan = p;  // the first plan is executed
+                              if (!inbox.plan) inbox.plan = p;  // the first answer is executed
                               inbox.cv.notify_all();
                             },
                             {},
                             {}});
+    request_writer.emplace(participant, runtime::topics::kPlanRequest);
+    msg::PlanRequest request;
+    request.request_id(cfg.controller_id);
+    request.scene(scene.name);
+    request.use_scene_initial_state(true);
+    request.publish_time_ns(common::wall_time_ns());
+    request_writer->write(request);
   }
 
   // The plan: from its file, or the first one the planner publishes.
@@ -189,6 +201,12 @@ int run(runtime::ComponentContext& ctx) {
       inbox.cv.wait_for(lock, std::chrono::milliseconds(50));
     }
     plan = controller::plan_from_message(*inbox.plan);
+    if (plan.states.empty()) {
+      throw std::runtime_error("the planner returned no plan for '" + scene.name + "': " + plan.report);
+    }
+    controller::validate_contact_plan(plan, model, scene, "planned '" + plan.plan_id + "'");
+    spdlog::info("plan received from the planner: {} states{}", plan.states.size(),
+                 plan.complete ? "" : " (partial)");
   }
   if (!plan.complete) {
     spdlog::warn("plan '{}' is partial (the planner did not reach the goal): {}", plan.plan_id,

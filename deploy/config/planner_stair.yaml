@@ -1,0 +1,22 @@
+# The multi-contact planner process for the stair-climbing job: answers PlanRequest on
+# mindstep/planner/request with a ContactPlan on mindstep/planner/plan (reliable, transient-local),
+# scenes looked up by name in models/scenes. Paths of inputs are relative to this file; the
+# output file is relative to the working directory.
+planner:
+  robot: ../../models/hrp2/robot.yaml
+  scenes_dir: ../../models/scenes
+  output_file: planned_plan.yaml
+  ack_timeout_s: 2.0
+  search:
+    # Budget: a query never runs past these (about 0.3-1.5 s per posture-generator call).
+    max_posture_calls: 60
+    max_expansions: 100
+    samples_per_surface: 6
+    seed: 1
+    max_contacts: 3
+    robot_surfaces: [LeftSole, RightSole, LeftPalm, RightPalm]
+    # A goal contact is reached within 0.15 m / 0.2 rad of its placement (Figure 5's feet land
+    # 0.10 m behind the middle of the step top).
+    goal_tolerance: 0.15
+    goal_yaw_tolerance: 0.2
+    heuristic_weight: 2.0

@@ -1,0 +1,245 @@
+// The contact-transition search on the project's scenes. Every plan is checked independently of
+// the planner: validate_contact_plan (the controller's own rules), and every posture re-checked by
+// plan_check.h (fresh kinematics for the contacts and the CoM, NNLS for static equilibrium over the
+// contacts that carry load, fresh FCL distances, URDF joint limits). The stair plan must have
+// Figure 5's transition types in order.
+#include "planner/contact_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "plan_check.h"
+#include "support/shared_data.h"
+
+namespace mindstep::planner {
+namespace {
+
+using controller::TransitionType;
+
+robot::RobotModel load_hrp2() {
+  return robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
+}
+
+robot::Scene load(const std::string& name, const robot::RobotModel& model) {
+  return robot::load_scene(mindstep::test::source_dir() / ("models/scenes/" + name + ".yaml"),
+                           model);
+}
+
+/// Every state of `result` against the robot, the scene and the goal, independently.
+void expect_valid_plan(const PlanningResult& result, const robot::RobotModel& model,
+                       const robot::Scene& scene) {
+  const controller::ContactPlan& plan = result.plan;
+  ASSERT_FALSE(plan.states.empty());
+  EXPECT_NO_THROW(controller::validate_contact_plan(plan, model, scene, "planned"));
+  ASSERT_EQ(result.loaded.size(), plan.states.size());
+  for (std::size_t i = 0; i < plan.states.size(); ++i) {
+    SCOPED_TRACE("state " + std::to_string(i) + " (" +
+                 controller::transition_name(plan.states[i].transition) + " " +
+                 plan.states[i].moved_surface + ")");
+    const controller::PlanState& s = plan.states[i];
+    // An added contact carries no load in the state that adds it: the previous contacts hold the
+    // robot while the controller moves the link (Figure 5).
+    for (std::size_t k = 0; k < s.contacts.size(); ++k) {
+      const bool added = s.transition == TransitionType::AddContact &&
+                         s.contacts[k].robot_surface == s.moved_surface;
+      EXPECT_EQ(result.loaded[i][k], !added);
+    }
+    const test::PostureCheck c = test::check_state_posture(model, scene, s, result.loaded[i]);
+    EXPECT_LT(c.position, 1e-3);
+    EXPECT_LT(c.normal_dot, -0.9999);
+    EXPECT_LT(c.yaw, 1e-2);
+    EXPECT_LT(c.nnls_force, 1.0);
+    EXPECT_LT(c.nnls_moment, 0.5);
+    EXPECT_GT(c.min_distance, 0.0) << c.closest;
+    EXPECT_LE(c.joint_limit, 1e-9);
+    EXPECT_LT((c.com - s.com).norm(), 1e-9);
+    EXPECT_LT(result.postures[i].residuals.torque_limit, 1.0);
+  }
+}
+
+std::vector<TransitionType> transitions(const controller::ContactPlan& plan) {
+  std::vector<TransitionType> t;
+  for (const controller::PlanState& s : plan.states) t.push_back(s.transition);
+  return t;
+}
+
+class ContactPlannerTest : public ::testing::Test {
+ protected:
+  robot::RobotModel model = load_hrp2();
+};
+
+TEST_F(ContactPlannerTest, StairFollowsFigure5) {
+  const robot::Scene scene = load("stair", model);
+  const ContactPlanner planner(model, scene);
+  const PlanningResult r = planner.plan("stair");
+  std::cout << r.plan.report << "\n";
+  for (const std::string& line : r.trace) std::cout << line << "\n";
+  ASSERT_TRUE(r.plan.complete) << r.plan.report;
+  expect_valid_plan(r, model, scene);
+  // Figure 5: weight onto one foot (remove), that foot... the free foot onto the step (add),
+  // weight onto it (remove the other), the other foot onto the step (add).
+  const std::vector<TransitionType> figure5{TransitionType::Initial, TransitionType::RemoveContact,
+                                            TransitionType::AddContact,
+                                            TransitionType::RemoveContact,
+                                            TransitionType::AddContact};
+  EXPECT_EQ(transitions(r.plan), figure5);
+  ASSERT_EQ(r.plan.states.size(), 5u);
+  // The foot lifted first is the one put on the step, then the other follows.
+  EXPECT_EQ(r.plan.states[1].moved_surface, r.plan.states[2].moved_surface);
+  EXPECT_EQ(r.plan.states[3].moved_surface, r.plan.states[4].moved_surface);
+  EXPECT_NE(r.plan.states[1].moved_surface, r.plan.states[3].moved_surface);
+  for (const controller::ContactPlacement& c : r.plan.states.back().contacts) {
+    EXPECT_EQ(c.scene_surface, "step_top");
+  }
+  EXPECT_EQ(r.posture_calls, r.explored + r.infeasible + r.polished);
+}
+
+TEST_F(ContactPlannerTest, FlightOfThreeStairs) {
+  const robot::Scene scene = load("three_stairs", model);
+  const ContactPlanner planner(model, scene);
+  const PlanningResult r = planner.plan("three_stairs");
+  std::cout << r.plan.report << "\n";
+  for (const std::string& line : r.trace) std::cout << line << "\n";
+  ASSERT_TRUE(r.plan.complete) << r.plan.report;
+  expect_valid_plan(r, model, scene);
+  // Transitions alternate remove / add and both soles end on the top tread.
+  for (std::size_t i = 1; i < r.plan.states.size(); ++i) {
+    EXPECT_EQ(r.plan.states[i].transition, i % 2 == 1 ? TransitionType::RemoveContact
+                                                      : TransitionType::AddContact);
+  }
+  for (const controller::ContactPlacement& c : r.plan.states.back().contacts) {
+    EXPECT_EQ(c.scene_surface, "step3_top");
+  }
+}
+
+TEST_F(ContactPlannerTest, HandrailStepWithTheHandOnTheRail) {
+  // The acyclic multi-contact scene: both soles onto the 0.30 m step and the left palm on the
+  // rail, anywhere along it (a request-style goal: NaN placement). The posture generator finds
+  // the step climbable by the legs alone (statically; so do 0.45 and 0.55 m steps), so the hand
+  // is part of the goal here rather than discovered as necessary.
+  const robot::Scene scene = load("handrail_step", model);
+  const ContactPlanner planner(model, scene);
+  ContactState goal = planner.scene_goal();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  goal.contacts.push_back({"LeftPalm", "rail_top", {nan, nan}, nan});
+  const PlanningResult r = planner.plan(planner.scene_initial_state(), planner.scene_posture(), goal,
+                                        "handrail");
+  std::cout << r.plan.report << "\n";
+  for (const std::string& line : r.trace) std::cout << line << "\n";
+  ASSERT_TRUE(r.plan.complete) << r.plan.report;
+  expect_valid_plan(r, model, scene);
+  const controller::PlanState& last = r.plan.states.back();
+  ASSERT_NE(last.find_contact("LeftPalm"), nullptr);
+  EXPECT_EQ(last.find_contact("LeftPalm")->scene_surface, "rail_top");
+  EXPECT_EQ(last.find_contact("LeftSole")->scene_surface, "step_top");
+  EXPECT_EQ(last.find_contact("RightSole")->scene_surface, "step_top");
+  // The palm is added by an "add" transition of its own, onto the rail.
+  bool palm_added = false;
+  for (const controller::PlanState& s : r.plan.states) {
+    palm_added |= s.transition == TransitionType::AddContact && s.moved_surface == "LeftPalm";
+  }
+  EXPECT_TRUE(palm_added);
+}
+
+TEST_F(ContactPlannerTest, UnreachableGoalIsReportedWithAPartialPlan) {
+  // The stair with its step raised to 0.80 m: far above what a leg can reach.
+  robot::Scene scene = load("stair", model);
+  for (robot::SceneBody& b : scene.bodies) {
+    if (b.name == "step") {
+      b.half_extents.z() = 0.4;
+      b.pose.translation().z() = 0.4;
+    }
+  }
+  for (robot::ContactSurface& s : scene.surfaces) {
+    if (s.name == "step_top") s.pose.translation().z() = 0.4;
+  }
+  ContactPlannerConfig config;
+  config.max_posture_calls = 8;
+  const ContactPlanner planner(model, scene, config);
+  const PlanningResult r = planner.plan("too_high");
+  std::cout << r.plan.report << "\n";
+  EXPECT_FALSE(r.plan.complete);
+  EXPECT_NE(r.plan.report.find("NOT reached"), std::string::npos) << r.plan.report;
+  EXPECT_NE(r.plan.report.find("LeftSole on step_top"), std::string::npos) << r.plan.report;
+  EXPECT_LE(r.posture_calls, config.max_posture_calls);
+  expect_valid_plan(r, model, scene);  // the partial plan is still a valid, executable plan
+}
+
+TEST_F(ContactPlannerTest, InvalidGoalsAreErrors) {
+  const robot::Scene scene = load("stair", model);
+  const ContactPlanner planner(model, scene);
+  const ContactState initial = planner.scene_initial_state();
+  auto expect_error = [&](const ContactState& goal, const std::string& needle) {
+    try {
+      planner.plan(initial, planner.scene_posture(), goal);
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect_error({{{"LeftSole", "no_such_top", {0.0, 0.0}, 0.0}}}, "unknown scene surface 'no_such_top'");
+  expect_error({{{"LeftFoot", "step_top", {0.0, 0.0}, 0.0}}}, "unknown robot surface 'LeftFoot'");
+  expect_error({{{"LeftSole", "step_top", {0.9, 0.0}, 0.0}}}, "outside the surface");
+  expect_error({}, "no contact");
+  ContactPlannerConfig bad;
+  bad.goal_tolerance = -1.0;
+  EXPECT_THROW(ContactPlanner(model, scene, bad), std::invalid_argument);
+  bad = {};
+  bad.robot_surfaces = {"Tail"};
+  EXPECT_THROW(ContactPlanner(model, scene, bad), std::invalid_argument);
+}
+
+// The independent checker is not vacuous: on the hand-written Figure 5 plan it passes, and a
+// posture bent at one knee, or a CoM moved off the support, is flagged.
+TEST_F(ContactPlannerTest, CheckerFlagsBrokenPostures) {
+  const robot::Scene scene = load("stair", model);
+  const controller::ContactPlan plan = controller::load_contact_plan(
+      mindstep::test::source_dir() / "models/plans/stair.yaml");
+  controller::PlanState s = plan.states[1];  // right foot only, CoM over it
+  const std::vector<bool> loaded(s.contacts.size(), true);
+  const test::PostureCheck ok = test::check_state_posture(model, scene, s, loaded);
+  EXPECT_LT(ok.position, 1e-3);
+  EXPECT_LT(ok.nnls_force + ok.nnls_moment, 1e-3);
+  s.joint_position[static_cast<Eigen::Index>(model.actuated_index("RLEG_JOINT3"))] += 0.1;
+  EXPECT_GT(test::check_state_posture(model, scene, s, loaded).position, 0.01);
+  s = plan.states[1];
+  s.base_position.x() += 0.3;  // the whole robot 0.3 m ahead of its sole: contact and balance lost
+  const test::PostureCheck off = test::check_state_posture(model, scene, s, loaded);
+  EXPECT_GT(off.position, 0.2);
+  // An adding state whose new contact carried load would hide an unbalanced posture: state 2 of
+  // the hand-written plan balances on the right foot alone, so it passes both ways, but a CoM
+  // far from the right foot fails once only the right foot may push.
+  const controller::PlanState add = plan.states[2];
+  const test::PostureCheck both = test::check_state_posture(model, scene, add, {true, true});
+  const test::PostureCheck right_only = test::check_state_posture(model, scene, add, {true, false});
+  EXPECT_LT(both.nnls_moment, 0.5);
+  EXPECT_LT(right_only.nnls_moment, 0.5);
+  const controller::PlanState lean = plan.states[4];  // both feet on the step, CoM over the left one
+  const test::PostureCheck lean_right = test::check_state_posture(model, scene, lean, {false, true});
+  EXPECT_GT(lean_right.nnls_moment, 5.0) << "CoM over the left sole cannot be held by the right";
+}
+
+TEST(ContactStateTest, TransitionsAndKeys) {
+  ContactState s{{{"LeftSole", "floor_top", {0.0, 0.1}, 0.0}}};
+  const ContactState t = s.with({"RightSole", "floor_top", {0.0, -0.1}, 0.0});
+  EXPECT_EQ(t.contacts.size(), 2u);
+  EXPECT_THROW(t.with({"RightSole", "floor_top", {0.3, -0.1}, 0.0}), std::invalid_argument);
+  EXPECT_EQ(t.without("RightSole").key(), s.key());
+  EXPECT_THROW(s.without("RightSole"), std::invalid_argument);
+  // The key ignores contact order and sub-resolution differences, not real ones.
+  const ContactState u{{t.contacts[1], t.contacts[0]}};
+  EXPECT_EQ(u.key(), t.key());
+  ContactState v = t;
+  v.contacts[0].position.x() += 0.0002;
+  EXPECT_EQ(v.key(), t.key());
+  v.contacts[0].position.x() += 0.01;
+  EXPECT_NE(v.key(), t.key());
+}
+
+}  // namespace
+}  // namespace mindstep::planner

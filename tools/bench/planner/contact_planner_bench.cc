@@ -1,0 +1,55 @@
+// Planning time of whole contact plans (paper: 2.7 s for the stair on a Xeon E5-2687W; issue
+// goal: <= 0.3 s here). One ContactPlanner::plan() per iteration, the planner built once.
+// Counters: complete (1/0), transitions, explored states, posture-generator calls and how many of
+// them were infeasible, and the mean time per posture-generator call.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "planner/contact_planner.h"
+
+namespace {
+
+using mindstep::planner::ContactPlanner;
+using mindstep::planner::ContactState;
+
+std::filesystem::path source_dir() { return MINDSTEP_PLANNER_BENCH_SOURCE_DIR; }
+
+void run(benchmark::State& state, const std::string& scene_name, bool palm_on_rail = false) {
+  const auto model = mindstep::robot::load_robot(source_dir() / "models/hrp2/robot.yaml");
+  const auto scene =
+      mindstep::robot::load_scene(source_dir() / ("models/scenes/" + scene_name + ".yaml"), model);
+  const ContactPlanner planner(model, scene);
+  ContactState goal = planner.scene_goal();
+  if (palm_on_rail) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    goal.contacts.push_back({"LeftPalm", "rail_top", {nan, nan}, nan});
+  }
+  mindstep::planner::PlanningResult result;
+  for (auto _ : state) {
+    result = planner.plan(planner.scene_initial_state(), planner.scene_posture(), goal, scene_name);
+    benchmark::DoNotOptimize(result.plan.states.data());
+  }
+  state.counters["complete"] = result.plan.complete ? 1.0 : 0.0;
+  state.counters["transitions"] = static_cast<double>(result.plan.states.size()) - 1.0;
+  state.counters["explored"] = result.explored;
+  state.counters["pg_calls"] = result.posture_calls;
+  state.counters["pg_infeasible"] = result.infeasible;
+  state.counters["s_per_pg_call"] = result.seconds / std::max(1, result.posture_calls);
+}
+
+void BM_Stair(benchmark::State& s) { run(s, "stair"); }
+void BM_ThreeStairs(benchmark::State& s) { run(s, "three_stairs"); }
+void BM_HandrailStepPalmOnRail(benchmark::State& s) { run(s, "handrail_step", true); }
+void BM_HandrailStepLegsOnly(benchmark::State& s) { run(s, "handrail_step"); }
+
+BENCHMARK(BM_Stair)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_ThreeStairs)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_HandrailStepPalmOnRail)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_HandrailStepLegsOnly)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+}  // namespace
+
+BENCHMARK_MAIN();
