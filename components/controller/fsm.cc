@@ -133,6 +133,7 @@ FsmOutput Fsm::make_output() const {
 
 void Fsm::begin_transition(const FsmInput& in) {
   started_ = true;
+  touching_down_ = false;
   condition_since_ = -1.0;
   slow_since_ = -1.0;
   stalled_ = false;
@@ -228,6 +229,17 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
       }
       if (phase_ == FsmPhase::MoveToGoal) {
         condition = in.normal_force[m] > config_.contact_force && speed < config_.contact_speed;
+        // Touch-down: over the placement, or touching the surface near it (a link can land a
+        // little off the placement, where friction holds it), the target goes beneath the
+        // surface; aiming above a link resting there would never establish the contact. A touch
+        // farther away (a corner grazing the step's edge) does not count, and a link that slides
+        // off its placement is lifted back above it.
+        const Eigen::Vector3d& n = moved_normal_[k_];
+        const Eigen::Vector3d offset = p - moved_goal_[k_].translation();
+        const double along_surface = (offset - offset.dot(n) * n).norm();
+        touching_down_ = along_surface <= config_.touchdown_radius ||
+                         (in.normal_force[m] > config_.release_force &&
+                          along_surface <= 3.0 * config_.touchdown_radius);
       }
       const Eigen::Vector3d& target =
           phase_ == FsmPhase::MoveToGoal ? moved_goal_[k_].translation() : waypoint_.position();
@@ -288,15 +300,10 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
     } else if (phase_ == FsmPhase::MoveToWaypoint) {
       out.moving_target_position = waypoint_.position();
     } else {
-      const Eigen::Vector3d& n = moved_normal_[k_];
-      const Eigen::Vector3d offset =
-          in.surface_position[static_cast<std::size_t>(out.moving_surface)] - goal.translation();
-      const double along_surface = (offset - offset.dot(n) * n).norm();
       out.moving_target_position =
-          goal.translation() + (along_surface > config_.touchdown_radius
-                                    ? config_.touchdown_clearance
-                                    : -config_.touchdown_depth) *
-                                   n;
+          goal.translation() +
+          (touching_down_ ? -config_.touchdown_depth : config_.touchdown_clearance) *
+              moved_normal_[k_];
     }
     out.moving_distance = (in.surface_position[static_cast<std::size_t>(out.moving_surface)] -
                            out.moving_target_position)

@@ -35,8 +35,10 @@ struct FsmConfig {
   /// bring the link to rest touching it with no force, and the contact would never count as
   /// established; aiming slightly inside presses it on with the tracking stiffness.
   double touchdown_depth = 0.03;
-  /// ... but only once the link is within touchdown_radius (m, along the goal surface) of its
-  /// goal; farther away "to goal" aims touchdown_clearance (m) above the goal. The tracking lag
+  /// ... but only once the link has come within touchdown_radius (m, along the goal surface) of
+  /// its goal, or touches the surface (normal force above release_force) within 3 touchdown_radius
+  /// of it; before that "to goal"
+  /// aims touchdown_clearance (m) above the goal. The tracking lag
   /// along a path that meets the surface at a grazing angle would otherwise set the link down
   /// short of its placement, where friction then holds it.
   double touchdown_radius = 0.01;
@@ -204,6 +206,7 @@ class Fsm {
   std::size_t k_ = 0;  // plan state being reached
   FsmPhase phase_ = FsmPhase::Done;
   bool started_ = false;  // the current transition's start has been latched
+  bool touching_down_ = false;  // "to goal" aims beneath the goal surface (this tick)
   bool paused_ = false;
   bool stalled_ = false;
   bool pause_request_ = false, resume_request_ = false, next_step_request_ = false;

@@ -44,7 +44,7 @@ struct SelfCollisionDampers::Impl {
   };
   std::vector<Shape> shapes;
   std::vector<std::pair<int, int>> pairs;  // indices into shapes
-  Eigen::MatrixXd Ja, Jb;
+  Eigen::RowVectorXd row_a;                // nᵀ J_a(p_a), workspace
 };
 
 SelfCollisionDampers::SelfCollisionDampers(const robot::RobotModel& model,
@@ -71,8 +71,7 @@ SelfCollisionDampers::SelfCollisionDampers(const robot::RobotModel& model,
       for (int j : b) impl_->pairs.emplace_back(i, j);
     }
   }
-  impl_->Ja = Eigen::MatrixXd::Zero(6, robot.num_velocities());
-  impl_->Jb = Eigen::MatrixXd::Zero(6, robot.num_velocities());
+  impl_->row_a = Eigen::RowVectorXd::Zero(robot.num_velocities());
 }
 
 SelfCollisionDampers::~SelfCollisionDampers() = default;
@@ -119,12 +118,14 @@ int SelfCollisionDampers::assemble(const plant::SimbodyRobot& robot,
     if (!n.allFinite()) continue;
     const Eigen::Vector3d la = pose_a.inverse() * pa;
     const Eigen::Vector3d lb = pose_b.inverse() * pb;
-    robot.frame_jacobian(a.link, la, impl_->Ja);
-    robot.frame_jacobian(b.link, lb, impl_->Jb);
     const Eigen::Vector3d bias = robot.frame_bias_acceleration(b.link, lb).head<3>() -
                                  robot.frame_bias_acceleration(a.link, la).head<3>();
+    // ḋ = nᵀ(J_b − J_a) nu: only this one row is needed, so two row queries (a walk of each
+    // link's path to the root, no allocation) replace two full 6 x nv frame Jacobians.
     auto row = C.row(rows);
-    row.noalias() = n.transpose() * (impl_->Jb.topRows<3>() - impl_->Ja.topRows<3>());
+    robot.frame_jacobian_row(b.link, lb, n, row);
+    robot.frame_jacobian_row(a.link, la, n, impl_->row_a);
+    row -= impl_->row_a;
     const double d_dot = row.dot(nu);
     const double wanted = (-config_.gain * (d - ds) / (di - ds) - d_dot) / dt - n.dot(bias);
     lower[rows] = std::min(wanted, config_.max_acceleration);

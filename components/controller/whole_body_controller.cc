@@ -1,5 +1,6 @@
 #include "controller/whole_body_controller.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>

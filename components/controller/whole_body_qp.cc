@@ -503,6 +503,18 @@ void WholeBodyQp::update(const plant::FloatingBaseState& state, const FsmOutput&
     out.iterations_relaxed_first = iterations;
     out.dampers_relaxed = true;
   }
+  if (!solved->optimal() && m_in > 0) {
+    // Still infeasible: the torque limits themselves cannot be met with the contacts held (a
+    // stretched leg under load). The plant saturates torques anyway; a saturated but consistent
+    // command keeps the robot under control where a held stale one does not.
+    const qp::QpProblem unconstrained{H,       g,       A_eq,     b_eq,   C_.topLeftCorner(0, nx),
+                                      c_lower_.head(0), c_upper_.head(0), x_lower, x_upper};
+    solved = &solver.solve(unconstrained);
+    out.dampers_relaxed = true;
+    out.torque_limits_relaxed = true;
+  } else {
+    out.torque_limits_relaxed = false;
+  }
   const qp::QpResult& result = *solved;
   out.solve_time = seconds_since(t_solve);
   out.qp_status = result.status();

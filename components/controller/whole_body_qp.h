@@ -186,6 +186,9 @@ struct WholeBodyQpOutput {
   /// (torque limits only); iterations_relaxed_first: iterations of the failed first solve.
   bool dampers_relaxed = false;
   int iterations_relaxed_first = 0;
+  /// Even that was infeasible: solved without any general inequality (torque limits dropped; the
+  /// torque may exceed the effort limits and the plant saturates it).
+  bool torque_limits_relaxed = false;
   double solve_time = 0.0;  ///< s, QP solve only
   double tick_time = 0.0;   ///< s, model update + assembly + solve
   double objective = 0.0;

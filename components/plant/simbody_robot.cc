@@ -451,6 +451,7 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
   mobility_torques_ = 0.0;
   gravity_body_forces_.resize(matter_.getNumBodies());
   gravity_body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  row_tree_.resize(nu_tree_);
   for (const Group& g : groups) {
     if (g.inertia.mass <= 0.0) continue;
     mass_bodies_.push_back(g.mobod);
@@ -649,6 +650,40 @@ void SimbodyRobot::frame_jacobian(int link, const Eigen::Vector3d& point,
       J(3 + r, c.wire) += c.coefficient * J_tree_(r, c.tree_u);  // angular
     }
   }
+}
+
+void SimbodyRobot::frame_jacobian_row(
+    int link, const Eigen::Vector3d& point, const Eigen::Vector3d& direction_world,
+    Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) const {
+  const int nv = num_velocities();
+  if (row.size() != nv) {
+    throw std::invalid_argument("SimbodyRobot::frame_jacobian_row: output has " +
+                                std::to_string(row.size()) + " entries, expected " +
+                                std::to_string(nv));
+  }
+  const LinkFrame& f = link_frames_.at(link);
+  const SimTK::MobilizedBody& body = matter_.getMobilizedBody(f.body);
+  // Only the mobilities between the body and ground move the point: walk that path. A mobility
+  // of mobilizer C whose hinge-matrix column (Simbody's H_PC_G: angular w, linear v of C's origin,
+  // world) is (w, v) moves the point p by v + w × (p − o_C), so its entry is
+  // dᵀv + (p − o_C) × d · w. O(path length) and allocation-free, where Simbody's transposed
+  // products (multiplyByStationJacobianTranspose, multiplyBySystemJacobianTranspose) build
+  // temporaries on every call.
+  const SimTK::Vec3 p = body.getBodyOriginLocation(state_) +
+                        body.getBodyRotation(state_) * (f.X_BL * to_vec3(point));
+  const SimTK::Vec3 d = to_vec3(direction_world);
+  row_tree_ = 0.0;
+  for (const SimTK::MobilizedBody* c = &body; !c->isGround(); c = &c->getParentMobilizedBody()) {
+    const SimTK::Vec3 r_cross_d = (p - c->getBodyOriginLocation(state_)) % d;
+    const int first = c->getFirstUIndex(state_);
+    const int nu = c->getNumU(state_);
+    for (int k = 0; k < nu; ++k) {
+      const SimTK::SpatialVec h = c->getHCol(state_, SimTK::MobilizerUIndex(k));
+      row_tree_[first + k] = SimTK::dot(d, h[1]) + SimTK::dot(r_cross_d, h[0]);
+    }
+  }
+  row.setZero();
+  for (const Coupling& c : couplings_) row[c.wire] += c.coefficient * row_tree_[c.tree_u];
 }
 
 Eigen::Matrix<double, 6, 1> SimbodyRobot::frame_bias_acceleration(

@@ -142,6 +142,14 @@ class SimbodyRobot {
   /// `link`: rows 0-2 map nu to the point's linear velocity, rows 3-5 to the angular velocity,
   /// both in the world frame.
   void frame_jacobian(int link, const Eigen::Vector3d& point, Eigen::Ref<Eigen::MatrixXd> J) const;
+  /// One row of the same Jacobian's linear part: row = directionᵀ J_linear(point) (1 x (6+n),
+  /// wire order; `direction_world` in the world frame, any length), i.e. what maps nu to the
+  /// point's velocity along the direction: what a distance constraint needs, without the
+  /// 6 x (6+n) Jacobian (~10 µs on HRP-2). Walks the link's path to the root only.
+  /// Allocation-free. Throws std::invalid_argument when `row` does not have 6+n entries.
+  void frame_jacobian_row(int link, const Eigen::Vector3d& point,
+                          const Eigen::Vector3d& direction_world,
+                          Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) const;
   /// Jdot*nu of the same frame: its acceleration with nudot = 0 (linear, then angular; world).
   Eigen::Matrix<double, 6, 1> frame_bias_acceleration(int link, const Eigen::Vector3d& point) const;
   /// Velocity of the frame (linear, then angular; world).
@@ -222,6 +230,7 @@ class SimbodyRobot {
   mutable SimTK::Vector mobility_torques_;
   SimTK::Vector empty_;  // "no applied mobility forces"
   mutable SimTK::Vector_<SimTK::SpatialVec> gravity_body_forces_;
+  mutable SimTK::Vector row_tree_;  // frame_jacobian_row, tree order
   SimTK::Array_<SimTK::MobilizedBodyIndex> mass_bodies_;
   SimTK::Array_<SimTK::Vec3> mass_centers_;
   std::vector<double> body_masses_;  // per entry of mass_bodies_

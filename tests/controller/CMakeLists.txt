@@ -36,6 +36,8 @@ if(TARGET mindstep_plant AND TARGET mindstep_qp)
     mindstep_test_support PRIVATE mindstep_options)
   mindstep_add_test(controller_stair_climb_test SOURCES stair_climb_test.cc
     LIBS mindstep_closed_loop TIMEOUT 300)
+  mindstep_add_test(controller_brain_command_test SOURCES brain_command_test.cc
+    LIBS mindstep_closed_loop TIMEOUT 300)
 endif()
 if(TARGET mindstep_plant AND TARGET mindstep_qp)
   mindstep_add_test(controller_scene_collision_dampers_test SOURCES scene_collision_dampers_test.cc

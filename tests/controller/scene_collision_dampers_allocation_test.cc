@@ -133,5 +133,27 @@ TEST(SceneCollisionDampersAllocation, ACloseTickAllocatesOnlyInsideTheQueries) {
   EXPECT_EQ(allocations, reference);
 }
 
+// The collision dampers' row query (SimbodyRobot::frame_jacobian_row, a plant method whose own
+// test binary does not count allocations) allocates nothing, into a contiguous or a strided row.
+TEST(SceneCollisionDampersAllocation, TheJacobianRowQueryAllocatesNothing) {
+  World w;
+  const int link = w.robot.link_index("RLEG_LINK5");
+  Eigen::RowVectorXd row(w.robot.num_velocities());
+  Eigen::MatrixXd C(4, w.robot.num_velocities());
+  w.robot.frame_jacobian_row(link, Eigen::Vector3d(0.01, 0.0, -0.1), Eigen::Vector3d::UnitZ(), row);
+  long allocations = 0;
+  {
+    test::AllocationCounter counter;
+    for (int k = 0; k < 20; ++k) {
+      w.robot.frame_jacobian_row(link, Eigen::Vector3d(0.01, 0.0, -0.1), Eigen::Vector3d::UnitZ(),
+                                 row);
+      w.robot.frame_jacobian_row(link, Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX(), C.row(2));
+    }
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(row.cwiseAbs().maxCoeff(), 0.0);
+}
+
 }  // namespace
 }  // namespace mindstep::controller

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -311,6 +313,68 @@ TEST(SimbodyRobotTest, BadInertiaAndEffortAndOptionsAreErrorsNamingThem) {
       expect_error([&] { SimbodyRobot r(robot::load_robot_urdf(write_file("sd.urdf", stiff))); });
   EXPECT_NE(msg4.find("'elbow'"), std::string::npos) << msg4;
   EXPECT_NE(msg4.find("damping"), std::string::npos) << msg4;
+}
+
+// frame_jacobian_row (a transposed product through Simbody's body forces) against the explicit
+// Jacobian, which the finite-difference test above checks against the kinematics: random states,
+// links, points and directions, into a contiguous row and into a strided row of a column-major
+// matrix (how the collision dampers call it); with coupled mimic joints when JVRC-1 is available.
+void check_jacobian_rows(const robot::RobotModel& model, const std::vector<std::string>& links) {
+  SimbodyRobot robot(model);
+  const int nv = robot.num_velocities();
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd J(6, nv);
+  Eigen::RowVectorXd row(nv);
+  Eigen::MatrixXd rows(3, nv);
+  Eigen::VectorXd nu(nv);
+  for (int trial = 0; trial < 4; ++trial) {
+    const FloatingBaseState s = test::random_state(robot, rng, 1.0);
+    robot.set_state(s);
+    s.generalized_velocity(nu);
+    for (const std::string& link : links) {
+      const int l = robot.link_index(link);
+      const Eigen::Vector3d point(0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng));
+      const Eigen::Vector3d d = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized() * 1.7;
+      robot.frame_jacobian(l, point, J);
+      const Eigen::RowVectorXd expected = d.transpose() * J.topRows<3>();
+      const double scale = expected.cwiseAbs().maxCoeff();
+      ASSERT_GT(scale, 0.0) << link;
+      robot.frame_jacobian_row(l, point, d, row);
+      EXPECT_LT((row - expected).cwiseAbs().maxCoeff(), 1e-12 * scale) << link << " trial " << trial;
+      rows.setConstant(7.0);
+      robot.frame_jacobian_row(l, point, d, rows.row(1));
+      EXPECT_LT((rows.row(1) - expected).cwiseAbs().maxCoeff(), 1e-12 * scale) << link;
+      EXPECT_EQ(rows.row(0), Eigen::RowVectorXd::Constant(nv, 7.0)) << "wrote outside its row";
+      EXPECT_EQ(rows.row(2), Eigen::RowVectorXd::Constant(nv, 7.0)) << "wrote outside its row";
+      // The row maps nu to the velocity of the point along d.
+      const double v = d.dot(robot.frame_velocity(l, point).head<3>());
+      EXPECT_NEAR(row.dot(nu), v, 1e-12 * (1.0 + std::abs(v))) << link;
+      // A second call on another link sees no force left over from the first.
+      robot.frame_jacobian_row(robot.link_index(links.front()), point, d, row);
+      robot.frame_jacobian(robot.link_index(links.front()), point, J);
+      EXPECT_LT((row - d.transpose() * J.topRows<3>()).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + scale));
+    }
+  }
+  Eigen::RowVectorXd wrong(nv - 1);
+  try {
+    robot.frame_jacobian_row(0, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), wrong);
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(nv - 1)), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::to_string(nv)), std::string::npos) << e.what();
+  }
+}
+
+TEST(SimbodyRobotTest, JacobianRowEqualsTheDirectionTimesTheLinearJacobian) {
+  const robot::RobotModel model = test::hrp2_model();
+  check_jacobian_rows(model, SimbodyRobot(model).link_names());  // every link
+}
+
+TEST(SimbodyRobotTest, JacobianRowWithCoupledMimicJoints) {
+  const auto model = test::jvrc1_model();
+  if (!model) GTEST_SKIP() << "shared data missing: models/jvrc1 (set MINDSTEP_SHARED_DIR)";
+  check_jacobian_rows(*model, SimbodyRobot(*model).link_names());  // mimic-driven links included
 }
 
 }  // namespace
