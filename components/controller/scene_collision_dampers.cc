@@ -23,16 +23,6 @@ void require(bool ok, const char* field, double value, const char* expected) {
   }
 }
 
-double bounding_radius(const robot::CollisionShape& s) {
-  switch (s.type) {
-    case robot::CollisionShape::Type::Box:
-      return s.half_extents.norm();
-    case robot::CollisionShape::Type::Cylinder:
-      return std::hypot(s.radius, 0.5 * s.length);
-    default:
-      return s.radius;
-  }
-}
 
 }  // namespace
 
@@ -149,7 +139,8 @@ SceneCollisionDampers::SceneCollisionDampers(const robot::RobotModel& model,
       auto geometry = robot::fcl_geometry(s);
       if (!geometry) continue;  // mesh: FCL has no primitive for it
       m.shapes.push_back(
-          {slot, robot.link_index(s.link), s.origin, std::move(geometry), bounding_radius(s)});
+          {slot, robot.link_index(s.link), s.origin, std::move(geometry),
+           robot::bounding_radius(s)});
     }
   }
   for (const robot::SceneBody& b : scene.bodies) {

@@ -59,12 +59,8 @@ SelfCollisionDampers::SelfCollisionDampers(const robot::RobotModel& model,
         auto geometry = robot::fcl_geometry(s);
         if (!geometry) continue;
         ids->push_back(static_cast<int>(impl_->shapes.size()));
-        double radius = s.radius;
-        if (s.type == robot::CollisionShape::Type::Box) radius = s.half_extents.norm();
-        if (s.type == robot::CollisionShape::Type::Cylinder) {
-          radius = std::hypot(s.radius, 0.5 * s.length);
-        }
-        impl_->shapes.push_back({robot.link_index(s.link), s.origin, std::move(geometry), radius});
+        impl_->shapes.push_back(
+            {robot.link_index(s.link), s.origin, std::move(geometry), robot::bounding_radius(s)});
       }
     }
     for (int i : a) {

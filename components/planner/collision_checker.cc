@@ -22,16 +22,6 @@ std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const robot::CollisionSha
                               s.mesh_filename + "'); the planner handles boxes, cylinders and spheres");
 }
 
-double bounding_radius(const robot::CollisionShape& s) {
-  switch (s.type) {
-    case robot::CollisionShape::Type::Box:
-      return s.half_extents.norm();
-    case robot::CollisionShape::Type::Cylinder:
-      return std::hypot(s.radius, 0.5 * s.length);
-    default:
-      return s.radius;
-  }
-}
 
 }  // namespace
 
@@ -40,7 +30,7 @@ CollisionChecker::CollisionChecker(const robot::RobotModel& model, const robot::
     : shapes_(robot::collision_shapes(model)), bodies_(scene.bodies) {
   for (const robot::CollisionShape& s : shapes_) {
     shape_link_.push_back(tree.link_index(s.link));
-    shape_radius_.push_back(bounding_radius(s));
+    shape_radius_.push_back(robot::bounding_radius(s));
     shape_geometry_.push_back(make_geometry(s));
   }
   for (const robot::SceneBody& b : bodies_) {

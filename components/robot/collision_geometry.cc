@@ -1,5 +1,6 @@
 #include "robot/collision_geometry.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace mindstep::robot {
@@ -65,6 +66,17 @@ std::vector<CollisionShape> collision_shapes(const RobotModel& model, const std:
   std::vector<CollisionShape> out;
   append_link(*l, out);
   return out;
+}
+
+double bounding_radius(const CollisionShape& s) {
+  switch (s.type) {
+    case CollisionShape::Type::Box:
+      return s.half_extents.norm();
+    case CollisionShape::Type::Cylinder:
+      return std::hypot(s.radius, 0.5 * s.length);
+    default:
+      return s.radius;
+  }
 }
 
 }  // namespace mindstep::robot

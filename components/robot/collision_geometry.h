@@ -23,6 +23,10 @@ struct CollisionShape {
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
 };
 
+/// Radius of a sphere about the shape frame's origin that contains the shape (m; a mesh's own
+/// radius field, 0 unless set). Distance queries skip pairs whose spheres are far apart.
+double bounding_radius(const CollisionShape& shape);
+
 /// All collision shapes of the robot, links in URDF name order, elements in document order.
 std::vector<CollisionShape> collision_shapes(const RobotModel& model);
 
