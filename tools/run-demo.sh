@@ -10,7 +10,8 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${MINDSTEP_BUILD_DIR:-$root/build}"
 job="${1:-stair}"
 bash "$root/tools/install-deps.sh"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+# MINDSTEP_ONLY= undoes a component restriction left in an existing build folder
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DMINDSTEP_ONLY=
 run_dir="${MINDSTEP_RUN_DIR:-$build/demo-run}"
 mkdir -p "$run_dir"
 case "$job" in
