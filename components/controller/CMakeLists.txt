@@ -11,7 +11,7 @@ target_link_libraries(mindstep_controller
 
 # Whole-body QP (paper §3): needs the controller's own Simbody model and the dense QP solver.
 if(TARGET mindstep_plant AND TARGET mindstep_qp)
-  target_sources(mindstep_controller PRIVATE whole_body_qp.cc self_collision_dampers.cc
+  target_sources(mindstep_controller PRIVATE whole_body_qp.cc damper_parameters.cc self_collision_dampers.cc
     reference_shaper.cc whole_body_controller.cc scene_collision_dampers.cc)
   target_link_libraries(mindstep_controller PUBLIC mindstep_plant mindstep_qp PRIVATE fcl)
 endif()

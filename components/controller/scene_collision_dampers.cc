@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "controller/damper_parameters.h"
 #include "robot/collision_geometry.h"
 #include "robot/fcl_geometry.h"
 
@@ -23,17 +24,11 @@ void require(bool ok, const char* field, double value, const char* expected) {
   }
 }
 
-
 }  // namespace
 
 void SceneCollisionConfig::validate() const {
-  require(std::isfinite(safety_distance) && safety_distance >= 0.0, "safety_distance",
-          safety_distance, ">= 0 m");
-  require(std::isfinite(influence_distance) && influence_distance > safety_distance,
-          "influence_distance", influence_distance, "> safety_distance");
-  require(std::isfinite(gain) && gain > 0.0, "gain", gain, "> 0 m/s");
-  require(std::isfinite(max_acceleration) && max_acceleration > 0.0, "max_acceleration",
-          max_acceleration, "> 0 m/s²");
+  validate_damper_parameters("SceneCollisionConfig", influence_distance, safety_distance, gain,
+                             max_acceleration);
   require(
       std::isfinite(landing_cone) && landing_cone > 0.0 && landing_cone < 0.5 * std::numbers::pi,
       "landing_cone", landing_cone, "in (0, pi/2) rad");

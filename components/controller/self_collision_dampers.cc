@@ -8,31 +8,16 @@
 
 #include <fcl/narrowphase/distance.h>
 
+#include "controller/damper_parameters.h"
 #include "robot/collision_geometry.h"
 #include "robot/fcl_geometry.h"
 
 namespace mindstep::controller {
 
-namespace {
-
-void require(bool ok, const char* field, double value, const char* expected) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("SelfCollisionConfig.") + field + " = " +
-                                std::to_string(value) + ": expected " + expected);
-  }
-}
-
-
-}  // namespace
 
 void SelfCollisionConfig::validate() const {
-  require(std::isfinite(safety_distance) && safety_distance >= 0.0, "safety_distance",
-          safety_distance, ">= 0 m");
-  require(std::isfinite(influence_distance) && influence_distance > safety_distance,
-          "influence_distance", influence_distance, "> safety_distance");
-  require(std::isfinite(gain) && gain > 0.0, "gain", gain, "> 0 m/s");
-  require(std::isfinite(max_acceleration) && max_acceleration > 0.0, "max_acceleration",
-          max_acceleration, "> 0 m/s²");
+  validate_damper_parameters("SelfCollisionConfig", influence_distance, safety_distance, gain,
+                             max_acceleration);
 }
 
 struct SelfCollisionDampers::Impl {

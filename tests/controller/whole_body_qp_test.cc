@@ -314,8 +314,12 @@ TEST(WholeBodyQpTest, ClosedLoopLiftsTheLeftFootInSingleSupport) {
   EXPECT_LT((probe.center_of_mass() - goal).head<2>().norm(), 0.02);
   EXPECT_LT(max_tilt, 0.05);
   for (const plant::SurfaceContactState& c : sim.state().contacts) {
-    if (c.name == "LeftSole") EXPECT_FALSE(c.in_contact);
-    if (c.name == "RightSole") EXPECT_TRUE(c.in_contact);
+    if (c.name == "LeftSole") {
+      EXPECT_FALSE(c.in_contact);
+    }
+    if (c.name == "RightSole") {
+      EXPECT_TRUE(c.in_contact);
+    }
   }
   std::printf("foot lift: sole error %.4f m, CoM error %.4f m, max tilt %.4f rad\n",
               (foot - lift).norm(), (probe.center_of_mass() - goal).head<2>().norm(), max_tilt);
