@@ -35,12 +35,11 @@ struct FsmConfig {
   /// bring the link to rest touching it with no force, and the contact would never count as
   /// established; aiming slightly inside presses it on with the tracking stiffness.
   double touchdown_depth = 0.03;
-  /// ... but only once the link has come within touchdown_radius (m, along the goal surface) of
-  /// its goal, or touches the surface (normal force above release_force) within 3 touchdown_radius
-  /// of it; before that "to goal"
-  /// aims touchdown_clearance (m) above the goal. The tracking lag
-  /// along a path that meets the surface at a grazing angle would otherwise set the link down
-  /// short of its placement, where friction then holds it.
+  /// ... but only while the link is within touchdown_radius (m, along the goal surface) of its
+  /// goal, or touches the surface (normal force above release_force) within 3 touchdown_radius of
+  /// it; otherwise "to goal" aims touchdown_clearance (m) above the goal. The tracking lag along a
+  /// path that meets the surface at a grazing angle would otherwise set the link down short of
+  /// its placement, where friction then holds it.
   double touchdown_radius = 0.01;
   double touchdown_clearance = 0.03;
   /// How long a release / contact condition must hold before it counts, s (0: one tick).
