@@ -71,17 +71,8 @@ WholeBodyController::WholeBodyController(const ContactPlan& plan, const robot::R
 
 WholeBodyController::~WholeBodyController() = default;
 
-bool WholeBodyController::state_finite(const plant::FloatingBaseState& s) const {
-  const auto n = static_cast<Eigen::Index>(robot_.actuated_joints.size());
-  return s.joint_positions.size() == n && s.joint_velocities.size() == n &&
-         s.base_position.allFinite() && s.base_orientation.coeffs().allFinite() &&
-         s.base_orientation.norm() > 0.5 && s.base_linear_velocity.allFinite() &&
-         s.base_angular_velocity.allFinite() && s.joint_positions.allFinite() &&
-         s.joint_velocities.allFinite();
-}
-
 void WholeBodyController::check_initial_state(const plant::FloatingBaseState& state) const {
-  if (!state_finite(state)) {
+  if (!qp_->state_valid(state)) {
     throw std::invalid_argument(
         "initial robot state: not finite, or not sized for the robot's " +
         std::to_string(robot_.actuated_joints.size()) + " joints");
@@ -126,10 +117,11 @@ void WholeBodyController::update(const WholeBodyControllerInput& in,
   const auto t0 = std::chrono::steady_clock::now();
   bool forces_finite = true;
   for (const Eigen::Vector3d& f : in.surface_force) forces_finite = forces_finite && f.allFinite();
-  if (!state_finite(in.state) || !forces_finite || !std::isfinite(in.time)) {
-    // Neither the FSM nor the QP sees a garbage state: the QP holds its last torque.
-    qp_->update(in.state, out.fsm, out.qp);
-    out.qp.status = WbcStatus::kInvalidState;
+  if (!qp_->state_valid(in.state) || !forces_finite || !std::isfinite(in.time)) {
+    // Neither the FSM nor the QP sees a garbage measurement: the last torque is held.
+    qp_->hold(WbcStatus::kInvalidState, out.qp);
+    out.qp.iterations = 0;
+    out.qp.solve_time = 0.0;
     out.status = ControllerStatus::kInvalidState;
     out.tick_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return;

@@ -106,8 +106,6 @@ class WholeBodyController {
   const WholeBodyControllerConfig& config() const { return config_; }
 
  private:
-  bool state_finite(const plant::FloatingBaseState& s) const;
-
   robot::RobotModel robot_;
   robot::Scene scene_;
   WholeBodyControllerConfig config_;

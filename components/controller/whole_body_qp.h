@@ -227,6 +227,13 @@ class WholeBodyQp {
   /// Torque limits used, N·m, actuated order.
   const Eigen::VectorXd& torque_limits() const { return tau_max_; }
 
+  /// True when `state` is sized for the robot, finite and has a normalisable orientation (what
+  /// update() requires before it touches the model).
+  bool state_valid(const plant::FloatingBaseState& state) const;
+  /// Reports `status` in `out` and puts the last valid torque there (zero before the first
+  /// success): what update() does on bad input, for callers that reject a tick themselves.
+  void hold(WbcStatus status, WholeBodyQpOutput& out) const;
+
  private:
   struct SurfaceInfo {
     int link = -1;
@@ -235,9 +242,7 @@ class WholeBodyQp {
     std::array<Eigen::Vector3d, 4> corners_in_link;
   };
 
-  bool state_valid(const plant::FloatingBaseState& state) const;
   bool targets_valid(const FsmOutput& targets) const;
-  void hold(WbcStatus status, WholeBodyQpOutput& out) const;
 
   WholeBodyQpConfig config_;
   robot::Scene scene_;
