@@ -10,6 +10,7 @@ add_library(mindstep_plant STATIC
   joint_forces.cc joint_forces.h
   simbody_robot.cc simbody_robot.h
   contact_model.cc contact_model.h
+  external_push.cc external_push.h
   plant_simulation.cc plant_simulation.h
   standing_controller.cc standing_controller.h)
 target_include_directories(mindstep_plant PUBLIC ${PROJECT_SOURCE_DIR}/components)

@@ -36,7 +36,13 @@ PlantSimulation::PlantSimulation(const robot::RobotModel& robot, const robot::Sc
       robot, config_.robot,
       [this](const SimbodyRobot& r, SimTK::GeneralForceSubsystem& forces) {
         contact_ = std::make_unique<ContactModel>(r, scene_, config_.contact, forces);
+        pushes_ = std::make_unique<ExternalPushForce>(r, forces, config_.time_step);
       });
+  try {
+    pushes_->set_schedule(config_.pushes);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("PlantConfig.") + e.what());
+  }
   const SimbodyRobot& rb = *robot_;
   const int n = rb.num_joints();
 
@@ -131,7 +137,15 @@ void PlantSimulation::set_robot_state(const FloatingBaseState& s) {
   state_.step = 0;
   state_.last_status = StepStatus::Ok;
   state_.applied_torques.setZero();
+  state_.push_force.setZero();
   publish();
+}
+
+void PlantSimulation::set_pushes(const std::vector<ExternalPush>& pushes) {
+  pushes_->set_schedule(pushes);
+  config_.pushes = pushes;
+  // The forces are computed at Dynamics; a schedule change must not reuse a cached evaluation.
+  robot_->state().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
 }
 
 const ContactResult& PlantSimulation::contact_result() const {
@@ -203,6 +217,7 @@ StepStatus PlantSimulation::step(const Eigen::VectorXd& tau) {
     return roll_back();
   }
 
+  state_.push_force = pushes_->total_force(static_cast<long>(state_.step));
   ++state_.step;
   state_.applied_torques = held_torque_;
   state_.last_status = status;

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "plant/contact_model.h"
+#include "plant/external_push.h"
 #include "plant/floating_base_state.h"
 #include "plant/simbody_robot.h"
 #include "robot/robot_model.h"
@@ -30,6 +31,8 @@ struct PlantConfig {
   bool settle_initial_contacts = true;
   /// Added to the base height after placement, m (e.g. 0.02 for a drop test).
   double initial_height_offset = 0.0;
+  /// External pushes (time since reset; see ExternalPush). Validated against the robot's links.
+  std::vector<ExternalPush> pushes;
 };
 
 /// Result of one step.
@@ -64,6 +67,8 @@ struct PlantState {
   Eigen::VectorXd applied_torques;
   std::vector<SurfaceContactState> contacts;  ///< RobotModel::surfaces order
   StepStatus last_status = StepStatus::Ok;
+  /// Sum of the external push forces applied during the last step, N, world (zero after reset).
+  Eigen::Vector3d push_force = Eigen::Vector3d::Zero();
 };
 
 /// Fixed-step simulation of a robot in a scene.
@@ -96,6 +101,11 @@ class PlantSimulation {
   StepStatus step(const Eigen::VectorXd& tau);
   /// Teleports the robot (zero torque held, friction anchors freed); for tests and tools.
   void set_robot_state(const FloatingBaseState& state);
+  /// Replaces the push schedule (times since reset, like PlantConfig::pushes); between steps.
+  /// Throws std::invalid_argument naming the push and field (an unknown link lists the valid
+  /// ones); the previous schedule stays on error. Allocates: not for the 1-kHz path.
+  void set_pushes(const std::vector<ExternalPush>& pushes);
+  const ExternalPushForce& pushes() const { return *pushes_; }
 
   const PlantState& state() const { return state_; }
   const SimbodyRobot& robot() const { return *robot_; }
@@ -113,6 +123,7 @@ class PlantSimulation {
   PlantConfig config_;
   robot::Scene scene_;
   std::unique_ptr<ContactModel> contact_;  // declared before robot_: outlives the system
+  std::unique_ptr<ExternalPushForce> pushes_;  // idem
   std::unique_ptr<SimbodyRobot> robot_;
   FloatingBaseState initial_;
   PlantState state_;

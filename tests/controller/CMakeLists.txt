@@ -38,6 +38,9 @@ if(TARGET mindstep_plant AND TARGET mindstep_qp)
     LIBS mindstep_closed_loop TIMEOUT 300)
   mindstep_add_test(controller_brain_command_test SOURCES brain_command_test.cc
     LIBS mindstep_closed_loop TIMEOUT 300)
+  # 30 s of simulated standing under four pushes (about 10 s of CPU time in Release).
+  mindstep_add_test(controller_push_standing_test SOURCES push_standing_test.cc
+    LIBS mindstep_closed_loop TIMEOUT 240)
 endif()
 if(TARGET mindstep_plant AND TARGET mindstep_qp)
   mindstep_add_test(controller_scene_collision_dampers_test SOURCES scene_collision_dampers_test.cc

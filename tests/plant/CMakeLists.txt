@@ -14,3 +14,5 @@ mindstep_add_test(plant_simulation_test SOURCES plant_simulation_test.cc
                   LIBS mindstep_plant_test_support TIMEOUT 300)
 mindstep_add_test(plant_contact_model_test SOURCES contact_model_test.cc
                   LIBS mindstep_plant_test_support TIMEOUT 120)
+mindstep_add_test(plant_external_push_test SOURCES external_push_test.cc
+                  LIBS mindstep_plant_test_support GTest::gmock TIMEOUT 120)

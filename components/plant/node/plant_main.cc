@@ -76,6 +76,15 @@ int run(runtime::ComponentContext& ctx) {
   const auto model = robot::load_robot(cfg.robot);
   const auto scene = robot::load_scene(cfg.scene, model);
   plant::PlantSimulation sim(model, scene);
+  try {
+    sim.set_pushes(cfg.pushes);  // the links are known only now
+  } catch (const std::invalid_argument& e) {
+    throw common::ConfigError(cfg.origin + "." + e.what());
+  }
+  for (const auto& p : cfg.pushes) {
+    spdlog::info("push on {} at {} s for {} s: force [{}, {}, {}] N, impulse {:.3f} N·s", p.link, p.start_s,
+                 p.duration_s, p.force_n.x(), p.force_n.y(), p.force_n.z(), p.impulse().norm());
+  }
   const auto n = static_cast<Eigen::Index>(model.actuated_joints.size());
   const bool lockstep = cfg.mode == plant::TimeMode::Lockstep;
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/config.h"
+#include "plant/external_push.h"
 
 namespace mindstep::plant {
 
@@ -24,6 +25,15 @@ struct PlantNodeConfig {
   /// mindstep-render --run reads), one row every `record_every` steps; "" : not recorded.
   std::filesystem::path record_file;
   int record_every = 10;
+  /// External pushes, key `pushes` (plant only): a list of
+  ///   {link: NAME, start_s: T, duration_s: D, force_n: [fx, fy, fz], point: [x, y, z]}
+  /// a constant world-frame force (N) on a point of the link (link frame, m; optional, default
+  /// the link origin) during [T, T + D) of simulated time, rounded to whole steps (impulse
+  /// force_n * D, N·s). Times are >= 0, numbers finite; an unknown link is an error listing the
+  /// robot's links (checked when the model is loaded). Example: deploy/config/plant_push.yaml.
+  std::vector<ExternalPush> pushes;
+  /// "<file>: <section>" of the configuration, to prefix errors found after loading the model.
+  std::string origin;
   // hold process only
   std::vector<std::string> hold_surfaces{"LeftSole", "RightSole"};
   double hold_kp_max = 2000.0;

@@ -1,0 +1,79 @@
+#pragma once
+// External pushes on the simulated robot: a schedule of constant forces, each applied to a point of
+// one link during a time window, and the Simbody force element that applies them. What a push
+// test needs (a known impulse on a known body), not a general disturbance model.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "plant/simbody.h"
+#include "plant/simbody_robot.h"
+
+namespace mindstep::plant {
+
+/// One push: a constant world-frame force on a point fixed to a link, during [start_s, start_s +
+/// duration_s) of simulated time (time since the plant's reset). The plant applies it during the
+/// steps whose start time falls inside the window, with the window's ends rounded to whole steps,
+/// so the impulse delivered is exactly force_n · (steps · h) = impulse() when start_s and
+/// duration_s are multiples of the step.
+struct ExternalPush {
+  std::string link;                                   ///< URDF link name
+  double start_s = 0.0;                               ///< s, >= 0
+  double duration_s = 0.0;                            ///< s, >= 0 (0: no effect)
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();  ///< N, world frame
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();  ///< m, in the link frame
+
+  /// Nominal impulse force_n · duration_s, N·s.
+  Eigen::Vector3d impulse() const { return force_n * duration_s; }
+  /// Throws std::invalid_argument naming `where` (e.g. "pushes[2]"), the field and the value for a
+  /// negative or non-finite time, a non-finite force or point, or an empty link name. Does not
+  /// check the link against a robot (validate_pushes does).
+  void validate(const std::string& where) const;
+};
+
+/// Validates every push (ExternalPush::validate with "pushes[i]") and checks that its link is one
+/// of `link_names`; an unknown link is an error naming it and listing the valid ones.
+void validate_pushes(const std::vector<ExternalPush>& pushes,
+                     const std::vector<std::string>& link_names, const std::string& robot_name);
+
+/// The force element applying a push schedule to a SimbodyRobot's bodies; installed by the plant
+/// through SimbodyRobot's ForceInstaller. The schedule can be replaced between steps.
+class ExternalPushForce {
+ public:
+  /// `time_step`: the plant's step h, the unit the windows are rounded to.
+  ExternalPushForce(const SimbodyRobot& robot, SimTK::GeneralForceSubsystem& forces,
+                    double time_step);
+  ExternalPushForce(const ExternalPushForce&) = delete;
+  ExternalPushForce& operator=(const ExternalPushForce&) = delete;
+
+  /// Replaces the schedule (validate_pushes first; on error the old schedule stays).
+  /// Allocates; not for the 1-kHz path.
+  void set_schedule(const std::vector<ExternalPush>& pushes);
+  const std::vector<ExternalPush>& schedule() const { return pushes_; }
+
+  /// The steps during which push i acts: [first_step, end_step), step k covering [k h, (k+1) h).
+  long first_step(std::size_t i) const { return resolved_[i].first_step; }
+  long end_step(std::size_t i) const { return resolved_[i].end_step; }
+  /// Sum of the push forces applied during step `step` (world, N).
+  Eigen::Vector3d total_force(long step) const;
+  /// Adds the pushes active at the state's time to Simbody body forces (spatial vectors [torque,
+  /// force] about each body origin, ground frame). Allocation-free.
+  void apply(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const;
+
+ private:
+  struct Resolved {
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 station;  // point in the body frame
+    SimTK::Vec3 force;
+    long first_step = 0, end_step = 0;
+  };
+
+  const SimbodyRobot* robot_;
+  double time_step_;
+  std::vector<ExternalPush> pushes_;
+  std::vector<Resolved> resolved_;
+};
+
+}  // namespace mindstep::plant
