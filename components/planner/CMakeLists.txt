@@ -4,6 +4,7 @@
 add_library(mindstep_planner STATIC
   friction_cone.cc
   static_torques.cc
+  chain_jacobian.cc
   collision_checker.cc
   posture_generator.cc
   contact_state.cc

@@ -55,6 +55,9 @@ struct Node {
   int g = 0;
   double h = 0.0;
   std::vector<bool> loaded;
+  /// Contacts realized kinematically without load on top of `state`: a remove state keeps the
+  /// removed contact at its parent placement (see PlanningResult::held).
+  std::vector<Contact> held;
   /// Where each robot surface last touched the scene (world), for the heuristic of free ones.
   std::map<std::string, Eigen::Vector3d> last_point;
   bool evaluated = false;
@@ -284,9 +287,21 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
   auto add_children = [&](int id) {
     const Node n = nodes[static_cast<std::size_t>(id)];  // a copy: push() grows `nodes`
     if (static_cast<int>(n.state.contacts.size()) >= config_.max_contacts) return;
+    // The limb offsets were measured from the soles' centre: a hand on a rail (a limb rooted
+    // above the root link) does not say where the hips are, so it counts only without any other.
     Eigen::Vector3d support = Eigen::Vector3d::Zero();
-    for (const Contact& c : n.state.contacts) support += contact_point(scene_, c);
-    support /= static_cast<double>(n.state.contacts.size());
+    int supporting = 0;
+    for (int pass = 0; pass < 2 && supporting == 0; ++pass) {
+      for (const Contact& c : n.state.contacts) {
+        const auto limb = limbs_.find(c.robot_surface);
+        const bool high = limb != limbs_.end() && limb->second.can_crouch;
+        if (pass == 1 || !high) {
+          support += contact_point(scene_, c);
+          ++supporting;
+        }
+      }
+    }
+    support /= static_cast<double>(supporting);
     const double heading = heading_of(n.result.posture.base);
     for (const std::string& name : config_.robot_surfaces) {
       if (n.state.find(name) != nullptr) continue;
@@ -409,6 +424,7 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
       child.moved = c.robot_surface;
       child.g = n.g + 1;
       child.loaded.assign(child.state.contacts.size(), true);
+      child.held = {c};
       child.last_point = n.last_point;
       push(std::move(child));
     }
@@ -433,12 +449,18 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
       Node& n = nodes[static_cast<std::size_t>(id)];
       const Posture& warm = n.parent < 0 ? initial_posture
                                          : nodes[static_cast<std::size_t>(n.parent)].result.posture;
-      n.result = generator_.solve(n.state.contacts, warm, n.loaded);
+      std::vector<Contact> contacts = n.state.contacts;
+      std::vector<bool> loaded = n.loaded;
+      contacts.insert(contacts.end(), n.held.begin(), n.held.end());
+      loaded.resize(contacts.size(), false);
+      // A remove state: shift the weight with the freed contact still loaded, then unload it.
+      const bool shift = n.kind == TransitionKind::Remove;
+      n.result = generator_.solve(contacts, warm, loaded, shift);
       n.evaluated = true;
       ++out.posture_calls;
       if (!n.result.feasible && n.result.residuals.contact_position < config_.polish_below &&
           out.posture_calls < config_.max_posture_calls) {
-        n.result = polisher_.solve(n.state.contacts, n.result.posture, n.loaded);
+        n.result = polisher_.solve(contacts, n.result.posture, loaded, false);
         ++out.posture_calls;
         ++out.polished;
       }
@@ -515,6 +537,7 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
     plan.states.push_back(std::move(s));
     out.postures.push_back(n.result);
     out.loaded.push_back(n.loaded);
+    out.held.push_back(n.held);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   plan.complete = goal_id >= 0;

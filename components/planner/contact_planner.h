@@ -58,8 +58,9 @@ struct ContactPlannerConfig {
     // decrease of 1e-6 (the residual tolerances are 1 mm, 1 N: far above what 1e-10 buys).
     c.stop_when_feasible = true;
     c.function_tolerance = 1e-6;
-    // Forward differences: half the kinematics evaluations per Jacobian; LM tolerates their
-    // O(step) error (1e-6 rad, 1e-4 m for the distances) at these tolerances.
+    // Forward differences for the numeric Jacobians (the active torque and collision hinges;
+    // contacts and equilibrium are analytic): half the evaluations; LM tolerates their O(step)
+    // error (1e-6 rad, 1e-4 m for the distances) at these tolerances.
     c.central_differences = false;
     return c;
   }
@@ -79,6 +80,12 @@ struct PlanningResult {
   /// contact carries none in the state that adds it).
   std::vector<PostureResult> postures;
   std::vector<std::vector<bool>> loaded;
+  /// Per plan state: contacts its posture also realizes, kinematically and without load. A state
+  /// reached by removing contact C keeps C's surface at its parent placement with zero force:
+  /// the controller shifts the CoM to this posture's CoM with C still down and only then lifts
+  /// C, so the remaining contacts alone must hold this posture (postures[i] lists the state's
+  /// contacts first, then these).
+  std::vector<std::vector<Contact>> held;
   int explored = 0;        ///< states validated feasible and expanded or accepted as goal
   int posture_calls = 0;   ///< posture-generator calls (feasible or not)
   int infeasible = 0;      ///< states the posture generator rejected

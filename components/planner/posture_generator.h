@@ -5,12 +5,16 @@
 // reference posture. Solved as one bounded nonlinear least-squares problem (Ceres, LM, dense QR)
 // over the base pose, the joints (bounded by their limits) and the weights of the friction-pyramid
 // edges at the four corners of every contact (squared parameters, hence nonnegative); the
-// inequalities (torque limits, collision margins) enter as hinge penalties.
+// inequalities (torque limits, collision margins) enter as hinge penalties. The contact and
+// equilibrium residuals have analytic Jacobians (chain_jacobian.h); the hinges are differenced
+// numerically, and only while active. A contact may be kinematic-only (placed, carrying no
+// force): the add and remove states of the contact planner.
 
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
+#include "planner/chain_jacobian.h"
 #include "planner/collision_checker.h"
 #include "planner/static_torques.h"
 #include "robot/kinematics.h"
@@ -31,6 +35,10 @@ struct Posture {
 
 struct PostureGeneratorConfig {
   double collision_margin = 0.02;  ///< m: pairs closer than this are penalized
+  /// m: the equilibrium's corner forces act this far inside the edges of each contact surface
+  /// (capped at half of each half-size), so a posture on one sole has its CoM at least this far
+  /// inside the sole: the controller needs room to balance, a CoM on the edge is not executable.
+  double support_margin = 0.015;
   /// Residual weights: contact position (1/m), orientation (1/rad), equilibrium (per unit of the
   /// robot's weight m·g, moments per m·g·1 m), torque excess (per unit of the joint's effort),
   /// collision (1/m), reference posture (1/rad), force-weight regularization (per unit weight m·g).
@@ -40,6 +48,13 @@ struct PostureGeneratorConfig {
   double weight_torque = 100.0;
   double weight_collision = 1000.0;
   double weight_posture = 1.0;
+  /// 1/m: pull of the CoM over the remaining support in the weight-shift pre-stage of
+  /// solve(..., shift_weight_first = true) (soft: the main stages do the exact balance).
+  double weight_com_shift = 300.0;
+  /// 1/m: the same pull in the stages after the pre-stage, traded against the reference posture.
+  double weight_com_hold = 30.0;
+  /// Contact weights of that pre-stage, relative to weight_position / weight_orientation.
+  double shift_contact_scale = 0.1;
   double weight_force_regularization = 0.01;
   /// Levenberg–Marquardt iterations per stage (solve() runs three: contacts and statics, then
   /// twice with the collision hinges added, the restart recovering from stalls at the
@@ -51,7 +66,11 @@ struct PostureGeneratorConfig {
   /// stage 1) or after stage 2, instead of always running the three stages (the planner's
   /// search: a feasible posture is all it needs, the rest only polishes the reference term).
   bool stop_when_feasible = false;
-  /// Central finite differences for the Jacobians (false: forward, half the evaluations).
+  /// Analytic Jacobians of the contact and equilibrium residuals (chain_jacobian.h); false:
+  /// finite differences of the same residuals (kept to compare against).
+  bool analytic_jacobians = true;
+  /// Central finite differences for the numeric Jacobians (the torque and collision hinges,
+  /// and all of them without analytic_jacobians); false: forward, half the evaluations.
   bool central_differences = true;
   /// Feasibility tolerances applied to the reported residuals.
   double tolerance_position = 1e-3;      ///< m
@@ -118,12 +137,24 @@ class PostureGenerator {
   /// Figure 5): the new contact touches its surface while the previous contacts still hold the
   /// whole weight, so the controller can move the link there with the CoM of this posture.
   /// Throws std::invalid_argument when `loaded` has the wrong size or no contact is loaded.
+  /// `shift_weight_first` (a remove state: the unloaded contacts are where `initial` has them,
+  /// loaded): first solve with every contact loaded and the CoM pulled horizontally over the
+  /// loaded contacts (weight_com_shift), then as above from there — the weight shift the
+  /// controller performs with the contact still down; see solve() for why it is needed.
   PostureResult solve(const std::vector<Contact>& contacts, const Posture& initial,
-                      const std::vector<bool>& loaded) const;
+                      const std::vector<bool>& loaded, bool shift_weight_first = false) const;
 
   /// Residuals of a given posture and corner forces for `contacts` (used by solve()).
   PostureResiduals evaluate(const std::vector<Contact>& contacts, const Posture& posture,
                             const std::vector<CornerForce>& forces) const;
+
+  /// The smooth residuals Ceres sees (6 per contact: position, orientation; then 6 of the
+  /// equilibrium wrench) and their Jacobian with respect to x = (base position, base rotation
+  /// vector, joints, 16 edge-weight parameters per contact, force = m g s² edge), as solve()
+  /// differentiates them (analytic unless config.analytic_jacobians is false). For tests: the
+  /// analytic Jacobian against finite differences. Throws std::invalid_argument on wrong sizes.
+  void smooth_residuals(const std::vector<Contact>& contacts, const Eigen::VectorXd& x,
+                        Eigen::VectorXd& residuals, Eigen::MatrixXd* jacobian) const;
 
   const robot::KinematicTree& tree() const { return tree_; }
   const CollisionChecker& collisions() const { return collisions_; }
@@ -138,6 +169,7 @@ class PostureGenerator {
   robot::KinematicTree tree_;
   StaticTorques torques_;
   CollisionChecker collisions_;
+  ChainJacobian chain_;
   Eigen::VectorXd lower_, upper_, effort_, reference_;
 };
 

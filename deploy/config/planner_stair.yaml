@@ -8,7 +8,7 @@ planner:
   output_file: planned_plan.yaml
   ack_timeout_s: 2.0
   search:
-    # Budget: a query never runs past these (about 0.3-1.5 s per posture-generator call).
+    # Budget: a query never runs past these (about 0.02-0.1 s per posture-generator call).
     max_posture_calls: 60
     max_expansions: 100
     samples_per_surface: 6
@@ -20,3 +20,8 @@ planner:
     goal_tolerance: 0.15
     goal_yaw_tolerance: 0.2
     heuristic_weight: 2.0
+    # m: the contact forces of every posture act this far inside the support rectangles, so a
+    # weight-shift (remove) posture has its CoM at least this far inside the sole that stays.
+    support_margin: 0.015
+    # m: robot-scene and self-collision pairs closer than this are penalized.
+    collision_margin: 0.02

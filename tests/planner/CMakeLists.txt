@@ -8,6 +8,8 @@ mindstep_add_test(planner_friction_cone_test SOURCES friction_cone_test.cc LIBS 
 mindstep_add_test(planner_static_torques_test SOURCES static_torques_test.cc LIBS mindstep_planner)
 mindstep_add_test(planner_collision_checker_test SOURCES collision_checker_test.cc
   LIBS mindstep_planner)
+# Analytic Jacobians (chain walk, contact and equilibrium residuals) against central differences.
+mindstep_add_test(planner_chain_jacobian_test SOURCES chain_jacobian_test.cc LIBS mindstep_planner)
 mindstep_add_test(planner_posture_generator_test SOURCES posture_generator_test.cc
   LIBS mindstep_planner fcl TIMEOUT 300)
 # The contact-transition search on the stair, three stairs and handrail scenes (~10 s in Release),

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -19,6 +20,10 @@
 namespace mindstep::planner {
 namespace {
 
+/// m: a remove state's CoM must project at least this far inside the remaining support (the
+/// posture generator's support_margin is 0.015 m).
+constexpr double kComMargin = 0.01;
+
 using controller::TransitionType;
 
 robot::RobotModel load_hrp2() {
@@ -28,6 +33,78 @@ robot::RobotModel load_hrp2() {
 robot::Scene load(const std::string& name, const robot::RobotModel& model) {
   return robot::load_scene(mindstep::test::source_dir() / ("models/scenes/" + name + ".yaml"),
                            model);
+}
+
+/// Signed distance (m, > 0 inside) of a horizontal point from the boundary of the convex hull
+/// of `points` (x-y only).
+double inside_hull_margin(std::vector<Eigen::Vector2d> points, const Eigen::Vector2d& p) {
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {  // Andrew's monotone chain, CCW
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  for (std::size_t i = points.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  double margin = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % hull.size()];
+    const Eigen::Vector2d e = (b - a).normalized();
+    margin = std::min(margin, e.x() * (p - a).y() - e.y() * (p - a).x());
+  }
+  return margin;
+}
+
+/// A remove state, checked from the plan alone (fresh kinematics): the freed surface is still at
+/// its parent placement, so the controller can shift the CoM there with it down; the other
+/// contacts hold the robot alone (expect_valid_plan's NNLS uses only the state's contacts); and
+/// the CoM projects at least `com_margin` inside their support polygon. Returns that margin.
+double expect_executable_remove(const robot::RobotModel& model, const robot::Scene& scene,
+                                const controller::PlanState& parent,
+                                const controller::PlanState& s, double com_margin) {
+  const controller::ContactPlacement* freed = parent.find_contact(s.moved_surface);
+  EXPECT_NE(freed, nullptr);
+  if (freed == nullptr) return 0.0;
+  robot::KinematicTree tree(model);
+  std::vector<Eigen::Isometry3d> poses(tree.num_links());
+  tree.forward(s.base_pose(), s.joint_position, poses);
+  const robot::ContactSurface& rs = model.surface(freed->robot_surface);
+  const Eigen::Isometry3d surface = poses[tree.link_index(rs.frame)] * rs.pose;
+  const Eigen::Isometry3d sf = scene.surface_in_world(freed->scene_surface);
+  EXPECT_LT((surface.translation() - sf * Eigen::Vector3d(freed->x, freed->y, 0.0)).norm(), 1e-3)
+      << "freed surface moved off its parent placement";
+  EXPECT_LT((surface.linear().col(2) + sf.linear().col(2)).norm(), 1e-3)
+      << "freed surface normal not opposite the scene normal";
+  const double x_yaw = std::atan2((sf.linear().transpose() * surface.linear().col(0)).y(),
+                                  (sf.linear().transpose() * surface.linear().col(0)).x());
+  EXPECT_LT(std::abs(std::remainder(x_yaw - freed->yaw, 2.0 * M_PI)), 1e-2);
+  // Support polygon of the remaining contacts, when they lie in one horizontal plane (friction
+  // cannot hold a CoM outside it then).
+  std::vector<Eigen::Vector2d> corners;
+  for (const controller::ContactPlacement& k : s.contacts) {
+    const Eigen::Isometry3d ksf = scene.surface_in_world(k.scene_surface);
+    const Eigen::Isometry3d first = scene.surface_in_world(s.contacts.front().scene_surface);
+    if (ksf.linear().col(2).z() < 0.999 ||
+        std::abs(ksf.translation().z() - first.translation().z()) > 1e-3) {
+      return std::numeric_limits<double>::quiet_NaN();  // not applicable
+    }
+    const robot::ContactSurface& ks = model.surface(k.robot_surface);
+    for (const Eigen::Vector3d& c : ks.corners_in_frame()) {
+      corners.push_back((poses[tree.link_index(ks.frame)] * c).head<2>());
+    }
+  }
+  const double margin = inside_hull_margin(corners, s.com.head<2>());
+  EXPECT_GE(margin, com_margin) << "CoM " << s.com.transpose() << " too close to the support edge";
+  return margin;
 }
 
 /// Every state of `result` against the robot, the scene and the goal, independently.
@@ -49,7 +126,9 @@ void expect_valid_plan(const PlanningResult& result, const robot::RobotModel& mo
                          s.contacts[k].robot_surface == s.moved_surface;
       EXPECT_EQ(result.loaded[i][k], !added);
     }
-    const test::PostureCheck c = test::check_state_posture(model, scene, s, result.loaded[i]);
+    ASSERT_EQ(result.held.size(), plan.states.size());
+    const test::PostureCheck c =
+        test::check_state_posture(model, scene, s, result.loaded[i], result.held[i]);
     EXPECT_LT(c.position, 1e-3);
     EXPECT_LT(c.normal_dot, -0.9999);
     EXPECT_LT(c.yaw, 1e-2);
@@ -59,6 +138,13 @@ void expect_valid_plan(const PlanningResult& result, const robot::RobotModel& mo
     EXPECT_LE(c.joint_limit, 1e-9);
     EXPECT_LT((c.com - s.com).norm(), 1e-9);
     EXPECT_LT(result.postures[i].residuals.torque_limit, 1.0);
+    if (s.transition == TransitionType::RemoveContact) {
+      ASSERT_GT(i, 0u);
+      const double margin =
+          expect_executable_remove(model, scene, plan.states[i - 1], s, kComMargin);
+      std::cout << "remove " << s.moved_surface << ": CoM " << s.com.transpose()
+                << ", " << margin << " m inside the remaining support\n";
+    }
   }
 }
 
@@ -120,8 +206,8 @@ TEST_F(ContactPlannerTest, FlightOfThreeStairs) {
 TEST_F(ContactPlannerTest, HandrailStepWithTheHandOnTheRail) {
   // The acyclic multi-contact scene: both soles onto the 0.30 m step and the left palm on the
   // rail, anywhere along it (a request-style goal: NaN placement). The posture generator finds
-  // the step climbable by the legs alone (statically; so do 0.45 and 0.55 m steps), so the hand
-  // is part of the goal here rather than discovered as necessary.
+  // the step climbable by the legs alone (statically, with the rear sole kept down during each
+  // weight shift), so the hand is part of the goal here rather than discovered as necessary.
   const robot::Scene scene = load("handrail_step", model);
   const ContactPlanner planner(model, scene);
   ContactState goal = planner.scene_goal();

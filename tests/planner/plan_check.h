@@ -58,10 +58,13 @@ inline double fcl_distance(const fcl::CollisionGeometryd& a, const Eigen::Isomet
   return result.min_distance > 0.0 ? result.min_distance : -1.0;
 }
 
-/// Checks one plan state's posture; `loaded[i]` says whether contact i may carry force.
+/// Checks one plan state's posture; `loaded[i]` says whether contact i may carry force. `held`:
+/// further contacts the posture keeps kinematically without load (a remove state's freed
+/// surface, still down): their link is not collision-checked against their scene body.
 inline PostureCheck check_state_posture(const robot::RobotModel& model, const robot::Scene& scene,
                                         const controller::PlanState& state,
-                                        const std::vector<bool>& loaded) {
+                                        const std::vector<bool>& loaded,
+                                        const std::vector<robot::GoalContact>& held = {}) {
   PostureCheck c;
   robot::KinematicTree tree(model);
   std::vector<Eigen::Isometry3d> poses(tree.num_links());
@@ -69,6 +72,10 @@ inline PostureCheck check_state_posture(const robot::RobotModel& model, const ro
   c.com = tree.center_of_mass(poses);
   std::vector<Eigen::Vector3d> columns_f, columns_m;
   std::set<std::pair<std::string, std::string>> touching;
+  for (const robot::GoalContact& h : held) {
+    touching.insert({model.surface(h.robot_surface).frame,
+                     scene.surface(h.scene_surface).frame});
+  }
   for (std::size_t i = 0; i < state.contacts.size(); ++i) {
     const controller::ContactPlacement& k = state.contacts[i];
     const robot::ContactSurface& rs = model.surface(k.robot_surface);

@@ -10,7 +10,9 @@
 #include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <set>
 
 #include "nnls.h"
@@ -199,6 +201,44 @@ TEST_F(PostureGeneratorTest, SingleSupportPutsTheCoMOverTheFoot) {
   const Eigen::Vector3d com = tree.center_of_mass(poses);
   EXPECT_NEAR(com.x(), 0.0195, 0.115);
   EXPECT_NEAR(com.y(), 0.095, 0.07);
+}
+
+// The stair's second weight shift (Figure 5, before the right foot leaves the floor): the left
+// sole on the step carries everything, the right sole stays on the floor with no load, so the
+// controller can move the CoM there with both feet down. From the double-support posture the CoM
+// travels ~0.4 m forward and 0.15 m up the step.
+TEST_F(PostureGeneratorTest, WeightShiftOntoTheStepKeepsTheRearFootDown) {
+  const robot::Scene s = scene("stair");
+  const PostureGenerator gen(model, s);
+  const Contact rear{"RightSole", "floor_top", {0.0195, -0.095}, 0.0};
+  const Contact front{"LeftSole", "step_top", {-0.12, 0.095}, 0.0};
+  const PostureResult both = gen.solve({rear, front});
+  ASSERT_TRUE(both.feasible) << both.solver_report;
+  const PostureResult r = gen.solve({front, rear}, both.posture, {true, false}, true);
+  std::cout << r.solver_report << "\n";
+  const Check kinematic = check(model, s, {front, rear}, r.posture);  // both feet in place
+  const Check statics = check(model, s, {front}, r.posture);         // the front one holds
+  EXPECT_TRUE(r.feasible) << r.solver_report;
+  EXPECT_LT(kinematic.position, 1e-3);
+  EXPECT_LT(kinematic.normal_dot, -0.9999);
+  EXPECT_LT(statics.nnls_force, 1.0);
+  EXPECT_LT(statics.nnls_moment, 0.5);
+  EXPECT_GT(kinematic.min_distance, 0.0);
+  EXPECT_LE(kinematic.joint_limit, 1e-9);
+  // The rear sole carries nothing in the generator's own forces either.
+  for (const CornerForce& f : r.forces) {
+    if (f.contact == 1) {
+      EXPECT_EQ(f.force.norm(), 0.0);
+    }
+  }
+  // CoM at least support_margin inside the front sole (x in [0.415, 0.645], y in [0.025, 0.165]).
+  robot::KinematicTree tree(model);
+  std::vector<Eigen::Isometry3d> poses(tree.num_links());
+  tree.forward(r.posture.base, r.posture.joints, poses);
+  const Eigen::Vector3d com = tree.center_of_mass(poses);
+  std::cout << "CoM " << com.transpose() << "\n";
+  const double margin = std::min({com.x() - 0.415, 0.645 - com.x(), com.y() - 0.025, 0.165 - com.y()});
+  EXPECT_GT(margin, 0.01) << com.transpose();
 }
 
 TEST_F(PostureGeneratorTest, UnreachablePlacementIsReportedInfeasible) {

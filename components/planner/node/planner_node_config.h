@@ -26,7 +26,8 @@ struct PlannerNodeConfig {
 /// Reads the "planner" section: robot, scenes_dir, output_file, ack_timeout_s and "search"
 /// (max_posture_calls, max_expansions, samples_per_surface, seed, max_contacts, robot_surfaces,
 /// goal_tolerance, goal_yaw_tolerance, heuristic_weight, step_length, reach_scale, reach_slack, crouch,
-/// grid_step, polish_below). Throws common::ConfigError naming the key and the value.
+/// grid_step, polish_below, and the posture generator's support_margin and collision_margin).
+/// Throws common::ConfigError naming the key and the value.
 PlannerNodeConfig read_planner_node_config(common::ConfigNode& root);
 
 }  // namespace mindstep::planner

@@ -1,7 +1,8 @@
 // Planning time of whole contact plans (paper: 2.7 s for the stair on a Xeon E5-2687W; issue
 // goal: <= 0.3 s here). One ContactPlanner::plan() per iteration, the planner built once.
 // Counters: complete (1/0), transitions, explored states, posture-generator calls and how many of
-// them were infeasible, and the mean time per posture-generator call.
+// them were infeasible, and the mean time per posture-generator call. BM_StairNumericJacobians:
+// the stair with finite-difference instead of analytic Jacobians.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -17,11 +18,14 @@ using mindstep::planner::ContactState;
 
 std::filesystem::path source_dir() { return MINDSTEP_PLANNER_BENCH_SOURCE_DIR; }
 
-void run(benchmark::State& state, const std::string& scene_name, bool palm_on_rail = false) {
+void run(benchmark::State& state, const std::string& scene_name, bool palm_on_rail = false,
+         bool analytic = true) {
   const auto model = mindstep::robot::load_robot(source_dir() / "models/hrp2/robot.yaml");
   const auto scene =
       mindstep::robot::load_scene(source_dir() / ("models/scenes/" + scene_name + ".yaml"), model);
-  const ContactPlanner planner(model, scene);
+  mindstep::planner::ContactPlannerConfig config;
+  config.posture.analytic_jacobians = analytic;
+  const ContactPlanner planner(model, scene, config);
   ContactState goal = planner.scene_goal();
   if (palm_on_rail) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -41,11 +45,15 @@ void run(benchmark::State& state, const std::string& scene_name, bool palm_on_ra
 }
 
 void BM_Stair(benchmark::State& s) { run(s, "stair"); }
+// The same search with finite-difference Jacobians of the contact and equilibrium residuals
+// (what the generator did before the analytic ones): the speed-up of chain_jacobian.h.
+void BM_StairNumericJacobians(benchmark::State& s) { run(s, "stair", false, false); }
 void BM_ThreeStairs(benchmark::State& s) { run(s, "three_stairs"); }
 void BM_HandrailStepPalmOnRail(benchmark::State& s) { run(s, "handrail_step", true); }
 void BM_HandrailStepLegsOnly(benchmark::State& s) { run(s, "handrail_step"); }
 
 BENCHMARK(BM_Stair)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_StairNumericJacobians)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_ThreeStairs)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_HandrailStepPalmOnRail)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_HandrailStepLegsOnly)->Unit(benchmark::kMillisecond)->Iterations(2);
