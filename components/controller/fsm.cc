@@ -22,6 +22,10 @@ void FsmConfig::validate() const {
   require(finite_nonneg(release_force), "release_force", release_force, "a finite value >= 0 (N)");
   require(finite_pos(release_com_distance), "release_com_distance", release_com_distance,
           "a finite value > 0 (m)");
+  require(finite_nonneg(touchdown_press_rate), "touchdown_press_rate", touchdown_press_rate,
+          "a finite value >= 0 (m/s)");
+  require(std::isfinite(touchdown_max_depth) && touchdown_max_depth >= touchdown_depth,
+          "touchdown_max_depth", touchdown_max_depth, "a finite value >= touchdown_depth (m)");
   require(finite_pos(contact_force) && contact_force > release_force, "contact_force",
           contact_force, "a finite value > release_force (N)");
   require(finite_pos(contact_speed), "contact_speed", contact_speed, "a finite value > 0 (m/s)");
@@ -134,6 +138,7 @@ FsmOutput Fsm::make_output() const {
 void Fsm::begin_transition(const FsmInput& in) {
   started_ = true;
   touching_down_ = false;
+  press_depth_ = config_.touchdown_depth;
   condition_since_ = -1.0;
   slow_since_ = -1.0;
   stalled_ = false;
@@ -173,6 +178,8 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
         std::to_string(in.surface_velocity.size()) + " velocities; the robot has " +
         std::to_string(n_surfaces_) + " surfaces");
   }
+  const double dt = last_tick_time_ < 0.0 ? 0.0 : std::max(0.0, in.time - last_tick_time_);
+  last_tick_time_ = in.time;
   out.command = CommandResult::None;
   out.waypoint_status = WaypointStatus{};
   out.contact_removed = out.contact_added = -1;
@@ -240,6 +247,18 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
         touching_down_ = along_surface <= config_.touchdown_radius ||
                          (in.normal_force[m] > config_.release_force &&
                           along_surface <= 3.0 * config_.touchdown_radius);
+        // Pressing on: a PD target a fixed depth beneath the surface pushes with only the
+        // moving limb's small effective mass times the tracking stiffness times that depth (a
+        // few N), and a contact added at that load lets the foot slip and spin once the weight
+        // comes onto it; the target therefore sinks further while the link touches but is not
+        // yet loaded to contact_force.
+        if (!touching_down_) {
+          press_depth_ = config_.touchdown_depth;
+        } else if (in.normal_force[m] > config_.release_force &&
+                   in.normal_force[m] < config_.contact_force) {
+          press_depth_ = std::min(press_depth_ + config_.touchdown_press_rate * dt,
+                                  config_.touchdown_max_depth);
+        }
       }
       const Eigen::Vector3d& target =
           phase_ == FsmPhase::MoveToGoal ? moved_goal_[k_].translation() : waypoint_.position();
@@ -302,7 +321,7 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
     } else {
       out.moving_target_position =
           goal.translation() +
-          (touching_down_ ? -config_.touchdown_depth : config_.touchdown_clearance) *
+          (touching_down_ ? -press_depth_ : config_.touchdown_clearance) *
               moved_normal_[k_];
     }
     out.moving_distance = (in.surface_position[static_cast<std::size_t>(out.moving_surface)] -

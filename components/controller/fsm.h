@@ -42,6 +42,13 @@ struct FsmConfig {
   /// its placement, where friction then holds it.
   double touchdown_radius = 0.01;
   double touchdown_clearance = 0.03;
+  /// While touching down and touching (normal force above release_force) but loaded below
+  /// contact_force, the target sinks further beneath the surface at this rate (m/s), down to
+  /// touchdown_max_depth (m) beneath it: the press force grows until the contact carries
+  /// contact_force. Without it a foot set down at a few N never reached the contact threshold,
+  /// or was added at ~30 N and slipped and spun when the weight came onto it.
+  double touchdown_press_rate = 0.05;
+  double touchdown_max_depth = 0.15;
   /// How long a release / contact condition must hold before it counts, s (0: one tick).
   double confirm_time = 0.01;
   /// Stall: moving-surface speed below stall_speed (m/s) for stall_time (s) while farther than
@@ -206,6 +213,8 @@ class Fsm {
   FsmPhase phase_ = FsmPhase::Done;
   bool started_ = false;  // the current transition's start has been latched
   bool touching_down_ = false;  // "to goal" aims beneath the goal surface (this tick)
+  double press_depth_ = 0.0;       // m, how far beneath it
+  double last_tick_time_ = -1.0;   // s, time of the previous tick (-1: none yet)
   bool paused_ = false;
   bool stalled_ = false;
   bool pause_request_ = false, resume_request_ = false, next_step_request_ = false;

@@ -304,6 +304,71 @@ TEST(Fsm, PauseHoldsAndNextStepForces) {
   EXPECT_FALSE(out.forced);
 }
 
+// Touch-down on the plant's defaults: a foot resting on its placement but loaded below the
+// contact threshold is pressed on harder and harder (the target sinks at touchdown_press_rate, to
+// touchdown_max_depth), and the press starts over after the foot leaves the placement.
+TEST(Fsm, TouchDownPressesOnUntilTheContactIsLoaded) {
+  const World w("stair");
+  const FsmConfig config;  // touchdown_depth 0.03 m, press rate 0.05 m/s, max depth 0.15 m
+  Fsm fsm(w.plan, w.robot, w.scene, config);
+  FsmInput in(w.robot);
+  const int left = w.surface("LeftSole");
+  const auto li = static_cast<std::size_t>(left);
+  for (const ContactPlacement& c : w.plan.states.front().contacts) {
+    in.surface_position[static_cast<std::size_t>(w.surface(c.robot_surface))] =
+        placement_pose(w.scene, c).translation();
+  }
+  FsmOutput out = fsm.make_output();
+  fsm.tick(in, out);
+  fsm.request_next_step();  // through the first "Shift CoM"
+  fsm.tick(in, out);
+  ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
+  const Eigen::Vector3d goal =
+      placement_pose(w.scene, *w.plan.states[2].find_contact("LeftSole")).translation();
+  const Eigen::Vector3d n = w.scene.surface_in_world("step_top").linear().col(2);
+  const double dt = 1e-3;
+  // The sole on its placement, touching with 10 N (between release_force and contact_force).
+  in.surface_position[li] = goal;
+  in.normal_force[left] = 10.0;
+  std::vector<double> depth;
+  for (int k = 0; k < 4000; ++k) {
+    in.time += dt;
+    fsm.tick(in, out);
+    ASSERT_EQ(out.phase, FsmPhase::MoveToGoal) << "tick " << k;
+    const Eigen::Vector3d offset = out.moving_target_position - goal;
+    EXPECT_LT((offset - offset.dot(n) * n).norm(), 1e-12);  // straight beneath the goal
+    depth.push_back(-offset.dot(n));
+  }
+  // Sinks by rate * dt per tick from touchdown_depth on, and stops at touchdown_max_depth.
+  EXPECT_NEAR(depth[1] - depth[0], config.touchdown_press_rate * dt, 1e-12);
+  EXPECT_NEAR(depth[999], config.touchdown_depth + 1000 * config.touchdown_press_rate * dt,
+              2 * config.touchdown_press_rate * dt);
+  EXPECT_DOUBLE_EQ(depth.back(), config.touchdown_max_depth);
+  for (std::size_t k = 1; k < depth.size(); ++k) ASSERT_GE(depth[k], depth[k - 1]);
+  // Off the placement (5 cm along the surface, untouched) it aims above the goal again ...
+  in.surface_position[li] = goal + 0.05 * w.scene.surface_in_world("step_top").linear().col(0);
+  in.normal_force[left] = 0.0;
+  in.time += dt;
+  fsm.tick(in, out);
+  EXPECT_NEAR((out.moving_target_position - goal).dot(n), config.touchdown_clearance, 1e-12);
+  // ... and back on it, the press starts over from touchdown_depth.
+  in.surface_position[li] = goal;
+  in.time += dt;
+  fsm.tick(in, out);
+  EXPECT_NEAR(-(out.moving_target_position - goal).dot(n), config.touchdown_depth, 1e-12);
+  // Loaded above contact_force, the depth no longer grows, and the contact is established.
+  in.normal_force[left] = config.contact_force + 1.0;
+  const double before = -(out.moving_target_position - goal).dot(n);
+  for (int k = 0; k < 100 && out.phase == FsmPhase::MoveToGoal; ++k) {
+    in.time += dt;
+    fsm.tick(in, out);
+    if (out.phase == FsmPhase::MoveToGoal) {
+      EXPECT_DOUBLE_EQ(-(out.moving_target_position - goal).dot(n), before);
+    }
+  }
+  EXPECT_EQ(out.contact_added, left);
+}
+
 TEST(Fsm, StallIsDetectedAndTheBrainCommandUnblocksIt) {
   // Figure 9: on stair_close the toe meets the step face below its top. The synthetic robot jams
   // the foot there (the QP's collision-avoidance equilibrium) until the way-point is at least

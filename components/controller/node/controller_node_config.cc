@@ -75,6 +75,8 @@ ControllerNodeConfig read_controller_node_config(common::ConfigNode& root) {
     f.get("touchdown_depth", core.fsm.touchdown_depth);
     f.get("touchdown_radius", core.fsm.touchdown_radius);
     f.get("touchdown_clearance", core.fsm.touchdown_clearance);
+    f.get("touchdown_press_rate", core.fsm.touchdown_press_rate);
+    f.get("touchdown_max_depth", core.fsm.touchdown_max_depth);
     f.get("confirm_time", core.fsm.confirm_time);
     f.get("stall_speed", core.fsm.stall_speed);
     f.get("stall_time", core.fsm.stall_time);
