@@ -95,5 +95,18 @@ TEST(BrainCommandTest, UpCommandsRaiseTheWaypointByEq9AndTheFootFollows) {
   EXPECT_GT(raised.crossing_height - plain.crossing_height, 0.5 * 0.7 * 8 * 0.005);
 }
 
+// Whatever way-point height the user steers to, the climb still completes: 4, 12 and 16 "up"
+// commands (h = 0.12, 0.16 and 0.18 m by eq. 9; the default is 0.10 m), each applied exactly.
+// Each height perturbs the whole closed loop differently (swing, touch-down, weight transfer);
+// before the touch-down pressed on, about half of such heights ended in a fall.
+TEST(BrainCommandTest, TheClimbCompletesForEveryCommandedWaypointHeight) {
+  for (const int ups : {4, 12, 16}) {
+    const StepRun r = run(ups);
+    EXPECT_TRUE(r.done) << ups << " up commands";
+    EXPECT_EQ(r.applied, ups);
+    EXPECT_LT(r.max_waypoint_error, 1e-9) << ups << " up commands";
+  }
+}
+
 }  // namespace
 }  // namespace mindstep::controller::test
