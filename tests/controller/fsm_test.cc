@@ -478,6 +478,17 @@ TEST(Fsm, RejectsMisSizedInputAndBadConfig) {
   c.waypoint.height_step = -1.0;
   EXPECT_THROW(Fsm(w.plan, w.robot, w.scene, c), std::invalid_argument);
   c = {};
+  c.touchdown_press_rate = -0.01;
+  EXPECT_THROW(Fsm(w.plan, w.robot, w.scene, c), std::invalid_argument);
+  c = {};
+  c.touchdown_max_depth = 0.5 * c.touchdown_depth;  // shallower than the first aim
+  try {
+    Fsm bad(w.plan, w.robot, w.scene, c);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("FsmConfig.touchdown_max_depth"));
+  }
+  c = {};
   c.stall_time = 0.0;
   try {
     Fsm bad(w.plan, w.robot, w.scene, c);
