@@ -68,10 +68,15 @@ struct Node {
 struct OpenEntry {
   double f;
   double h;
+  /// m the transition moves a contact (an add: from where the surface last touched). Among
+  /// states equally close to the goal the shortest stride goes first: a stride to the far end
+  /// of the goal tolerance stretches the swing leg and drags the CoM forward in closed loop.
+  double stride;
   int id;
   bool operator<(const OpenEntry& o) const {  // std::priority_queue pops the largest
     if (f != o.f) return f > o.f;
     if (h != o.h) return h > o.h;
+    if (stride != o.stride) return stride > o.stride;
     return id > o.id;
   }
 };
@@ -105,6 +110,8 @@ void ContactPlannerConfig::validate() const {
   nonnegative("goal_yaw_tolerance", goal_yaw_tolerance);
   positive("grid_step", grid_step);
   nonnegative("polish_below", polish_below);
+  nonnegative("edge_margin", edge_margin);
+  nonnegative("com_lead", com_lead);
   if (max_posture_calls < 1) fail("max_posture_calls", std::to_string(max_posture_calls), ">= 1");
   if (max_expansions < 1) fail("max_expansions", std::to_string(max_expansions), ">= 1");
   for (const auto& [name, yaw] : default_yaw) {
@@ -269,7 +276,14 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
     if (!seen.insert(key).second) return;
     n.h = heuristic(n);
     const int id = static_cast<int>(nodes.size());
-    open.push({n.g + config_.heuristic_weight * n.h, n.h, id});
+    double stride = 0.0;
+    if (n.kind == TransitionKind::Add && n.parent >= 0) {
+      const auto last = nodes[static_cast<std::size_t>(n.parent)].last_point.find(n.moved);
+      if (last != nodes[static_cast<std::size_t>(n.parent)].last_point.end()) {
+        stride = (n.last_point.at(n.moved) - last->second).norm();
+      }
+    }
+    open.push({n.g + config_.heuristic_weight * n.h, n.h, stride, id});
     nodes.push_back(std::move(n));
     ++out.generated;
   };
@@ -333,9 +347,11 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
         }
         // The whole robot surface must lie on the scene surface.
         const double cy = std::abs(std::cos(yaw)), sy = std::abs(std::sin(yaw));
-        const double hx = ss.half_x - (cy * rs.half_x + sy * rs.half_y);
-        const double hy = ss.half_y - (sy * rs.half_x + cy * rs.half_y);
+        double hx = ss.half_x - (cy * rs.half_x + sy * rs.half_y);
+        double hy = ss.half_y - (sy * rs.half_x + cy * rs.half_y);
         if (hx < 0.0 || hy < 0.0) continue;
+        hx -= std::min(config_.edge_margin, hx);
+        hy -= std::min(config_.edge_margin, hy);
         const Eigen::Vector3d a_local = sf.inverse() * anchor;
         if (std::abs(a_local.z()) > reach + crouch) continue;
         const double x0 = std::max(-hx, a_local.x() - reach), x1 = std::min(hx, a_local.x() + reach);
@@ -366,6 +382,21 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
             has_position(*goal_contact) && std::abs(goal_contact->position.x()) <= hx &&
             std::abs(goal_contact->position.y()) <= hy && usable(goal_contact->position)) {
           candidates.push_back(goal_contact->position);
+        }
+        // Short-stride candidate: every point within the goal tolerance of the goal placement
+        // reaches the goal; the one nearest where the surface last touched the scene (the
+        // shortest stride; the open list's tie-break prefers it) instead of the far end of the
+        // tolerance toward the goal, which stretches the swing leg.
+        const auto last = n.last_point.find(name);
+        if (goal_contact != nullptr && goal_contact->scene_surface == ss.name &&
+            has_position(*goal_contact) && last != n.last_point.end()) {
+          const Eigen::Vector2d from = (sf.inverse() * last->second).head<2>();
+          const Eigen::Vector2d off = from - goal_contact->position;
+          const double r = 0.999 * tol;
+          Eigen::Vector2d p = off.norm() > r ? goal_contact->position + off * (r / off.norm())
+                                             : from;
+          p = p.cwiseMax(Eigen::Vector2d(-hx, -hy)).cwiseMin(Eigen::Vector2d(hx, hy));
+          if ((p - goal_contact->position).norm() <= tol && usable(p)) candidates.push_back(p);
         }
         // Goal-directed candidate: the usable grid point nearest the goal (or, without a goal
         // for this surface, nearest the limb root: the most comfortable placement).
@@ -511,6 +542,65 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
   for (int i = last; i >= 0; i = nodes[static_cast<std::size_t>(i)].parent) path.push_back(i);
   std::reverse(path.begin(), path.end());
 
+  // CoM lead: a remove state followed by the add of the freed surface ahead of the support has
+  // its CoM pulled com_lead toward that placement, and the add state is solved again from it
+  // with the same pull (the controller holds the add state's CoM during the swing). A re-solve
+  // that comes out infeasible keeps the search's posture.
+  for (std::size_t j = 0; config_.com_lead > 0.0 && j + 1 < path.size(); ++j) {
+    Node& r = nodes[static_cast<std::size_t>(path[j])];
+    Node& a = nodes[static_cast<std::size_t>(path[j + 1])];
+    if (r.kind != TransitionKind::Remove || a.kind != TransitionKind::Add || a.moved != r.moved ||
+        r.parent < 0) {
+      continue;
+    }
+    const Contact* placed = a.state.find(a.moved);
+    if (placed == nullptr || r.state.contacts.empty()) continue;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    double area = 0.0;
+    double room = std::numeric_limits<double>::infinity();
+    for (const Contact& c : r.state.contacts) {
+      const robot::ContactSurface& rs = model_.surface(c.robot_surface);
+      const double w = rs.half_x * rs.half_y;
+      centroid += w * contact_point(scene_, c);
+      area += w;
+      room = std::min(room, std::min(rs.half_x, rs.half_y) - config_.posture.support_margin);
+    }
+    centroid /= area;
+    Eigen::Vector3d towards = contact_point(scene_, *placed) - centroid;
+    towards.z() = 0.0;
+    const double heading = heading_of(r.result.posture.base);
+    const double ahead = towards.dot(Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0));
+    const double lead = std::min(config_.com_lead, room);
+    if (!(ahead > config_.com_lead) || !(lead > 0.0) ||
+        out.posture_calls + 2 > config_.max_posture_calls) {
+      continue;
+    }
+    Eigen::Vector3d target = centroid + lead * towards.normalized();
+    target.z() = std::numeric_limits<double>::quiet_NaN();
+    auto resolve = [&](Node& n, const Posture& warm, bool shift) {
+      std::vector<Contact> contacts = n.state.contacts;
+      std::vector<bool> loaded = n.loaded;
+      contacts.insert(contacts.end(), n.held.begin(), n.held.end());
+      loaded.resize(contacts.size(), false);
+      PostureResult led = generator_.solve(contacts, warm, loaded, shift, target);
+      ++out.posture_calls;
+      ++out.led;
+      out.trace.push_back(std::string(led.feasible ? "ok   " : "FAIL ") + "CoM lead " +
+                          std::to_string(lead) + " m: " + n.state.key(1e-2));
+      const bool feasible = led.feasible;
+      if (feasible) n.result = std::move(led);
+      return feasible;
+    };
+    if (resolve(r, nodes[static_cast<std::size_t>(r.parent)].result.posture, true)) {
+      // The add state no higher than the weight shift: reaching for the placement with the
+      // stance knee straightened raises the CoM (the stair: +3 cm) and the swing has less room.
+      std::vector<Eigen::Isometry3d> poses(generator_.tree().num_links());
+      generator_.tree().forward(r.result.posture.base, r.result.posture.joints, poses);
+      target.z() = generator_.tree().center_of_mass(poses).z();
+      resolve(a, r.result.posture, false);
+    }
+  }
+
   controller::ContactPlan& plan = out.plan;
   plan.plan_id = plan_id;
   plan.robot = model_.name;
@@ -559,7 +649,8 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
     }
   }
   report << "; " << out.explored << " states explored, " << out.posture_calls
-         << " posture-generator calls (" << out.polished << " polish, " << out.infeasible
+         << " posture-generator calls (" << out.polished << " polish, " << out.led
+         << " CoM lead, " << out.infeasible
          << " infeasible states), " << out.generated
          << " states generated, " << out.seconds << " s";
   plan.report = report.str();

@@ -37,6 +37,10 @@ struct ContactPlannerConfig {
   double goal_tolerance = 0.15;  ///< m: a goal contact is reached within this of its placement
   double goal_yaw_tolerance = 0.2;  ///< rad
   double grid_step = 0.02;       ///< m: grid of the goal-directed candidate search on a surface
+  /// m: a sampled placement keeps the whole robot surface at least this far inside its scene
+  /// surface's edges (capped at the room the surface leaves): a sole on the step with its heel
+  /// on the edge lands half off it in closed loop.
+  double edge_margin = 0.015;
   int max_posture_calls = 60;    ///< budget: posture-generator calls
   int max_expansions = 100;      ///< budget: expanded (validated) states
   /// Yaw (rad) of a robot surface's x axis from the robot's heading when it has no goal
@@ -62,6 +66,9 @@ struct ContactPlannerConfig {
     // contacts and equilibrium are analytic): half the evaluations; LM tolerates their O(step)
     // error (1e-6 rad, 1e-4 m for the distances) at these tolerances.
     c.central_differences = false;
+    // Keeps the pelvis facing the heading (see weight_base_yaw): 10 costs the reference term
+    // as much as 10 joints turned by the same angle.
+    c.weight_base_yaw = 10.0;
     return c;
   }
   /// A state the search's settings leave infeasible with its contacts within this distance
@@ -69,6 +76,13 @@ struct ContactPlannerConfig {
   /// stiffer) contact weights: the low weights converge robustly but stop a few mm short when a
   /// limb is near full stretch (a palm reaching for the rail). 0 disables the polish.
   double polish_below = 0.03;
+  /// Lead (m) of the CoM of a weight-shift (remove) posture toward the contact that the next
+  /// transition adds for the freed surface, when that contact lies ahead: the CoM is pulled over
+  /// the point this far from the staying support's centroid toward the new placement (kept
+  /// support_margin inside the support). Over the sole's centre, the swinging leg stretched
+  /// toward a far placement drags the CoM over the toe before the foot lands. 0: no lead.
+  /// The remove postures of the found path are solved again with it (one call each).
+  double com_lead = 0.04;
   /// Throws std::invalid_argument naming the field and value.
   void validate() const;
 };
@@ -90,6 +104,7 @@ struct PlanningResult {
   int posture_calls = 0;   ///< posture-generator calls (feasible or not)
   int infeasible = 0;      ///< states the posture generator rejected
   int polished = 0;        ///< of the calls, second solves with stiff contact weights
+  int led = 0;             ///< of the calls, re-solves of path states with the CoM lead
   int generated = 0;       ///< states put on the open list
   double seconds = 0.0;    ///< wall time of the query
   /// One line per posture-generator call: the state, feasible or why not (for reports).

@@ -286,22 +286,24 @@ struct CollisionFunctor {
   const std::vector<char>* rows = nullptr;  // when set, only these rows are evaluated
 };
 
-/// The weight-shift pull: weight * (horizontal CoM - target), analytic Jacobian (chain_jacobian.h).
+/// The weight-shift pull: weight * (horizontal CoM - target), and the height's when the target's
+/// z is finite; analytic Jacobian (chain_jacobian.h).
 class ComPullCost : public ceres::CostFunction {
  public:
-  ComPullCost(const SolveContext& c, Eigen::Vector2d target, double weight)
+  ComPullCost(const SolveContext& c, Eigen::Vector3d target, double weight)
       : ctx_(c), kin_(c), n_(static_cast<int>(c.tree->num_actuated())), target_(target),
-        weight_(weight), jc_(3, c.chain->num_params()) {
-    set_num_residuals(2);
+        rows_(std::isfinite(target.z()) ? 3 : 2), weight_(weight),
+        jc_(3, c.chain->num_params()) {
+    set_num_residuals(rows_);
     *mutable_parameter_block_sizes() = {kBaseSize, n_};
   }
   bool Evaluate(double const* const* x, double* r, double** jac) const override {
     const auto& poses = kin_.update(x[0], x[1]);
-    Eigen::Map<Eigen::Vector2d>{r} =
-        weight_ * (ctx_.tree->center_of_mass(poses).head<2>() - target_);
+    const Eigen::Vector3d e = weight_ * (ctx_.tree->center_of_mass(poses) - target_);
+    for (int i = 0; i < rows_; ++i) r[i] = e[i];
     if (jac != nullptr) {
       ctx_.chain->com(poses, Eigen::Vector3d(x[0][3], x[0][4], x[0][5]), jc_);
-      scatter_rows(weight_ * jc_.topRows<2>(), 0, n_, jac);
+      scatter_rows(weight_ * jc_.topRows(rows_), 0, n_, jac);
     }
     return true;
   }
@@ -310,9 +312,34 @@ class ComPullCost : public ceres::CostFunction {
   const SolveContext& ctx_;
   mutable Kinematics kin_;
   int n_;
-  Eigen::Vector2d target_;
+  Eigen::Vector3d target_;
+  int rows_;
   double weight_;
   mutable Eigen::MatrixXd jc_;
+};
+
+/// Pelvis yaw: weight * (z of the base rotation vector - reference), about the yaw for the small
+/// tilts of a standing posture. Nothing else keeps the base facing the heading: the hip yaws
+/// cost the reference term little, and a foot reaching for a far placement twists the pelvis
+/// (the stair: 28 degrees), which the controller must undo during the next weight shift.
+class BaseYawCost : public ceres::CostFunction {
+ public:
+  BaseYawCost(double weight, double yaw) : weight_(weight), yaw_(yaw) {
+    set_num_residuals(1);
+    mutable_parameter_block_sizes()->push_back(kBaseSize);
+  }
+  bool Evaluate(double const* const* x, double* r, double** jac) const override {
+    r[0] = weight_ * (x[0][5] - yaw_);
+    if (jac != nullptr && jac[0] != nullptr) {
+      std::fill(jac[0], jac[0] + kBaseSize, 0.0);
+      jac[0][5] = weight_;
+    }
+    return true;
+  }
+
+ private:
+  double weight_;
+  double yaw_;
 };
 
 /// Linear residual scale * (x - offset), exact Jacobian (reference posture, weight regularization).
@@ -486,6 +513,7 @@ void PostureGeneratorConfig::validate() const {
   positive("shift_contact_scale", shift_contact_scale);
   nonnegative("weight_com_hold", weight_com_hold);
   nonnegative("weight_posture", weight_posture);
+  nonnegative("weight_base_yaw", weight_base_yaw);
   positive("weight_force_regularization", weight_force_regularization);
   if (max_iterations < 1) {
     throw std::invalid_argument("PostureGeneratorConfig.max_iterations = " +
@@ -603,7 +631,8 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
 
 PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
                                       const Posture& initial, const std::vector<bool>& loaded,
-                                      bool shift_weight_first) const {
+                                      bool shift_weight_first,
+                                      const std::optional<Eigen::Vector3d>& com_target) const {
   if (loaded.size() != contacts.size()) {
     throw std::invalid_argument("PostureGenerator::solve: 'loaded' has " +
                                 std::to_string(loaded.size()) + " entries for " +
@@ -636,6 +665,8 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
   Eigen::Map<Eigen::Vector3d>(base.data()) = initial.base.translation();
   Eigen::Map<Eigen::Vector3d>(base.data() + 3) = rotation_vector(initial.base.linear());
   Eigen::VectorXd q = initial.joints.cwiseMax(lower_).cwiseMin(upper_);
+  const Eigen::Vector3d scene_x = scene_.base_pose.linear().col(0);
+  const double reference_yaw = std::atan2(scene_x.y(), scene_x.x());
   // Edge weights are squares of the parameters: nonnegative by construction. (Ceres' projection
   // of LM steps onto bounds stalls when most of the 16 weights per contact sit at zero.) Start
   // with the weight shared evenly over all edges.
@@ -705,17 +736,19 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
   // over the sole that stays; a palm on a rail next to a sole counts for its small area, so the
   // CoM is not pulled sideways onto the hand).
   const bool shifting = shift_weight_first && num_loaded < static_cast<double>(k);
-  Eigen::Vector2d target = Eigen::Vector2d::Zero();
+  Eigen::Vector3d target(0.0, 0.0, std::numeric_limits<double>::quiet_NaN());
   double area = 0.0;
   for (std::size_t i = 0; shifting && i < k; ++i) {
     if (loaded[i]) {
       const robot::ContactSurface& rs = model_.surface(contacts[i].robot_surface);
       const double a = rs.half_x * rs.half_y;
-      target += a * ctx.contacts[i].target.translation().head<2>();
+      target.head<2>() += a * ctx.contacts[i].target.translation().head<2>();
       area += a;
     }
   }
-  if (area > 0.0) target /= area;
+  if (area > 0.0) target.head<2>() /= area;
+  if (com_target) target = *com_target;
+  const bool holding = shifting || com_target.has_value();
   if (shifting) {
     // The weight shift of a remove state, as the controller performs it: every contact still
     // loaded, the CoM pulled over the centroid of the contacts that stay loaded. Solved directly,
@@ -767,6 +800,10 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
         nullptr, blocks);
     problem.AddResidualBlock(new ComPullCost(ctx, target, config_.weight_com_shift), nullptr,
                              {base.data(), q.data()});
+    if (config_.weight_base_yaw > 0.0) {
+      problem.AddResidualBlock(new BaseYawCost(config_.weight_base_yaw, reference_yaw), nullptr,
+                               base.data());
+    }
     if (config_.weight_posture > 0.0) {
       problem.AddResidualBlock(new LinearCost(config_.weight_posture, reference_), nullptr,
                                q.data());
@@ -821,9 +858,13 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
                                                config_.central_differences, true),
           nullptr, {base.data(), q.data()});
     }
-    if (shifting && config_.weight_com_hold > 0.0) {
+    if (holding && config_.weight_com_hold > 0.0) {
       problem.AddResidualBlock(new ComPullCost(ctx, target, config_.weight_com_hold), nullptr,
                                {base.data(), q.data()});
+    }
+    if (config_.weight_base_yaw > 0.0) {
+      problem.AddResidualBlock(new BaseYawCost(config_.weight_base_yaw, reference_yaw), nullptr,
+                               base.data());
     }
     if (config_.weight_posture > 0.0) {
       problem.AddResidualBlock(new LinearCost(config_.weight_posture, reference_), nullptr,

@@ -11,6 +11,7 @@
 // force): the add and remove states of the contact planner.
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,8 @@ struct PostureGeneratorConfig {
   double weight_torque = 100.0;
   double weight_collision = 1000.0;
   double weight_posture = 1.0;
+  /// 1/rad: pull of the base's yaw to the reference (scene) base's; 0: the base turns freely.
+  double weight_base_yaw = 0.0;
   /// 1/m: pull of the CoM over the remaining support in the weight-shift pre-stage of
   /// solve(..., shift_weight_first = true) (soft: the main stages do the exact balance).
   double weight_com_shift = 300.0;
@@ -141,8 +144,14 @@ class PostureGenerator {
   /// loaded): first solve with every contact loaded and the CoM pulled horizontally over the
   /// loaded contacts (weight_com_shift), then as above from there — the weight shift the
   /// controller performs with the contact still down; see solve() for why it is needed.
+  /// `com_target` (world, m; z NaN: any height): the CoM is pulled to this point (horizontally
+  /// over it when z is NaN) instead of over the loaded contacts' centroid — weight_com_shift in
+  /// the pre-stage, weight_com_hold after it (without shift_weight_first only the latter). The
+  /// planner leads a one-foot posture's CoM toward the next placement; the pull is soft, the
+  /// equilibrium constraints still decide.
   PostureResult solve(const std::vector<Contact>& contacts, const Posture& initial,
-                      const std::vector<bool>& loaded, bool shift_weight_first = false) const;
+                      const std::vector<bool>& loaded, bool shift_weight_first = false,
+                      const std::optional<Eigen::Vector3d>& com_target = std::nullopt) const;
 
   /// Residuals of a given posture and corner forces for `contacts` (used by solve()).
   PostureResiduals evaluate(const std::vector<Contact>& contacts, const Posture& posture,

@@ -25,3 +25,9 @@ planner:
     support_margin: 0.015
     # m: robot-scene and self-collision pairs closer than this are penalized.
     collision_margin: 0.02
+    # m: a placement keeps its robot surface this far inside the scene surface (the sole's heel
+    # 1.5 cm past the step's edge; the placement nearest the previous one within goal_tolerance).
+    edge_margin: 0.015
+    # m: a weight shift before a forward step leads the CoM this far toward the new placement
+    # (over the stance sole's centre the swing leg drags the CoM onto the toe before landing).
+    com_lead: 0.04

@@ -182,7 +182,36 @@ TEST_F(ContactPlannerTest, StairFollowsFigure5) {
   for (const controller::ContactPlacement& c : r.plan.states.back().contacts) {
     EXPECT_EQ(c.scene_surface, "step_top");
   }
-  EXPECT_EQ(r.posture_calls, r.explored + r.infeasible + r.polished);
+  EXPECT_EQ(r.posture_calls, r.explored + r.infeasible + r.polished + r.led);
+
+  // Short strides: each sole lands on the step nearest the floor placement it left, its heel
+  // edge_margin past the step's front edge (not at the far end of the goal tolerance).
+  const ContactPlannerConfig& cfg = planner.config();
+  const robot::ContactSurface& step = scene.surface("step_top");
+  for (std::size_t i : {2u, 4u}) {
+    const controller::PlanState& added = r.plan.states[i];
+    const controller::ContactPlacement* c = added.find_contact(added.moved_surface);
+    ASSERT_NE(c, nullptr);
+    const robot::ContactSurface& sole = model.surface(c->robot_surface);
+    EXPECT_NEAR(c->x - sole.half_x, -step.half_x + cfg.edge_margin, 1e-6) << "state " << i;
+    // Beside the floor placement it left (same lateral position).
+    const controller::ContactPlacement* before =
+        r.plan.states[i - 2].find_contact(c->robot_surface);
+    ASSERT_NE(before, nullptr);
+    EXPECT_NEAR(c->y, before->y, 1e-6) << "state " << i;
+  }
+  // CoM lead: the first weight shift puts the CoM ahead of the stance sole's centre, toward the
+  // step (the stance sole is the floor placement the plan keeps in state 1).
+  const controller::PlanState& shift = r.plan.states[1];
+  ASSERT_EQ(shift.contacts.size(), 1u);
+  const Eigen::Vector3d stance = scene.surface_in_world(shift.contacts[0].scene_surface) *
+                                 Eigen::Vector3d(shift.contacts[0].x, shift.contacts[0].y, 0.0);
+  EXPECT_GT(shift.com.x() - stance.x(), 0.5 * cfg.com_lead);
+  // The pelvis faces the heading in every state (no twist for the controller to undo).
+  for (const controller::PlanState& st : r.plan.states) {
+    const Eigen::Vector3d x = st.base_orientation * Eigen::Vector3d::UnitX();
+    EXPECT_LT(std::abs(std::atan2(x.y(), x.x())), 0.1) << st.base_orientation.coeffs().transpose();
+  }
 }
 
 TEST_F(ContactPlannerTest, FlightOfThreeStairs) {

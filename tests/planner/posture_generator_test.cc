@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <set>
 
 #include "nnls.h"
@@ -239,6 +240,44 @@ TEST_F(PostureGeneratorTest, WeightShiftOntoTheStepKeepsTheRearFootDown) {
   std::cout << "CoM " << com.transpose() << "\n";
   const double margin = std::min({com.x() - 0.415, 0.645 - com.x(), com.y() - 0.025, 0.165 - com.y()});
   EXPECT_GT(margin, 0.01) << com.transpose();
+}
+
+// The planner's CoM lead (com_target) and pelvis-yaw pull (weight_base_yaw) on the stair's first
+// weight shift: the left sole lifts off the floor, the right one holds. Pulled over a point 4 cm
+// ahead of the right sole's centre, the CoM ends nearer that point than the default shift's CoM,
+// and still inside the sole (the equilibrium holds, checked independently); with the yaw pull
+// the base faces the heading.
+TEST_F(PostureGeneratorTest, WeightShiftWithACoMTargetAndTheBaseYawPull) {
+  const robot::Scene s = scene("stair");
+  PostureGeneratorConfig cfg;
+  cfg.weight_base_yaw = 10.0;
+  const PostureGenerator gen(model, s, cfg);
+  const Contact stance{"RightSole", "floor_top", {0.0195, -0.095}, 0.0};
+  const Contact freed{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0};
+  const Eigen::Vector3d target(0.0595, -0.085, std::numeric_limits<double>::quiet_NaN());
+  const PostureResult plain = gen.solve({stance, freed}, gen.reference(), {true, false}, true);
+  const PostureResult led =
+      gen.solve({stance, freed}, gen.reference(), {true, false}, true, target);
+  ASSERT_TRUE(plain.feasible) << plain.solver_report;
+  ASSERT_TRUE(led.feasible) << led.solver_report;
+  const Check kinematic = check(model, s, {stance, freed}, led.posture);
+  const Check statics = check(model, s, {stance}, led.posture);
+  EXPECT_LT(kinematic.position, 1e-3);
+  EXPECT_LT(statics.nnls_force, 1.0);
+  EXPECT_LT(statics.nnls_moment, 0.5);
+  robot::KinematicTree tree(model);
+  std::vector<Eigen::Isometry3d> poses(tree.num_links());
+  auto com_of = [&](const Posture& p) {
+    tree.forward(p.base, p.joints, poses);
+    return tree.center_of_mass(poses);
+  };
+  const Eigen::Vector2d c_plain = com_of(plain.posture).head<2>();
+  const Eigen::Vector2d c_led = com_of(led.posture).head<2>();
+  std::cout << "CoM plain " << c_plain.transpose() << ", led " << c_led.transpose() << "\n";
+  EXPECT_LT((c_led - target.head<2>()).norm(), 0.5 * (c_plain - target.head<2>()).norm());
+  EXPECT_GT(c_led.x() - 0.0195, 0.02);
+  const Eigen::Vector3d x = led.posture.base.linear().col(0);
+  EXPECT_LT(std::abs(std::atan2(x.y(), x.x())), 0.05);
 }
 
 TEST_F(PostureGeneratorTest, UnreachablePlacementIsReportedInfeasible) {

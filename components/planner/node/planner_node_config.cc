@@ -48,6 +48,8 @@ PlannerNodeConfig read_planner_node_config(common::ConfigNode& root) {
   q.get("crouch", p.crouch);
   q.get("grid_step", p.grid_step);
   q.get("polish_below", p.polish_below);
+  q.get("edge_margin", p.edge_margin);
+  q.get("com_lead", p.com_lead);
   // The posture generator's margins: how far inside each support the contact forces act (the
   // CoM of a one-foot posture at least that far inside the sole) and the collision margin.
   q.get("support_margin", p.posture.support_margin);

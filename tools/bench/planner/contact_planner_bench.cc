@@ -1,8 +1,8 @@
 // Planning time of whole contact plans (paper: 2.7 s for the stair on a Xeon E5-2687W; issue
 // goal: <= 0.3 s here). One ContactPlanner::plan() per iteration, the planner built once.
 // Counters: complete (1/0), transitions, explored states, posture-generator calls and how many of
-// them were infeasible, and the mean time per posture-generator call. BM_StairNumericJacobians:
-// the stair with finite-difference instead of analytic Jacobians.
+// them were infeasible or CoM-lead re-solves, and the mean time per posture-generator call.
+// BM_StairNumericJacobians: the stair with finite-difference instead of analytic Jacobians.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -41,6 +41,7 @@ void run(benchmark::State& state, const std::string& scene_name, bool palm_on_ra
   state.counters["explored"] = result.explored;
   state.counters["pg_calls"] = result.posture_calls;
   state.counters["pg_infeasible"] = result.infeasible;
+  state.counters["pg_com_lead"] = result.led;
   state.counters["s_per_pg_call"] = result.seconds / std::max(1, result.posture_calls);
 }
 
