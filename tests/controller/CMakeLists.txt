@@ -42,6 +42,11 @@ if(TARGET mindstep_plant AND TARGET mindstep_qp)
   mindstep_add_test(controller_push_standing_test SOURCES push_standing_test.cc
     LIBS mindstep_closed_loop TIMEOUT 240)
 endif()
+if(TARGET mindstep_closed_loop AND TARGET mindstep_planner)
+  # The planner's stair plan (made in the test) climbed in closed loop.
+  mindstep_add_test(controller_planned_stair_climb_test SOURCES planned_stair_climb_test.cc
+    LIBS mindstep_closed_loop mindstep_planner TIMEOUT 300)
+endif()
 if(TARGET mindstep_plant AND TARGET mindstep_qp)
   mindstep_add_test(controller_scene_collision_dampers_test SOURCES scene_collision_dampers_test.cc
     LIBS mindstep_controller GTest::gmock)

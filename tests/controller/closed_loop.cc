@@ -21,6 +21,16 @@ ClosedLoop::ClosedLoop(const std::string& scene_name, const std::string& plan_fi
       in(robot),
       out(controller.make_output()) {}
 
+ClosedLoop::ClosedLoop(const std::string& scene_name, const ContactPlan& contact_plan,
+                       const WholeBodyControllerConfig& config)
+    : robot(robot::load_robot(models() / "hrp2/robot.yaml")),
+      scene(robot::load_scene(models() / "scenes" / (scene_name + ".yaml"), robot)),
+      plan(contact_plan),
+      sim(robot, scene),
+      controller(plan, robot, scene, config),
+      in(robot),
+      out(controller.make_output()) {}
+
 void ClosedLoop::step(int command) {
   const plant::PlantState& s = sim.state();
   in.time = s.time;

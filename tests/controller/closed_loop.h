@@ -20,6 +20,9 @@ namespace mindstep::controller::test {
 struct ClosedLoop {
   ClosedLoop(const std::string& scene_name, const std::string& plan_file,
              const WholeBodyControllerConfig& config = {});
+  /// The same on a plan made in memory (e.g. by the planner).
+  ClosedLoop(const std::string& scene_name, const ContactPlan& plan,
+             const WholeBodyControllerConfig& config = {});
 
   /// One control tick and one plant step. `command`: c_t to deliver this tick (0: none).
   void step(int command = 0);
