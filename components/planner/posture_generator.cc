@@ -464,9 +464,11 @@ class FiniteDiffCost : public ceres::CostFunction {
   mutable std::vector<const double*> params_;
 };
 
-/// The contact and equilibrium cost functions, analytic or (for comparison) numeric.
-ceres::CostFunction* contact_cost(const SolveContext& ctx, bool analytic, bool central) {
-  auto cost = std::make_unique<ContactCost>(ctx);
+/// A cost function with analytic Jacobians (ContactCost, EquilibriumCost), or for comparison the
+/// same residuals differentiated numerically.
+template <class Cost>
+ceres::CostFunction* analytic_or_numeric(const SolveContext& ctx, bool analytic, bool central) {
+  auto cost = std::make_unique<Cost>(ctx);
   if (analytic) {
     return cost.release();
   }
@@ -476,15 +478,12 @@ ceres::CostFunction* contact_cost(const SolveContext& ctx, bool analytic, bool c
                                          m, std::move(sizes), kSmoothStep, central, false);
 }
 
+ceres::CostFunction* contact_cost(const SolveContext& ctx, bool analytic, bool central) {
+  return analytic_or_numeric<ContactCost>(ctx, analytic, central);
+}
+
 ceres::CostFunction* equilibrium_cost(const SolveContext& ctx, bool analytic, bool central) {
-  auto cost = std::make_unique<EquilibriumCost>(ctx);
-  if (analytic) {
-    return cost.release();
-  }
-  const int m = cost->num_residuals();
-  std::vector<int> sizes = cost->parameter_block_sizes();
-  return new FiniteDiffCost<ResidualsOf>(std::make_unique<ResidualsOf>(ResidualsOf{std::move(cost)}),
-                                         m, std::move(sizes), kSmoothStep, central, false);
+  return analytic_or_numeric<EquilibriumCost>(ctx, analytic, central);
 }
 
 }  // namespace
