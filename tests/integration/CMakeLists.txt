@@ -8,7 +8,9 @@ if(TARGET mindstep-source AND TARGET mindstep-decoder)
 endif()
 
 if(TARGET mindstep-plant AND TARGET mindstep-hold)
-  mindstep_add_test(plant_loopback_test SOURCES plant_loopback_test.cc TIMEOUT 200)
+  # Serial: its real-time run must not share the two cores with another process-heavy test (it
+  # fell once beside the BMI loopback test).
+  mindstep_add_test(plant_loopback_test SOURCES plant_loopback_test.cc TIMEOUT 200 RUN_SERIAL)
   target_compile_definitions(plant_loopback_test PRIVATE
     MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
     MINDSTEP_HOLD_EXE="$<TARGET_FILE:mindstep-hold>")
