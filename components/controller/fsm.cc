@@ -140,7 +140,7 @@ void Fsm::begin_transition(const FsmInput& in) {
   touching_down_ = false;
   press_depth_ = config_.touchdown_depth;
   condition_since_ = -1.0;
-  slow_since_ = -1.0;
+  progress_since_ = -1.0;
   stalled_ = false;
   if (phase_ == FsmPhase::MoveToWaypoint) {
     const auto m = static_cast<std::size_t>(moved_index_[k_]);
@@ -199,7 +199,7 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
     paused_ = false;
     // Time spent paused must not count towards completion or stall.
     condition_since_ = -1.0;
-    slow_since_ = -1.0;
+    progress_since_ = -1.0;
   }
   pause_request_ = resume_request_ = false;
 
@@ -213,6 +213,11 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
       out.command = out.waypoint_status.clip == WaypointClip::InvalidCommand
                         ? CommandResult::Invalid
                         : CommandResult::Applied;
+      // A moved way-point is a new target: the stall window starts again from it.
+      if (out.command == CommandResult::Applied) {
+        progress_since_ = -1.0;
+        stalled_ = false;
+      }
     }
   }
 
@@ -233,6 +238,8 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
       if (phase_ == FsmPhase::MoveToWaypoint && waypoint_.crossed(p)) {
         phase_ = FsmPhase::MoveToGoal;
         out.threshold_crossed = true;
+        progress_since_ = -1.0;  // a new target
+        stalled_ = false;
       }
       if (phase_ == FsmPhase::MoveToGoal) {
         condition = in.normal_force[m] > config_.contact_force && speed < config_.contact_speed;
@@ -262,15 +269,16 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
       }
       const Eigen::Vector3d& target =
           phase_ == FsmPhase::MoveToGoal ? moved_goal_[k_].translation() : waypoint_.position();
-      if (speed < config_.stall_speed && (p - target).norm() > config_.stall_distance) {
-        if (slow_since_ < 0.0) slow_since_ = in.time;
-        if (!stalled_ && in.time - slow_since_ >= config_.stall_time) {
-          stalled_ = true;
-          out.stall_detected = true;
-        }
-      } else {
-        slow_since_ = -1.0;
+      const double distance = (p - target).norm();
+      if (progress_since_ < 0.0 ||
+          distance <= progress_distance_ - config_.stall_speed * config_.stall_time ||
+          distance <= config_.stall_distance) {
+        progress_since_ = in.time;
+        progress_distance_ = distance;
         stalled_ = false;
+      } else if (!stalled_ && in.time - progress_since_ >= config_.stall_time) {
+        stalled_ = true;
+        out.stall_detected = true;
       }
     }
     if (condition) {

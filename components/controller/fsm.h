@@ -51,8 +51,12 @@ struct FsmConfig {
   double touchdown_max_depth = 0.15;
   /// How long a release / contact condition must hold before it counts, s (0: one tick).
   double confirm_time = 0.01;
-  /// Stall: moving-surface speed below stall_speed (m/s) for stall_time (s) while farther than
-  /// stall_distance (m) from its current target.
+  /// Stall: the moving surface, farther than stall_distance (m) from its current target, has
+  /// not come closer to it by stall_speed x stall_time over the last stall_time (s): its mean
+  /// approach speed is below stall_speed (m/s). Approach, not speed: a foot held against a
+  /// collision constraint still creeps and rocks at a few mm/s (the sole frame swings with the
+  /// foot's pitch), which flickered a speed test on and off; it makes no progress. A stall holds
+  /// until the link gains that distance on the target again, or the target moves (a command).
   double stall_speed = 0.005;
   double stall_time = 1.0;
   double stall_distance = 0.02;
@@ -219,7 +223,10 @@ class Fsm {
   bool stalled_ = false;
   bool pause_request_ = false, resume_request_ = false, next_step_request_ = false;
   double condition_since_ = -1.0;  // s, when the completion condition started to hold (-1: not)
-  double slow_since_ = -1.0;       // s, when the moving link became slow and far (-1: not)
+  // Stall window: when (s; -1: not started) and how far from its target (m) the moving link
+  // last made progress.
+  double progress_since_ = -1.0;
+  double progress_distance_ = 0.0;
   Eigen::Vector3d hold_position_ = Eigen::Vector3d::Zero();  // moving link target while paused
 };
 

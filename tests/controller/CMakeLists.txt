@@ -38,6 +38,9 @@ if(TARGET mindstep_plant AND TARGET mindstep_qp)
     LIBS mindstep_closed_loop TIMEOUT 300)
   mindstep_add_test(controller_brain_command_test SOURCES brain_command_test.cc
     LIBS mindstep_closed_loop TIMEOUT 300)
+  # Figure 9: the stall without commands (12 s simulated) and the rescue by commands (~15 s).
+  mindstep_add_test(controller_figure9_stall_test SOURCES figure9_stall_test.cc
+    LIBS mindstep_closed_loop TIMEOUT 300)
   # 30 s of simulated standing under four pushes (about 10 s of CPU time in Release).
   mindstep_add_test(controller_push_standing_test SOURCES push_standing_test.cc
     LIBS mindstep_closed_loop TIMEOUT 240)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <set>
 #include <stdexcept>
@@ -51,6 +52,7 @@ class SyntheticRobot {
   FsmInput& input() { return in_; }
   double weight() const { return weight_; }
   std::function<bool(const Eigen::Vector3d& p, const FsmOutput& out)> jam;
+  double rock = 0.0;  // m: a jammed link rocks up and down this much at 2 Hz instead of resting
 
   // Advances by one tick answering the FSM's last output.
   void step(const FsmOutput& out) {
@@ -76,7 +78,10 @@ class SyntheticRobot {
       Eigen::Vector3d& p = in_.surface_position[m];
       Eigen::Vector3d v = 4.0 * (out.moving_target_position - p);
       if (v.norm() > 0.5) v *= 0.5 / v.norm();
-      if (jam && jam(p, out)) v.setZero();
+      if (jam && jam(p, out)) {
+        const double w = 2.0 * M_PI * 2.0;
+        v = Eigen::Vector3d(0.0, 0.0, rock * w * std::cos(w * in_.time));
+      }
       in_.surface_velocity[m] = v;
       p += v * dt_;
       const bool touching = (p - out.moving_goal_position).norm() < 0.002;
@@ -416,6 +421,45 @@ TEST(Fsm, StallIsDetectedAndTheBrainCommandUnblocksIt) {
   EXPECT_GE(applied, 12);  // 0.10 -> 0.16 m at 5 mm per command
   EXPECT_THAT(t.added, ElementsAre("LeftSole", "RightSole"));
   EXPECT_GT(t.max_moving_z, top_z);
+}
+
+TEST(Fsm, AFootRockingInPlaceIsStalledAndACommandRestartsTheWindow) {
+  // A foot held against a collision constraint still moves: it rocks (here ±1 mm at 2 Hz, up to
+  // 12.6 mm/s, above stall_speed) without coming any closer to its way-point. That is a stall.
+  // A command moves the target: the stall clears and is judged afresh from there.
+  const World w("stair_close");
+  FsmConfig config;
+  config.stall_time = 0.5;
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config(config));
+  SyntheticRobot robot(w, 0.005);
+  robot.rock = 0.001;
+  robot.jam = [&](const Eigen::Vector3d& p, const FsmOutput& out) {
+    return out.phase == FsmPhase::MoveToWaypoint && p.x() + 0.125 >= 0.235;
+  };
+  FsmOutput out = fsm.make_output();
+  std::vector<double> detections;
+  double max_speed_while_stalled = 0.0, commanded_at = -1.0;
+  bool cleared_by_command = false;
+  run(w, fsm, robot, out, 2000, [&](int, Fsm&, SyntheticRobot& r, const FsmOutput& o) {
+    if (o.stall_detected) detections.push_back(r.input().time);
+    if (o.stalled && o.moving_surface >= 0) {
+      max_speed_while_stalled =
+          std::max(max_speed_while_stalled, r.input().surface_velocity[o.moving_surface].norm());
+    }
+    // One "up" command 0.3 s after the first stall.
+    if (detections.size() == 1 && commanded_at < 0.0 && r.input().time > detections[0] + 0.3) {
+      r.input().has_command = true;
+      r.input().command = +1;
+      commanded_at = r.input().time;
+    }
+    if (o.command == CommandResult::Applied) cleared_by_command = !o.stalled;
+  });
+  ASSERT_GE(detections.size(), 2u);
+  EXPECT_GT(max_speed_while_stalled, 2.0 * config.stall_speed);  // a speed test would miss it
+  EXPECT_TRUE(cleared_by_command);
+  // Re-detected one stall_time after the command (it takes effect at the next tick).
+  EXPECT_NEAR(detections[1] - commanded_at, config.stall_time, 0.011);
+  EXPECT_EQ(out.phase, FsmPhase::MoveToWaypoint);  // still jammed: h = 0.105 m
 }
 
 TEST(Fsm, CommandsOutsideMoveContactLinkAreIgnored) {

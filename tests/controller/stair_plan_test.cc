@@ -1,4 +1,4 @@
-// The committed plans models/plans/stair.yaml and stair_close.yaml (Figure 5 sequence): valid for
+// The committed plans models/plans/stair.yaml, stair_close.yaml and stair_kerb.yaml (Figure 5 sequence): valid for
 // their scene, and every posture statically plausible by forward kinematics alone: the soles in
 // contact sit on their planned placements, the stored CoM is the posture's CoM, and the CoM lies
 // over the support polygon of the state's contacts (and, for an adding state, over the support of
@@ -165,7 +165,7 @@ TEST(SupportPolygon, HullAndMarginAgreeWithAHandComputedSquare) {
   EXPECT_LT(inside_margin(h, {1.2, 0.5}), 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Plans, StairPlan, ::testing::Values("stair", "stair_close"));
+INSTANTIATE_TEST_SUITE_P(Plans, StairPlan, ::testing::Values("stair", "stair_close", "stair_kerb"));
 
 }  // namespace
 }  // namespace mindstep::controller

@@ -22,8 +22,8 @@ RobotModel hrp2() { return load_robot(mindstep::test::source_dir() / "models/hrp
 std::filesystem::path scene_file(const std::string& name) {
   return mindstep::test::source_dir() / "models/scenes" / (name + ".yaml");
 }
-const std::vector<std::string> kScenes = {"flat_ground", "stair", "stair_close", "three_stairs",
-                                          "handrail_step"};
+const std::vector<std::string> kScenes = {"flat_ground", "stair", "stair_close", "stair_kerb",
+                                          "three_stairs", "handrail_step"};
 
 struct Placed {
   RobotModel robot;
@@ -175,7 +175,9 @@ double first_hit_on_default_path(const std::string& scene_name, double h) {
   return -1.0;
 }
 
-TEST(Scene, DefaultWaypointClearsTheStairButStallsOnTheCloseStair) {
+TEST(Scene, DefaultWaypointClearsTheStairButMeetsTheCloseStairFace) {
+  // A straight-line sweep of the foot box only: in closed loop the foot meeting the face slides
+  // up it (models/README.md); the stall of Figure 9 is on stair_kerb.
   // h: default step height of the way-point heuristic; the design holds over 0.05-0.15 m.
   for (const double h : {0.05, 0.10, 0.15}) {
     SCOPED_TRACE(h);
