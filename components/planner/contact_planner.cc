@@ -112,6 +112,7 @@ void ContactPlannerConfig::validate() const {
   nonnegative("polish_below", polish_below);
   nonnegative("edge_margin", edge_margin);
   nonnegative("com_lead", com_lead);
+  nonnegative("hand_across_below", hand_across_below);
   if (max_posture_calls < 1) fail("max_posture_calls", std::to_string(max_posture_calls), ">= 1");
   if (max_expansions < 1) fail("max_expansions", std::to_string(max_expansions), ">= 1");
   for (const auto& [name, yaw] : default_yaw) {
@@ -176,11 +177,49 @@ ContactPlanner::ContactPlanner(const robot::RobotModel& model, const robot::Scen
       link = parent;
     }
     limb.root_link = tree.link_index(link);
+    if (const auto own = joint_into.find(rs->frame); own != joint_into.end()) {
+      const std::vector<std::string>& names = model.actuated_joints;
+      const auto it = std::find(names.begin(), names.end(), own->second->name);
+      if (it != names.end() && std::isfinite(own->second->lower) &&
+          std::isfinite(own->second->upper)) {
+        limb.last_joint = static_cast<int>(it - names.begin());
+        limb.last_lower = own->second->lower;
+        limb.last_upper = own->second->upper;
+      }
+    }
     limb.offset = to_heading * (poses[limb.root_link].translation() - centre);
     limb.can_crouch = poses[limb.root_link].translation().z() >
                       poses[tree.link_index(model.root_link())].translation().z() + 1e-6;
     limbs_[name] = limb;
   }
+}
+
+Posture ContactPlanner::facing_start(const Posture& parent, const Contact& added) const {
+  const Limb& limb = limbs_.at(added.robot_surface);
+  if (limb.last_joint < 0) return parent;
+  const robot::KinematicTree& tree = generator_.tree();
+  const robot::ContactSurface& rs = model_.surface(added.robot_surface);
+  const std::size_t link = tree.link_index(rs.frame);
+  const Eigen::Vector3d normal = scene_.surface_in_world(added.scene_surface).linear().col(2);
+  std::vector<Eigen::Isometry3d> poses(tree.num_links());
+  auto facing = [&](const Posture& p) {  // -1: the robot surface faces the scene surface
+    tree.forward(p.base, p.joints, poses);
+    return (poses[link] * rs.pose).linear().col(2).dot(normal);
+  };
+  Posture best = parent;
+  double best_dot = facing(parent);
+  Posture p = parent;
+  constexpr int kSamples = 16;
+  for (int k = 0; k <= kSamples; ++k) {
+    p.joints[limb.last_joint] =
+        limb.last_lower + (limb.last_upper - limb.last_lower) * static_cast<double>(k) / kSamples;
+    const double d = facing(p);
+    if (d < best_dot - 1e-9) {
+      best_dot = d;
+      best = p;
+    }
+  }
+  return best;
 }
 
 Posture ContactPlanner::scene_posture() const {
@@ -330,10 +369,16 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
         // Yaw: the goal's on the goal surface, else the default relative to the robot heading.
         // (A goal yaw on another surface is carried over in world terms: the soles keep the
         // heading they will have at the goal.)
+        // A hand without a goal yaw goes across a rail (see hand_across_below).
         double yaw = 0.0;
-        if (goal_contact != nullptr && goal_contact->scene_surface == ss.name &&
-            std::isfinite(goal_contact->yaw)) {
+        const bool goal_yaw = goal_contact != nullptr && std::isfinite(goal_contact->yaw);
+        if (goal_yaw && goal_contact->scene_surface == ss.name) {
           yaw = goal_contact->yaw;
+        } else if (!goal_yaw && limb.can_crouch &&
+                   std::min(ss.half_x, ss.half_y) < config_.hand_across_below) {
+          const Eigen::Vector3d a = sf.inverse() * anchor;  // the limb root, surface frame
+          yaw = ss.half_y <= ss.half_x ? (a.y() < 0.0 ? -0.5 * M_PI : 0.5 * M_PI)
+                                       : (a.x() < 0.0 ? M_PI : 0.0);
         } else {
           double world_yaw = 0.0;
           if (goal_contact != nullptr && std::isfinite(goal_contact->yaw)) {
@@ -478,8 +523,16 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
     open.pop();
     {
       Node& n = nodes[static_cast<std::size_t>(id)];
-      const Posture& warm = n.parent < 0 ? initial_posture
-                                         : nodes[static_cast<std::size_t>(n.parent)].result.posture;
+      // A hand add starts from the parent's posture with the palm already turned to its surface
+      // (facing_start): from a hanging hand the solver tends to stop with the palm short of the
+      // rail or the arm against it (handrail_high_step, seeds 1-4: without it 3 searches miss
+      // the plan within 250 calls and one takes 195; with it all take 48-60).
+      const Node& parent = nodes[static_cast<std::size_t>(std::max(n.parent, 0))];
+      const Posture warm =
+          n.parent < 0 ? initial_posture
+          : n.kind == TransitionKind::Add && limbs_.at(n.moved).can_crouch
+              ? facing_start(parent.result.posture, *n.state.find(n.moved))
+              : parent.result.posture;
       std::vector<Contact> contacts = n.state.contacts;
       std::vector<bool> loaded = n.loaded;
       contacts.insert(contacts.end(), n.held.begin(), n.held.end());

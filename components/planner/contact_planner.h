@@ -41,13 +41,23 @@ struct ContactPlannerConfig {
   /// surface's edges (capped at the room the surface leaves): a sole on the step with its heel
   /// on the edge lands half off it in closed loop.
   double edge_margin = 0.015;
-  int max_posture_calls = 60;    ///< budget: posture-generator calls
+  /// Budget: posture-generator calls. The stair takes 7, three stairs 34, handrail_high_step
+  /// (a palm is needed) 48-60 depending on the seed: 100 leaves room without letting an
+  /// unreachable goal search for long.
+  int max_posture_calls = 100;
   int max_expansions = 100;      ///< budget: expanded (validated) states
   /// Yaw (rad) of a robot surface's x axis from the robot's heading when it has no goal
   /// placement; surfaces not listed use 0. Palms: pi (the hand reaches forward, the palm's x
   /// axis points back to the wrist).
   std::map<std::string, double> default_yaw{{"LeftPalm", 3.141592653589793},
                                             {"RightPalm", 3.141592653589793}};
+  /// m: a hand (a limb rooted above the root link) without a goal yaw is put across a scene
+  /// surface whose narrower half-size is below this (a rail), the palm's x axis pointing to the
+  /// robot's side, instead of default_yaw. Lengthwise, the wrist (HRP-2: a 3 cm radius housing
+  /// centred on the wrist axis, 1 cm proud of the palm plane) lies over the rail and clears it
+  /// only bent about 90 degrees, which the posture generator seldom finds; across a rail no
+  /// wider than the palm is long it overhangs the rail's edge.
+  double hand_across_below = 0.05;
   /// The posture generator's settings for the search. Contact weights are 10x lower than the
   /// generator's defaults: with the defaults, an added foot far from the support (the stair's
   /// 0.5 m step, the CoM kept over the other foot) converges to a local minimum that gives up
@@ -144,7 +154,14 @@ class ContactPlanner {
     double length = 0.0;                ///< m, upper bound of root-to-surface distance
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< root - initial support centre, ref.
     bool can_crouch = false;  ///< limb root above the root link in the reference posture
+    /// Actuated index of the joint that turns the surface's own link (a palm: the wrist pitch),
+    /// -1 when that joint is not actuated or unbounded; its limits.
+    int last_joint = -1;
+    double last_lower = 0.0, last_upper = 0.0;
   };
+  /// `parent` with the added hand's own joint set (sampled over its range) to turn the palm
+  /// most nearly against its scene surface's normal: the start of a hand add (see plan()).
+  Posture facing_start(const Posture& parent, const Contact& added) const;
   const robot::RobotModel& model_;
   const robot::Scene& scene_;
   ContactPlannerConfig config_;

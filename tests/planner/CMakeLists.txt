@@ -12,10 +12,11 @@ mindstep_add_test(planner_collision_checker_test SOURCES collision_checker_test.
 mindstep_add_test(planner_chain_jacobian_test SOURCES chain_jacobian_test.cc LIBS mindstep_planner)
 mindstep_add_test(planner_posture_generator_test SOURCES posture_generator_test.cc
   LIBS mindstep_planner fcl TIMEOUT 300)
-# The contact-transition search on the stair, three stairs and handrail scenes (~10 s in Release),
-# every plan re-checked by plan_check.h.
+# The contact-transition search on the stair, three stairs and handrail scenes, and the high step
+# searched twice (soles only, then with the palms) (~20-30 s in Release), every plan re-checked
+# by plan_check.h.
 mindstep_add_test(planner_contact_planner_test SOURCES contact_planner_test.cc
-  LIBS mindstep_planner fcl TIMEOUT 180)
+  LIBS mindstep_planner fcl TIMEOUT 300)
 
 # The mindstep-planner process: offline `plan` subcommand and PlanRequest -> ContactPlan over DDS.
 if(TARGET mindstep-planner)

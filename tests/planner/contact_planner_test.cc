@@ -236,7 +236,8 @@ TEST_F(ContactPlannerTest, HandrailStepWithTheHandOnTheRail) {
   // The acyclic multi-contact scene: both soles onto the 0.30 m step and the left palm on the
   // rail, anywhere along it (a request-style goal: NaN placement). The posture generator finds
   // the step climbable by the legs alone (statically, with the rear sole kept down during each
-  // weight shift), so the hand is part of the goal here rather than discovered as necessary.
+  // weight shift), so the hand is part of the goal here rather than discovered as necessary
+  // (handrail_high_step, below, is the scene where the planner finds that it needs it).
   const robot::Scene scene = load("handrail_step", model);
   const ContactPlanner planner(model, scene);
   ContactState goal = planner.scene_goal();
@@ -259,6 +260,86 @@ TEST_F(ContactPlannerTest, HandrailStepWithTheHandOnTheRail) {
     palm_added |= s.transition == TransitionType::AddContact && s.moved_surface == "LeftPalm";
   }
   EXPECT_TRUE(palm_added);
+}
+
+bool is_palm(const std::string& surface) { return surface == "LeftPalm" || surface == "RightPalm"; }
+
+TEST_F(ContactPlannerTest, HighStepNeedsAHandOnTheRail) {
+  // Issue #5: a step the legs alone cannot climb, and the planner finding the hand on the rail
+  // by itself (the goal names only the two soles on the step top).
+  const robot::Scene scene = load("handrail_high_step", model);
+
+  // The legs alone: the same search and budget restricted to the soles reports the goal not
+  // reached, after spending its whole budget (not stopped early by an infeasible start).
+  ContactPlannerConfig soles;
+  soles.robot_surfaces = {"LeftSole", "RightSole"};
+  const ContactPlanner legs(model, scene, soles);
+  const PlanningResult l = legs.plan("legs_only");
+  std::cout << "soles only: " << l.plan.report << "\n";
+  EXPECT_FALSE(l.plan.complete);
+  EXPECT_NE(l.plan.report.find("NOT reached"), std::string::npos) << l.plan.report;
+  EXPECT_EQ(l.posture_calls, soles.max_posture_calls);
+  EXPECT_GT(l.explored, 10);
+  for (const controller::PlanState& s : l.plan.states) {
+    for (const controller::ContactPlacement& c : s.contacts) EXPECT_FALSE(is_palm(c.robot_surface));
+  }
+  expect_valid_plan(l, model, scene);  // the partial plan is still executable
+
+  // Soles and palms (the default configuration): a complete plan.
+  const ContactPlanner planner(model, scene);
+  const PlanningResult r = planner.plan("handrail_high_step");
+  std::cout << r.plan.report << "\n";
+  for (const std::string& line : r.trace) std::cout << line << "\n";
+  ASSERT_TRUE(r.plan.complete) << r.plan.report;
+  expect_valid_plan(r, model, scene);
+  const std::vector<controller::PlanState>& states = r.plan.states;
+  // The goal: the two soles on the step top, nothing else.
+  ASSERT_EQ(states.back().contacts.size(), 2u);
+  for (const controller::ContactPlacement& c : states.back().contacts) {
+    EXPECT_FALSE(is_palm(c.robot_surface));
+    EXPECT_EQ(c.scene_surface, "step_top");
+  }
+  // A palm goes onto the rail by an add transition and comes off by a remove once both soles
+  // stand on the step top (the hand holds the robot through the weight transfer onto the high
+  // step and is no longer needed there).
+  std::size_t added = 0, removed = 0;
+  std::string palm;
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    const controller::PlanState& s = states[i];
+    if (!is_palm(s.moved_surface)) continue;
+    if (s.transition == TransitionType::AddContact && added == 0) {
+      added = i;
+      palm = s.moved_surface;
+      ASSERT_NE(s.find_contact(palm), nullptr);
+      EXPECT_EQ(s.find_contact(palm)->scene_surface, "rail_top");
+    } else if (s.transition == TransitionType::RemoveContact && s.moved_surface == palm) {
+      removed = i;
+    }
+  }
+  ASSERT_GT(added, 0u) << "no palm added";
+  ASSERT_GT(removed, added) << "the palm is not removed after it is added";
+  int soles_on_step = 0;
+  for (const controller::ContactPlacement& c : states[removed - 1].contacts) {
+    soles_on_step += !is_palm(c.robot_surface) && c.scene_surface == "step_top";
+  }
+  EXPECT_EQ(soles_on_step, 2) << "the palm is let go before both soles are on the step";
+  // The hand carries load where it matters: in some state it holds together with a single
+  // sole, and the independent NNLS check finds that posture out of equilibrium without it.
+  double worst_without_palm = 0.0;
+  for (std::size_t i = added + 1; i < removed; ++i) {
+    const controller::PlanState& s = states[i];
+    const controller::ContactPlacement* p = s.find_contact(palm);
+    if (p == nullptr || s.contacts.size() != 2) continue;
+    std::vector<bool> without = r.loaded[i];
+    for (std::size_t k = 0; k < s.contacts.size(); ++k) {
+      if (s.contacts[k].robot_surface == palm) without[k] = false;
+    }
+    const test::PostureCheck c = test::check_state_posture(model, scene, s, without, r.held[i]);
+    std::cout << "state " << i << " without the palm: NNLS residual " << c.nnls_force << " N, "
+              << c.nnls_moment << " N m\n";
+    worst_without_palm = std::max(worst_without_palm, c.nnls_moment);
+  }
+  EXPECT_GT(worst_without_palm, 5.0) << "no state needs the palm to balance";
 }
 
 TEST_F(ContactPlannerTest, UnreachableGoalIsReportedWithAPartialPlan) {

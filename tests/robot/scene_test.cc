@@ -23,7 +23,7 @@ std::filesystem::path scene_file(const std::string& name) {
   return mindstep::test::source_dir() / "models/scenes" / (name + ".yaml");
 }
 const std::vector<std::string> kScenes = {"flat_ground", "stair", "stair_close", "stair_kerb",
-                                          "three_stairs", "handrail_step"};
+                                          "three_stairs", "handrail_step", "handrail_high_step"};
 
 struct Placed {
   RobotModel robot;

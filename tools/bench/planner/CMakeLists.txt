@@ -1,5 +1,5 @@
 # Time per posture-generator call for the contact states of the planner tests, and planning time
-# of whole contact plans (stair, three stairs, handrail step).
+# of whole contact plans (stair, three stairs, handrail step, handrail high step).
 if(NOT TARGET mindstep_planner)
   return()
 endif()

@@ -3,6 +3,9 @@
 // Counters: complete (1/0), transitions, explored states, posture-generator calls and how many of
 // them were infeasible or CoM-lead re-solves, and the mean time per posture-generator call.
 // BM_StairNumericJacobians: the stair with finite-difference instead of analytic Jacobians.
+// BM_HandrailHighStep: the 0.56 m step the legs cannot climb alone, the planner finding the palm
+// on the rail; BM_HandrailHighStepSolesOnly: the same search restricted to the soles (not
+// complete: it spends its whole budget).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -19,12 +22,13 @@ using mindstep::planner::ContactState;
 std::filesystem::path source_dir() { return MINDSTEP_PLANNER_BENCH_SOURCE_DIR; }
 
 void run(benchmark::State& state, const std::string& scene_name, bool palm_on_rail = false,
-         bool analytic = true) {
+         bool analytic = true, bool soles_only = false) {
   const auto model = mindstep::robot::load_robot(source_dir() / "models/hrp2/robot.yaml");
   const auto scene =
       mindstep::robot::load_scene(source_dir() / ("models/scenes/" + scene_name + ".yaml"), model);
   mindstep::planner::ContactPlannerConfig config;
   config.posture.analytic_jacobians = analytic;
+  if (soles_only) config.robot_surfaces = {"LeftSole", "RightSole"};
   const ContactPlanner planner(model, scene, config);
   ContactState goal = planner.scene_goal();
   if (palm_on_rail) {
@@ -52,12 +56,18 @@ void BM_StairNumericJacobians(benchmark::State& s) { run(s, "stair", false, fals
 void BM_ThreeStairs(benchmark::State& s) { run(s, "three_stairs"); }
 void BM_HandrailStepPalmOnRail(benchmark::State& s) { run(s, "handrail_step", true); }
 void BM_HandrailStepLegsOnly(benchmark::State& s) { run(s, "handrail_step"); }
+void BM_HandrailHighStep(benchmark::State& s) { run(s, "handrail_high_step"); }
+void BM_HandrailHighStepSolesOnly(benchmark::State& s) {
+  run(s, "handrail_high_step", false, true, true);
+}
 
 BENCHMARK(BM_Stair)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_StairNumericJacobians)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_ThreeStairs)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_HandrailStepPalmOnRail)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_HandrailStepLegsOnly)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_HandrailHighStep)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_HandrailHighStepSolesOnly)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
