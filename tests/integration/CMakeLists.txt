@@ -32,3 +32,14 @@ if(TARGET mindstep-plant AND TARGET mindstep-controller)
     MINDSTEP_CONTROLLER_EXE="$<TARGET_FILE:mindstep-controller>")
   add_dependencies(stair_climb_loopback_test mindstep-plant mindstep-controller)
 endif()
+
+if(TARGET mindstep-plant AND TARGET mindstep-controller AND TARGET mindstep-scripted-decoder)
+  # Figure 9 over DDS in lockstep: a stall without commands (~12 s simulated), then the climb
+  # with the scripted decoder's "up" commands (~16 s simulated). Serial, like the stair climb.
+  mindstep_add_test(figure9_loopback_test SOURCES figure9_loopback_test.cc TIMEOUT 300 RUN_SERIAL)
+  target_compile_definitions(figure9_loopback_test PRIVATE
+    MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
+    MINDSTEP_CONTROLLER_EXE="$<TARGET_FILE:mindstep-controller>"
+    MINDSTEP_SCRIPTED_DECODER_EXE="$<TARGET_FILE:mindstep-scripted-decoder>")
+  add_dependencies(figure9_loopback_test mindstep-plant mindstep-controller mindstep-scripted-decoder)
+endif()
