@@ -332,15 +332,16 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
           (touching_down_ ? -press_depth_ : config_.touchdown_clearance) *
               moved_normal_[k_];
     }
-    out.moving_distance = (in.surface_position[static_cast<std::size_t>(out.moving_surface)] -
-                           out.moving_target_position)
-                              .norm();
+    const Eigen::Vector3d& p = in.surface_position[static_cast<std::size_t>(out.moving_surface)];
+    out.moving_distance = (p - out.moving_target_position).norm();
+    out.stall_distance =
+        (p - (phase_ == FsmPhase::MoveToGoal ? goal.translation() : waypoint_.position())).norm();
     out.waypoint = waypoint_.position();
     out.threshold_point = waypoint_.threshold_point();
     out.threshold_normal = waypoint_.threshold_normal();
     out.waypoint_height = waypoint_.height();
   } else {
-    out.moving_distance = 0.0;
+    out.moving_distance = out.stall_distance = 0.0;
   }
 }
 

@@ -31,9 +31,9 @@ struct FsmConfig {
   double contact_force = 20.0;
   /// ... while the moving surface's speed stays below this, m/s.
   double contact_speed = 0.02;
-  /// "to goal" aims this far beneath the goal surface, m: a target exactly on the surface would
-  /// bring the link to rest touching it with no force, and the contact would never count as
-  /// established; aiming slightly inside presses it on with the tracking stiffness.
+  /// Touching down, "to goal" first aims this far beneath the goal surface, m (the press of
+  /// touchdown_press_rate starts from here): a target exactly on the surface would bring the
+  /// link to rest touching it with no force, and the contact would never count as established.
   double touchdown_depth = 0.03;
   /// ... but only while the link is within touchdown_radius (m, along the goal surface) of its
   /// goal, or touches the surface (normal force above release_force) within 3 touchdown_radius of
@@ -141,6 +141,9 @@ struct FsmOutput {
   Eigen::Vector3d moving_goal_position = Eigen::Vector3d::Zero();                 ///< P_g, world, m
   int moving_scene_surface = -1;  ///< scene surface (Scene::surfaces index) of the goal placement
   double moving_distance = 0.0;  ///< m, moving surface to its current target
+  /// m, moving surface to the point the stall test measures progress towards: the way-point,
+  /// or in "to goal" the goal placement itself (not the aim above or beneath it).
+  double stall_distance = 0.0;
 
   Eigen::Vector3d waypoint = Eigen::Vector3d::Zero();  ///< P_w, world, m
   Eigen::Vector3d threshold_point = Eigen::Vector3d::Zero();

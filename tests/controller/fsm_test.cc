@@ -440,6 +440,7 @@ TEST(Fsm, AFootRockingInPlaceIsStalledAndACommandRestartsTheWindow) {
   std::vector<double> detections;
   double max_speed_while_stalled = 0.0, commanded_at = -1.0;
   bool cleared_by_command = false;
+  double stall_distance_error = 0.0;
   run(w, fsm, robot, out, 2000, [&](int, Fsm&, SyntheticRobot& r, const FsmOutput& o) {
     if (o.stall_detected) detections.push_back(r.input().time);
     if (o.stalled && o.moving_surface >= 0) {
@@ -453,6 +454,10 @@ TEST(Fsm, AFootRockingInPlaceIsStalledAndACommandRestartsTheWindow) {
       commanded_at = r.input().time;
     }
     if (o.command == CommandResult::Applied) cleared_by_command = !o.stalled;
+    if (o.phase == FsmPhase::MoveToWaypoint) {
+      const Eigen::Vector3d& p = r.input().surface_position[static_cast<std::size_t>(o.moving_surface)];
+      stall_distance_error = std::max(stall_distance_error, std::abs(o.stall_distance - (p - o.waypoint).norm()));
+    }
   });
   ASSERT_GE(detections.size(), 2u);
   EXPECT_GT(max_speed_while_stalled, 2.0 * config.stall_speed);  // a speed test would miss it
@@ -460,6 +465,9 @@ TEST(Fsm, AFootRockingInPlaceIsStalledAndACommandRestartsTheWindow) {
   // Re-detected one stall_time after the command (it takes effect at the next tick).
   EXPECT_NEAR(detections[1] - commanded_at, config.stall_time, 0.011);
   EXPECT_EQ(out.phase, FsmPhase::MoveToWaypoint);  // still jammed: h = 0.105 m
+  // The distance the stall is judged (and reported) by: to the way-point in "to way-point".
+  EXPECT_LT(stall_distance_error, 1e-12);
+  EXPECT_GT(out.stall_distance, config.stall_distance);
 }
 
 TEST(Fsm, CommandsOutsideMoveContactLinkAreIgnored) {

@@ -130,7 +130,7 @@ TEST(Figure9Loopback, WithoutCommandsTheFootStallsAgainstTheKerb) {
   // scripted run), and the foot, sliding a little against the face, may report again later.
   double distance = NAN, stall_time = NAN;
   const char* text = stall.c_str() + (stall.front() == '"' ? 1 : 0);  // the summary quotes it
-  ASSERT_EQ(std::sscanf(text, "moving link stalled %lf m from its target at t = %lf s", &distance,
+  ASSERT_EQ(std::sscanf(text, "moving link stalled %lf m from its way-point at t = %lf s", &distance,
                         &stall_time),
             2)
       << stall;

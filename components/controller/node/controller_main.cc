@@ -347,7 +347,8 @@ int run(runtime::ComponentContext& ctx) {
     }
     if (out.fsm.stall_detected) {
       summary.stall_report = fmt::format(
-          "moving link stalled {:.3f} m from its target at t = {:.3f} s{}", out.fsm.moving_distance, in.time,
+          "moving link stalled {:.3f} m from its {} at t = {:.3f} s{}", out.fsm.stall_distance,
+          out.fsm.phase == controller::FsmPhase::MoveToGoal ? "goal" : "way-point", in.time,
           out.qp.scene_closest_link != nullptr
               ? fmt::format(", held by the scene: {} is {:.3f} m from {}", *out.qp.scene_closest_link,
                             out.qp.min_scene_distance, *out.qp.scene_closest_body)
