@@ -139,8 +139,11 @@ TEST(StairClimbLoopback, RealTimeStandsTwentySeconds) {
   const auto left = vec3(r.summary.at("surface_LeftSole"));
   const auto right = vec3(r.summary.at("surface_RightSole"));
   const auto com = vec3(r.summary.at("com"));
-  // Within 15 mm in the plane: in 2 of 4 runs this session both soles crept 10 mm backward
-  // together over the 20 s (the other two stayed within 5 mm; see the controller issue's note).
+  // Within 15 mm in the plane: in 2 of 3 runs of one session both soles crept 10 mm backward
+  // together. A likely cause, since fixed: the plant stepped on zero torques until the first
+  // torque arrived (up to 64 ms measured), so the robot sagged at the start. After the fix two
+  // runs ended with the soles on their placements to 1e-10 m; the bound stays until more runs
+  // confirm it.
   EXPECT_NEAR(left[0], 0.0195, 0.015);
   EXPECT_NEAR(left[1], 0.095, 0.015);
   EXPECT_NEAR(right[0], 0.0195, 0.015);

@@ -196,8 +196,32 @@ int run(runtime::ComponentContext& ctx) {
       publish();
     }
   } else {
+    // The first step waits for the first torque. Matching is seen from each side on its own: the
+    // torque publisher's writer may match this reader some 100 ms after this side saw it, and
+    // whatever it writes before is lost. Stepping on meanwhile integrated zero torques; the
+    // robot sagged for 0.1-0.3 s, the controller's first answer to the large posture error threw
+    // it 0.2-0.3 m up, and it fell (1 start in 6 with mindstep-hold). The initial state is
+    // published again every 10 ms until an answer comes.
+    {
+      const auto first_wait = std::chrono::steady_clock::now();
+      const auto first_until = first_wait + std::chrono::duration<double>(cfg.start_timeout_s);
+      publish();
+      for (;;) {
+        std::unique_lock lock(inbox.mutex);
+        if (inbox.cv.wait_for(lock, std::chrono::milliseconds(10), [&] { return inbox.any; })) break;
+        lock.unlock();
+        if (runtime::Shutdown::requested()) return 0;
+        if (std::chrono::steady_clock::now() > first_until) {
+          throw std::runtime_error("no torque answered the initial state within plant.start_timeout_s = " +
+                                   std::to_string(cfg.start_timeout_s) + " s");
+        }
+        state_msg.publish_time_ns(common::wall_time_ns());  // the same state again, not recorded twice
+        state_writer.write(state_msg);
+      }
+      spdlog::info("first torque {:.1f} ms after the initial state",
+                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - first_wait).count());
+    }
     runtime::PeriodicLoop loop(std::chrono::nanoseconds(std::llround(sim.config().time_step * 1e9)), &ctx.health);
-    publish();
     loop.run([&](std::uint64_t) {
       {
         std::lock_guard lock(inbox.mutex);

@@ -19,7 +19,7 @@ struct PlantNodeConfig {
   TimeMode mode = TimeMode::RealTime;
   double duration_s = 0.0;          ///< simulated time to run; 0: until stopped
   double torque_timeout_s = 10.0;   ///< lockstep: give up when no torque answers a state this long
-  double start_timeout_s = 30.0;    ///< wait this long for a torque publisher to match
+  double start_timeout_s = 30.0;    ///< wait this long for a torque publisher to match, then (real time) for its first torque
   std::filesystem::path final_state_file;  ///< written at the end ("" : not written)
   /// Run recording (CSV: t, base x y z, qw qx qy qz, joints in actuated order — the format
   /// mindstep-render --run reads), one row every `record_every` steps; "" : not recorded.
