@@ -67,9 +67,10 @@ TEST(PlantLoopback, RealTimeSixtySecondsStanding) {
   RecordProperty("period_jitter_us", std::to_string(field(st, "jitter_us")));
   RecordProperty("max_period_us", std::to_string(field(st, "max_period_us")));
   std::printf("real-time 60 s: %s\n", st.c_str());
-  // A non-real-time kernel shared with other tests cannot promise zero; a healthy run misses a
-  // handful of the 60000 samples (measured: see the closing note), a broken one thousands.
-  EXPECT_LT(missing, 600) << st;
+  // A non-real-time kernel shared with other tests cannot promise zero. Healthy runs missed
+  // 162-256 of the 60000 samples on an idle machine and 625-716 during a CI build-and-test run
+  // (2 cores): 2 % tells those from a broken loop, which misses thousands.
+  EXPECT_LT(missing, 1200) << st;
   EXPECT_GT(field(st, "torques"), 59000) << st;
 }
 
