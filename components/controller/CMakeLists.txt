@@ -3,6 +3,7 @@
 add_library(mindstep_controller STATIC
   contact_plan.cc
   waypoint.cc
+  support_polygon.cc
   fsm.cc)
 target_include_directories(mindstep_controller PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_link_libraries(mindstep_controller

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <limits>
 #include <string>
+
+#include "controller/support_polygon.h"
 
 namespace mindstep::controller {
 
@@ -16,12 +19,17 @@ void require(bool ok, const char* field, double value, const char* expected) {
 }
 bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
 bool finite_pos(double v) { return std::isfinite(v) && v > 0.0; }
+// m: below this the releasing contact is under the capture point and the moment balance of
+// release_load_floor degenerates; the floor then grows at most 1 per 5 cm short of the margin.
+constexpr double kMinReleaseLever = 0.05;
 }  // namespace
 
 void FsmConfig::validate() const {
   require(finite_nonneg(release_force), "release_force", release_force, "a finite value >= 0 (N)");
   require(finite_pos(release_com_distance), "release_com_distance", release_com_distance,
           "a finite value > 0 (m)");
+  require(finite_nonneg(release_support_margin), "release_support_margin", release_support_margin,
+          "a finite value >= 0 (m)");
   require(finite_nonneg(touchdown_press_rate), "touchdown_press_rate", touchdown_press_rate,
           "a finite value >= 0 (m/s)");
   require(std::isfinite(touchdown_max_depth) && touchdown_max_depth >= touchdown_depth,
@@ -75,7 +83,8 @@ const char* command_result_name(CommandResult result) {
 FsmInput::FsmInput(const robot::RobotModel& robot)
     : normal_force(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(robot.surfaces.size()))),
       surface_position(robot.surfaces.size(), Eigen::Vector3d::Zero()),
-      surface_velocity(robot.surfaces.size(), Eigen::Vector3d::Zero()) {}
+      surface_velocity(robot.surfaces.size(), Eigen::Vector3d::Zero()),
+      surface_rotation(robot.surfaces.size(), Eigen::Matrix3d::Identity()) {}
 
 Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::Scene& scene,
          const FsmConfig& config)
@@ -83,6 +92,7 @@ Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::S
   validate_contact_plan(plan_, robot, scene);
   for (const robot::ContactSurface& s : robot.surfaces) {
     robot_surfaces_.push_back(s.name);
+    surface_half_.emplace_back(s.half_x, s.half_y);
   }
   n_surfaces_ = robot_surfaces_.size();
   const auto scene_index = [&scene](const std::string& name) {
@@ -114,11 +124,40 @@ Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::S
       moved_x_.push_back(Eigen::Vector3d::UnitX());
     }
   }
+  corners_.resize(4 * max_contacts_);
+  hull_.resize(4 * max_contacts_ + 1);
   if (plan_.states.size() > 1) {
     k_ = 1;
     phase_ = plan_.states[1].transition == TransitionType::RemoveContact ? FsmPhase::ShiftCom
                                                                          : FsmPhase::MoveToWaypoint;
   }
+}
+
+double Fsm::capture_point_margin(const FsmInput& in, std::size_t k) {
+  const std::vector<ActiveContact>& contacts = state_contacts_[k].contacts;
+  std::size_t n = 0;
+  double height = 0.0;
+  for (const ActiveContact& c : contacts) {
+    const auto s = static_cast<std::size_t>(c.robot_surface);
+    const Eigen::Matrix3d& r = in.surface_rotation[s];
+    // The robot surface's outward normal points into the scene: down for a supporting contact.
+    if (-r(2, 2) < std::cos(M_PI / 4.0)) return std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d& p = in.surface_position[s];
+    const Eigen::Vector2d& half = surface_half_[s];
+    for (const double sx : {-1.0, 1.0}) {
+      for (const double sy : {-1.0, 1.0}) {
+        corners_[n++] = (p + r.col(0) * (sx * half.x()) + r.col(1) * (sy * half.y())).head<2>();
+      }
+    }
+    height += p.z();
+  }
+  if (n == 0) return std::numeric_limits<double>::infinity();
+  height /= static_cast<double>(contacts.size());
+  // Linear inverted pendulum: ω = √(g / h); the capture point is where the CoM comes to rest.
+  const double omega = std::sqrt(9.81 / std::max(0.1, in.com.z() - height));
+  capture_point_ = in.com.head<2>() + in.com_velocity.head<2>() / omega;
+  const std::size_t h = convex_hull(std::span(corners_.data(), n), std::span(hull_));
+  return signed_distance_inside(std::span<const Eigen::Vector2d>(hull_.data(), h), capture_point_);
 }
 
 int Fsm::robot_surface_index(const std::string& name) const {
@@ -171,11 +210,12 @@ void Fsm::finish_transition(const FsmInput& in, FsmOutput& out) {
 void Fsm::tick(const FsmInput& in, FsmOutput& out) {
   const auto n = static_cast<Eigen::Index>(n_surfaces_);
   if (in.normal_force.size() != n || in.surface_position.size() != n_surfaces_ ||
-      in.surface_velocity.size() != n_surfaces_) {
+      in.surface_velocity.size() != n_surfaces_ || in.surface_rotation.size() != n_surfaces_) {
     throw std::invalid_argument(
         "Fsm::tick: input sized for " + std::to_string(in.normal_force.size()) + " forces, " +
         std::to_string(in.surface_position.size()) + " positions, " +
-        std::to_string(in.surface_velocity.size()) + " velocities; the robot has " +
+        std::to_string(in.surface_velocity.size()) + " velocities, " +
+        std::to_string(in.surface_rotation.size()) + " rotations; the robot has " +
         std::to_string(n_surfaces_) + " surfaces");
   }
   const double dt = last_tick_time_ < 0.0 ? 0.0 : std::max(0.0, in.time - last_tick_time_);
@@ -229,8 +269,10 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
     next_step_request_ = false;
     bool condition = false;
     if (phase_ == FsmPhase::ShiftCom) {
+      support_distance_ = capture_point_margin(in, k_);
       condition = in.normal_force[moved_index_[k_]] < config_.release_force &&
-                  (in.com - plan_.states[k_].com).norm() < config_.release_com_distance;
+                  (in.com - plan_.states[k_].com).norm() < config_.release_com_distance &&
+                  support_distance_ >= config_.release_support_margin;
     } else {
       const auto mi = static_cast<std::size_t>(m);
       const Eigen::Vector3d& p = in.surface_position[mi];
@@ -292,6 +334,8 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
   } else {
     next_step_request_ = false;
   }
+  // Of the transition the output is about (this tick's may have just begun).
+  support_distance_ = phase_ == FsmPhase::ShiftCom ? capture_point_margin(in, k_) : 0.0;
   fill_output(in, out);
 }
 
@@ -318,6 +362,19 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
   out.moving_scene_surface = moving ? moved_scene_[k_] : -1;
   out.releasing_surface = phase_ == FsmPhase::ShiftCom ? moved_index_[k_] : -1;
   out.release_load_fraction = 1.0;
+  if (phase_ == FsmPhase::ShiftCom) {
+    out.support_distance = support_distance_;
+    // Moment balance about the support edge: a contact `lever` behind it holds a CoM that is
+    // `short` behind (the edge moved in by the margin) with short / lever of the weight.
+    const double short_of_margin = config_.release_support_margin - support_distance_;
+    const double lever = std::max(
+        kMinReleaseLever,
+        (in.surface_position[static_cast<std::size_t>(moved_index_[k_])].head<2>() - capture_point_)
+            .norm());
+    out.release_load_floor = std::clamp(short_of_margin / lever, 0.0, 1.0);
+  } else {
+    out.support_distance = out.release_load_floor = 0.0;
+  }
   if (moving) {
     const Eigen::Isometry3d& goal = moved_goal_[k_];
     out.moving_goal_position = goal.translation();

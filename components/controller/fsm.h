@@ -27,6 +27,18 @@ struct FsmConfig {
   /// double support is not unique); only an unloaded contact under a CoM that has arrived means
   /// the remaining contacts carry the robot.
   double release_com_distance = 0.02;
+  /// ... and with the measured capture point (ξ = c + ċ/ω, ω = √(g/h), h the CoM height over
+  /// the remaining contacts) at least release_support_margin (m) inside the support polygon of
+  /// the contacts that remain. Until it is, the contact keeps the share of the weight that holds
+  /// the capture point there: the bound on its normal force is at least
+  /// (release_support_margin − d) / l of the weight (d: the capture point's signed distance
+  /// inside the polygon; l: the contact's horizontal distance from the capture point, the lever
+  /// of a moment balance about the polygon's edge). The CoM reference's progress
+  /// alone unloaded the trailing foot while the measured CoM still lagged behind the front
+  /// foot's heel: under 1 % missed plant steps the robot tipped back over it (5 of 24 real-time
+  /// emulations). Applies when every remaining contact faces up (normal within ~45° of vertical);
+  /// a wall or rail side contact makes the ground polygon meaningless, and no guard is applied.
+  double release_support_margin = 0.02;
   /// "Move contact link" ends when the normal force on the moving surface stays above this, N ...
   double contact_force = 20.0;
   /// ... while the moving surface's speed stays below this, m/s.
@@ -95,7 +107,10 @@ struct FsmInput {
   Eigen::VectorXd normal_force;  ///< N, measured normal contact force per robot surface
   std::vector<Eigen::Vector3d> surface_position;  ///< world, m, origin of each robot surface
   std::vector<Eigen::Vector3d> surface_velocity;  ///< world, m/s, of the same points
+  /// world, orientation of each robot surface frame (its z axis the outward normal)
+  std::vector<Eigen::Matrix3d> surface_rotation;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< measured CoM, world, m
+  Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();  ///< measured CoM velocity, world, m/s
   bool has_command = false;  ///< a new decoder command arrived since the last tick
   int command = 0;           ///< c_t ∈ {-1, 0, +1} (eq. 7), valid when has_command
 };
@@ -130,6 +145,12 @@ struct FsmOutput {
   /// unloads the contact instead of spreading the weight over every contact it is given).
   int releasing_surface = -1;
   double release_load_fraction = 1.0;
+  /// "Shift CoM": the least release_load_fraction may be lowered to (FsmConfig
+  /// release_support_margin: the share of the weight the contact must keep while the capture
+  /// point is not yet inside the remaining support), and that signed distance, m (+infinity when
+  /// no guard applies; 0 outside "Shift CoM").
+  double release_load_floor = 0.0;
+  double support_distance = 0.0;
 
   /// Robot surface index of the moving link, -1 outside "Move contact link"; the moving_* and
   /// way-point fields below are meaningful only when it is >= 0.
@@ -202,6 +223,9 @@ class Fsm {
   void finish_transition(const FsmInput& in, FsmOutput& out);
   void fill_output(const FsmInput& in, FsmOutput& out) const;
   int robot_surface_index(const std::string& name) const;
+  /// Signed distance of the measured capture point inside the support polygon of plan state k's
+  /// contacts (FsmConfig::release_support_margin), m; +infinity when a contact does not face up.
+  double capture_point_margin(const FsmInput& in, std::size_t k);
 
   ContactPlan plan_;
   FsmConfig config_;
@@ -214,6 +238,10 @@ class Fsm {
   std::vector<Eigen::Vector3d> moved_normal_;  // per plan state: scene surface normal (world)
   std::vector<Eigen::Vector3d> moved_x_;       // per plan state: scene surface x axis (world)
   std::vector<int> moved_scene_;               // per plan state: scene surface of the moved one
+  std::vector<Eigen::Vector2d> surface_half_;  // per robot surface: rectangle half sizes, m
+  std::vector<Eigen::Vector2d> corners_, hull_;  // support polygon workspace (4 per contact)
+  double support_distance_ = 0.0;  // m, capture_point_margin of the current "Shift CoM"
+  Eigen::Vector2d capture_point_ = Eigen::Vector2d::Zero();  // world xy, m, of the same tick
 
   Waypoint waypoint_;
   std::size_t k_ = 0;  // plan state being reached

@@ -89,8 +89,11 @@ void ReferenceShaper::shape(FsmOutput& targets, const Eigen::Vector3d& moving_po
     const double remaining = (com_.position() - targets.com_target).norm();
     const double progress =
         com_start_distance_ > 1e-9 ? 1.0 - remaining / com_start_distance_ : 1.0;
+    // Never below the FSM's floor: the contact keeps the share of the weight the measured
+    // capture point still needs from it, however far the reference has gone.
     targets.release_load_fraction =
-        std::clamp(1.0 - progress / config_.release_progress, 0.0, 1.0);
+        std::max(std::clamp(1.0 - progress / config_.release_progress, 0.0, 1.0),
+                 targets.release_load_floor);
   }
   targets.com_target = com_.position();
   targets.com_velocity = com_.velocity();

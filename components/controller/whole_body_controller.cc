@@ -133,10 +133,12 @@ void WholeBodyController::update(const WholeBodyControllerInput& in,
   in.state.generalized_velocity(nu_);
   fsm_in_.time = in.time;
   fsm_in_.com = measure_->center_of_mass();
+  fsm_in_.com_velocity = measure_->center_of_mass_velocity();
   for (std::size_t i = 0; i < robot_.surfaces.size(); ++i) {
     const robot::ContactSurface& s = robot_.surfaces[i];
     const Eigen::Isometry3d pose = measure_->link_pose(surface_link_[i]) * s.pose;
     fsm_in_.surface_position[i] = pose.translation();
+    fsm_in_.surface_rotation[i] = pose.linear();
     fsm_in_.surface_velocity[i] =
         measure_->frame_velocity(surface_link_[i], s.pose.translation()).head<3>();
     // The scene pushes against the robot surface's outward normal.

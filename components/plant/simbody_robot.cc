@@ -711,6 +711,10 @@ Eigen::Vector3d SimbodyRobot::center_of_mass() const {
   return to_eigen(matter_.calcSystemMassCenterLocationInGround(state_));
 }
 
+Eigen::Vector3d SimbodyRobot::center_of_mass_velocity() const {
+  return to_eigen(matter_.calcSystemMassCenterVelocityInGround(state_));
+}
+
 void SimbodyRobot::com_jacobian(Eigen::Ref<Eigen::MatrixXd> J) const {
   const int nv = num_velocities();
   if (J.rows() != 3 || J.cols() != nv) {

@@ -156,6 +156,8 @@ class SimbodyRobot {
   Eigen::Matrix<double, 6, 1> frame_velocity(int link, const Eigen::Vector3d& point) const;
   /// Whole-body centre of mass, world, m.
   Eigen::Vector3d center_of_mass() const;
+  /// Its velocity, world, m/s.
+  Eigen::Vector3d center_of_mass_velocity() const;
   /// CoM Jacobian, 3 x (6+n).
   void com_jacobian(Eigen::Ref<Eigen::MatrixXd> J) const;
   /// Kinetic energy, J.

@@ -14,6 +14,8 @@ mindstep_add_test(controller_contact_plan_test SOURCES contact_plan_test.cc
 mindstep_add_test(controller_waypoint_test SOURCES waypoint_test.cc
   LIBS mindstep_controller GTest::gmock)
 mindstep_add_test(controller_fsm_test SOURCES fsm_test.cc LIBS mindstep_controller GTest::gmock)
+mindstep_add_test(controller_support_polygon_test SOURCES support_polygon_test.cc
+  LIBS mindstep_controller)
 mindstep_add_test(controller_stair_plan_test SOURCES stair_plan_test.cc LIBS mindstep_controller fcl)
 # Own binary: it replaces malloc and friends with counting wrappers.
 mindstep_add_test(controller_fsm_allocation_test SOURCES fsm_allocation_test.cc

@@ -35,6 +35,9 @@ TEST(FsmAllocation, TickAllocatesNothingOverAWholePlan) {
   Fsm fsm(plan, robot, scene);
   FsmInput in(robot);
   in.normal_force.setConstant(100.0);
+  // Soles facing down, so that "Shift CoM" builds its support polygon (the guard's hull).
+  const Eigen::Matrix3d down = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  for (Eigen::Matrix3d& r : in.surface_rotation) r = down;
   FsmOutput out = fsm.make_output();
 
   long allocations = 0;

@@ -46,6 +46,7 @@ class SyntheticRobot {
     for (const ContactPlacement& c : w.plan.states.front().contacts) {
       const int i = w.surface(c.robot_surface);
       in_.surface_position[static_cast<std::size_t>(i)] = placement_pose(w.scene, c).translation();
+      in_.surface_rotation[static_cast<std::size_t>(i)] = placement_pose(w.scene, c).linear();
       in_.normal_force[i] = weight_ / static_cast<double>(w.plan.states.front().contacts.size());
     }
   }
@@ -83,6 +84,7 @@ class SyntheticRobot {
         v = Eigen::Vector3d(0.0, 0.0, rock * w * std::cos(w * in_.time));
       }
       in_.surface_velocity[m] = v;
+      in_.surface_rotation[m] = out.moving_target_orientation.toRotationMatrix();
       p += v * dt_;
       const bool touching = (p - out.moving_goal_position).norm() < 0.002;
       in_.normal_force[out.moving_surface] = touching ? 0.3 * weight_ : 0.0;
@@ -240,6 +242,64 @@ TEST(Fsm, ShiftComWaitsForTheForceToVanish) {
   EXPECT_EQ(out.moving_surface, left);
   // The way-point starts from where the left sole is now (all zero in this input).
   EXPECT_LT(fsm.waypoint().start().norm(), 1e-15);
+}
+
+// The support guard of "Shift CoM" (FsmConfig::release_support_margin): with the right sole
+// alone to remain, the measured capture point ξ = c + ċ/ω must be 2 cm inside its rectangle
+// before the left sole may go, and until then the left sole keeps the share of the weight of a
+// moment balance about the rectangle's edge. Expected values computed here from the geometry.
+TEST(Fsm, ShiftComKeepsTheLoadUntilTheCapturePointIsOverTheSupport) {
+  const World w("stair");
+  FsmConfig config;
+  config.confirm_time = 0.0;
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config(config));
+  FsmInput in(w.robot);
+  const int left = w.surface("LeftSole");
+  const int right = w.surface("RightSole");
+  Eigen::Vector3d right_sole = Eigen::Vector3d::Zero();
+  for (const ContactPlacement& c : w.plan.states.front().contacts) {
+    const auto i = static_cast<std::size_t>(w.surface(c.robot_surface));
+    in.surface_position[i] = placement_pose(w.scene, c).translation();
+    in.surface_rotation[i] = placement_pose(w.scene, c).linear();
+    if (static_cast<int>(i) == right) right_sole = in.surface_position[i];
+  }
+  const robot::ContactSurface& sole = w.robot.surface("RightSole");
+  const Eigen::Vector3d com = w.plan.states[1].com;  // at the target: no com distance to wait for
+  in.com = com;
+  in.normal_force[right] = 560.0;
+  in.normal_force[left] = 0.0;  // already unloaded by the QP
+  // Heading left at 0.3 m/s: the capture point is past the right sole's inner edge.
+  in.com_velocity = Eigen::Vector3d(0.0, 0.3, 0.0);
+  const double omega = std::sqrt(9.81 / (com.z() - right_sole.z()));
+  const Eigen::Vector2d capture = com.head<2>() + in.com_velocity.head<2>() / omega;
+  const double inner_edge = right_sole.y() + sole.half_y;
+  const double outside = capture.y() - inner_edge;
+  ASSERT_GT(outside, 0.0);
+  const double lever = (in.surface_position[static_cast<std::size_t>(left)].head<2>() - capture).norm();
+  FsmOutput out = fsm.make_output();
+  for (int k = 0; k < 100; ++k) {
+    in.time = 0.01 * k;
+    fsm.tick(in, out);
+    ASSERT_EQ(out.phase, FsmPhase::ShiftCom) << "tick " << k;
+  }
+  EXPECT_NEAR(out.support_distance, -outside, 1e-12);
+  EXPECT_NEAR(out.release_load_floor, (config.release_support_margin + outside) / lever, 1e-12);
+  EXPECT_GT(out.release_load_floor, 0.3);
+  // At rest over the sole the nearest edge is the inner one, 6 cm away: no floor, and it goes.
+  in.com_velocity.setZero();
+  in.time += 0.01;
+  fsm.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::MoveToWaypoint);
+  EXPECT_EQ(out.contact_removed, left);
+  EXPECT_EQ(out.release_load_floor, 0.0);
+
+  // A remaining contact that does not face up (here: its frame left unrotated, normal up) makes
+  // the ground polygon meaningless: no guard.
+  Fsm side(w.plan, w.robot, w.scene, synthetic_config(config));
+  in.surface_rotation[static_cast<std::size_t>(right)].setIdentity();
+  in.com_velocity = Eigen::Vector3d(0.0, 0.3, 0.0);
+  side.tick(in, out);
+  EXPECT_EQ(out.phase, FsmPhase::MoveToWaypoint);
 }
 
 TEST(Fsm, PauseHoldsAndNextStepForces) {

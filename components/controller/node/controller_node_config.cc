@@ -70,6 +70,7 @@ ControllerNodeConfig read_controller_node_config(common::ConfigNode& root) {
     auto f = s.child("fsm");
     f.get("release_force", core.fsm.release_force);
     f.get("release_com_distance", core.fsm.release_com_distance);
+    f.get("release_support_margin", core.fsm.release_support_margin);
     f.get("contact_force", core.fsm.contact_force);
     f.get("contact_speed", core.fsm.contact_speed);
     f.get("touchdown_depth", core.fsm.touchdown_depth);
