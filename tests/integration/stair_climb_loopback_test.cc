@@ -1,7 +1,8 @@
 // The stair climb over DDS: mindstep-plant and mindstep-controller as separate processes.
 // - lockstep: the climb completes, and the same configuration twice gives bit-identical final
 //   plant states;
-// - real time: plant (1 kHz, wall clock) and controller hold the robot standing for 20 s;
+// - real time: plant (1 kHz, wall clock) and controller climb the stair, and hold the robot
+//   standing for 20 s;
 // - a plan file naming an unknown scene surface is a configuration error (exit code 2).
 
 #include <gtest/gtest.h>
@@ -120,11 +121,22 @@ TEST(StairClimbLoopback, LockstepClimbsAndIsBitReproducible) {
               a.summary.at("tick_max_us").c_str(), a.plant.at("stats").c_str());
 }
 
+// Real time: the whole climb with the plant paced at 1 kHz by the wall clock. The controller
+// misses some plant steps (0.3 % on an idle machine, ~1 % under a parallel build and test run),
+// for which the plant holds the last torque; the climb must not depend on answering every one.
+TEST(StairClimbLoopback, RealTimeClimbs) {
+  const ClimbRun r = climb("realtime", 174, "rtc");
+  expect_on_the_step(r);
+  ASSERT_TRUE(r.plant.count("stats")) << "the plant wrote no final state";
+  std::printf("real-time climb: done at %s s, %s controller ticks, tick mean %s us, max %s us; plant %s\n",
+              r.summary.at("done_time").c_str(), r.summary.at("ticks").c_str(),
+              r.summary.at("tick_mean_us").c_str(), r.summary.at("tick_max_us").c_str(),
+              r.plant.at("stats").c_str());
+}
+
 // Real time: the plant paced at 1 kHz by the wall clock and the controller answering the latest
-// state, standing 20 s in front of the step (models/plans/stair_stand.yaml). The climb itself
-// runs in lockstep here: in real time it completed in 7 of 8 runs on this machine, and the eighth
-// (a CI run) fell in the weight transfer onto the foot on the step, the QP infeasible with its
-// collision dampers for ~10 ms (see the controller issue's closing note); a test must not be a coin.
+// state, standing 20 s in front of the step (models/plans/stair_stand.yaml): no drift of the
+// soles or the CoM over a time much longer than a climb.
 TEST(StairClimbLoopback, RealTimeStandsTwentySeconds) {
   const auto plan = (mindstep::test::source_dir() / "models/plans/stair_stand.yaml").string();
   const ClimbRun r = climb("realtime", 173, "rt", {"controller.plan_file=" + plan, "controller.exit_after_done_s=20"});
