@@ -1,5 +1,5 @@
-// Figure 9 (paper §5) over DDS, in lockstep: mindstep-plant on stair_kerb and mindstep-controller
-// on its one-step plan, as separate processes.
+// Figure 9 (paper §5) over DDS: mindstep-plant on stair_kerb and mindstep-controller on its
+// one-step plan, as separate processes, in lockstep (and the commanded climb also in real time).
 // - no command source: the swing foot stalls against the kerb, the controller gives up at
 //   controller.give_up_after_s with outcome "stalled" (exit 1) and its stall report names the
 //   kerb;
@@ -60,7 +60,8 @@ struct Figure9Run {
 // with_decoder: also run mindstep-scripted-decoder with
 // deploy/config/scripted_decoder_figure9.yaml.
 Figure9Run run_figure9(int domain, const std::string& tag, bool with_decoder,
-                       const std::vector<std::string>& controller_sets) {
+                       const std::vector<std::string>& controller_sets,
+                       const std::string& mode = "lockstep") {
   const auto root = mindstep::test::source_dir();
   const std::string cfg = (root / "deploy/config").string();
   const std::string qos = (root / "deploy/qos/mindstep_qos.xml").string();
@@ -73,6 +74,7 @@ Figure9Run run_figure9(int domain, const std::string& tag, bool with_decoder,
 
   pid_t plant = mindstep::test::spawn({MINDSTEP_PLANT_EXE, "--config", cfg + "/plant_kerb.yaml",
                                        "--set", "plant.final_state_file=" + state_file.string(),
+                                       "--set", "plant.mode=" + mode,
                                        "--domain", dom, "--qos", qos, "--log-level", "warn"});
   mindstep::test::Reaper reap_plant{plant};
   pid_t decoder = -1;
@@ -90,6 +92,8 @@ Figure9Run run_figure9(int domain, const std::string& tag, bool with_decoder,
                                 cfg + "/controller_kerb.yaml",
                                 "--set",
                                 "controller.summary_file=" + summary_file.string(),
+                                "--set",
+                                "controller.mode=" + mode,
                                 "--domain",
                                 dom,
                                 "--qos",
@@ -151,9 +155,7 @@ TEST(Figure9Loopback, WithoutCommandsTheFootStallsAgainstTheKerb) {
               left[0], left[1], left[2]);
 }
 
-TEST(Figure9Loopback, ScriptedUpCommandsAfterEachStallCompleteTheClimb) {
-  const Figure9Run r = run_figure9(
-      186, "cmd", true, {"controller.use_decoder=true", "controller.give_up_after_s=40"});
+void expect_commanded_climb(const Figure9Run& r) {
   EXPECT_EQ(r.controller_exit, 0);
   EXPECT_EQ(r.decoder_exit, 0);
   ASSERT_TRUE(r.summary.count("outcome")) << "the controller wrote no summary";
@@ -188,6 +190,20 @@ TEST(Figure9Loopback, ScriptedUpCommandsAfterEachStallCompleteTheClimb) {
       r.summary.at("commands_clipped").c_str(), r.summary.at("waypoint_height").c_str(),
       r.summary.at("surface_LeftSole").c_str(), r.summary.at("surface_RightSole").c_str(),
       r.summary.at("com").c_str());
+}
+
+TEST(Figure9Loopback, ScriptedUpCommandsAfterEachStallCompleteTheClimb) {
+  expect_commanded_climb(run_figure9(
+      186, "cmd", true, {"controller.use_decoder=true", "controller.give_up_after_s=40"}));
+}
+
+// The same three processes in real time: the plant paced at 1 kHz, the controller answering the
+// latest state, the scripted decoder at 128 Hz, all on the wall clock (paper §6: a command source
+// with plant and controller, in real time).
+TEST(Figure9Loopback, RealTimeScriptedUpCommandsCompleteTheClimb) {
+  expect_commanded_climb(run_figure9(
+      187, "cmd_rt", true, {"controller.use_decoder=true", "controller.give_up_after_s=40"},
+      "realtime"));
 }
 
 }  // namespace
