@@ -30,6 +30,8 @@ void FsmConfig::validate() const {
           "a finite value > 0 (m)");
   require(finite_nonneg(release_support_margin), "release_support_margin", release_support_margin,
           "a finite value >= 0 (m)");
+  require(std::isfinite(com_support_margin) && com_support_margin >= release_support_margin,
+          "com_support_margin", com_support_margin, "a finite value >= release_support_margin (m)");
   require(finite_nonneg(touchdown_press_rate), "touchdown_press_rate", touchdown_press_rate,
           "a finite value >= 0 (m/s)");
   require(std::isfinite(touchdown_max_depth) && touchdown_max_depth >= touchdown_depth,
@@ -131,17 +133,18 @@ Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::S
     phase_ = plan_.states[1].transition == TransitionType::RemoveContact ? FsmPhase::ShiftCom
                                                                          : FsmPhase::MoveToWaypoint;
   }
+  com_target_ = plan_.states[k_].com;  // until the first transition begins with measurements
 }
 
-double Fsm::capture_point_margin(const FsmInput& in, std::size_t k) {
+std::size_t Fsm::support_hull(const FsmInput& in, std::size_t k, double& height) {
   const std::vector<ActiveContact>& contacts = state_contacts_[k].contacts;
   std::size_t n = 0;
-  double height = 0.0;
+  height = 0.0;
   for (const ActiveContact& c : contacts) {
     const auto s = static_cast<std::size_t>(c.robot_surface);
     const Eigen::Matrix3d& r = in.surface_rotation[s];
     // The robot surface's outward normal points into the scene: down for a supporting contact.
-    if (-r(2, 2) < std::cos(M_PI / 4.0)) return std::numeric_limits<double>::infinity();
+    if (-r(2, 2) < std::cos(M_PI / 4.0)) return 0;
     const Eigen::Vector3d& p = in.surface_position[s];
     const Eigen::Vector2d& half = surface_half_[s];
     for (const double sx : {-1.0, 1.0}) {
@@ -151,13 +154,55 @@ double Fsm::capture_point_margin(const FsmInput& in, std::size_t k) {
     }
     height += p.z();
   }
-  if (n == 0) return std::numeric_limits<double>::infinity();
+  if (n == 0) return 0;
   height /= static_cast<double>(contacts.size());
+  return convex_hull(std::span(corners_.data(), n), std::span(hull_));
+}
+
+double Fsm::capture_point_margin(const FsmInput& in, std::size_t k) {
+  double height = 0.0;
+  const std::size_t h = support_hull(in, k, height);
+  if (h == 0) return std::numeric_limits<double>::infinity();
   // Linear inverted pendulum: ω = √(g / h); the capture point is where the CoM comes to rest.
   const double omega = std::sqrt(9.81 / std::max(0.1, in.com.z() - height));
   capture_point_ = in.com.head<2>() + in.com_velocity.head<2>() / omega;
-  const std::size_t h = convex_hull(std::span(corners_.data(), n), std::span(hull_));
   return signed_distance_inside(std::span<const Eigen::Vector2d>(hull_.data(), h), capture_point_);
+}
+
+void Fsm::update_com_target(const FsmInput& in) {
+  // The contacts that carry the robot through the transition: the remaining ones of a removal,
+  // the current ones during a move; where they are now (a loaded foot can still slip and turn
+  // a little). Done keeps the last target.
+  if (phase_ == FsmPhase::Done) return;
+  com_target_ = supported_com(in, phase_ == FsmPhase::ShiftCom ? k_ : k_ - 1);
+}
+
+Eigen::Vector3d Fsm::supported_com(const FsmInput& in, std::size_t support) {
+  Eigen::Vector3d com = plan_.states[k_].com;
+  double height = 0.0;
+  const std::size_t h = support_hull(in, support, height);
+  if (h < 3) return com;
+  // Push the point in across the edge it is closest to (or beyond), a few times for a corner.
+  Eigen::Vector2d p = com.head<2>();
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    double nearest = std::numeric_limits<double>::infinity();
+    Eigen::Vector2d inward = Eigen::Vector2d::Zero();
+    for (std::size_t i = 0; i < h; ++i) {
+      const Eigen::Vector2d edge = hull_[(i + 1) % h] - hull_[i];
+      const double length = edge.norm();
+      if (length <= 0.0) continue;
+      const Eigen::Vector2d normal(-edge.y() / length, edge.x() / length);  // left of the edge
+      const double d = normal.dot(p - hull_[i]);
+      if (d < nearest) {
+        nearest = d;
+        inward = normal;
+      }
+    }
+    if (nearest >= config_.com_support_margin - 1e-9) break;
+    p += (config_.com_support_margin - nearest) * inward;
+  }
+  com.head<2>() = p;
+  return com;
 }
 
 int Fsm::robot_surface_index(const std::string& name) const {
@@ -228,6 +273,7 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
   if (phase_ != FsmPhase::Done && !started_) {
     begin_transition(in);
   }
+  update_com_target(in);
   const bool moving = phase_ == FsmPhase::MoveToWaypoint || phase_ == FsmPhase::MoveToGoal;
   const int m = moving ? moved_index_[k_] : -1;
 
@@ -271,7 +317,7 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
     if (phase_ == FsmPhase::ShiftCom) {
       support_distance_ = capture_point_margin(in, k_);
       condition = in.normal_force[moved_index_[k_]] < config_.release_force &&
-                  (in.com - plan_.states[k_].com).norm() < config_.release_com_distance &&
+                  (in.com - com_target_).norm() < config_.release_com_distance &&
                   support_distance_ >= config_.release_support_margin;
     } else {
       const auto mi = static_cast<std::size_t>(m);
@@ -336,6 +382,7 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
   }
   // Of the transition the output is about (this tick's may have just begun).
   support_distance_ = phase_ == FsmPhase::ShiftCom ? capture_point_margin(in, k_) : 0.0;
+  update_com_target(in);
   fill_output(in, out);
 }
 
@@ -349,9 +396,9 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
   out.active_contacts.assign(contacts.begin(), contacts.end());
 
   const PlanState& target = plan_.states[k_];
-  out.com_target = target.com;
+  out.com_target = com_target_;
   out.com_velocity.setZero();
-  out.com_error = (in.com - target.com).norm();
+  out.com_error = (in.com - com_target_).norm();
   out.posture_base_target.linear() = target.base_orientation.toRotationMatrix();
   out.posture_base_target.translation() = target.base_position;
   out.posture_joint_target = target.joint_position;

@@ -25,6 +25,8 @@ void ReferenceShaperConfig::validate() const {
   require_positive("moving_bandwidth", moving_bandwidth, "rad/s");
   require_positive("posture_bandwidth", posture_bandwidth, "rad/s");
   require_positive("moving_max_speed", moving_max_speed, "m/s");
+  require_positive("com_max_acceleration", com_max_acceleration, "m/s²");
+  require_positive("moving_max_acceleration", moving_max_acceleration, "m/s²");
   if (!(std::isfinite(release_progress) && release_progress > 0.0 && release_progress <= 1.0)) {
     throw std::invalid_argument("ReferenceShaperConfig.release_progress = " +
                                 std::to_string(release_progress) + ": expected a value in (0, 1]");
@@ -32,9 +34,12 @@ void ReferenceShaperConfig::validate() const {
 }
 
 void SecondOrderReference::step(const Eigen::Vector3d& target, double omega, double max_speed,
-                                double dt) {
-  const Eigen::Vector3d acceleration =
-      omega * omega * (target - position_) - 2.0 * omega * velocity_;
+                                double max_acceleration, double dt) {
+  Eigen::Vector3d acceleration = omega * omega * (target - position_) - 2.0 * omega * velocity_;
+  const double norm = acceleration.norm();
+  if (norm > max_acceleration && acceleration.dot(velocity_) >= 0.0) {
+    acceleration *= max_acceleration / norm;
+  }
   velocity_ += dt * acceleration;
   const double speed = velocity_.norm();
   if (speed > max_speed) velocity_ *= max_speed / speed;
@@ -84,7 +89,8 @@ void ReferenceShaper::shape(FsmOutput& targets, const Eigen::Vector3d& moving_po
     targets.posture_joint_target = joints_out_;
     targets.posture_base_target.linear() = base_out_.toRotationMatrix();
   }
-  com_.step(targets.com_target, config_.com_bandwidth, config_.com_max_speed, dt);
+  com_.step(targets.com_target, config_.com_bandwidth, config_.com_max_speed,
+            config_.com_max_acceleration, dt);
   if (targets.releasing_surface >= 0) {
     const double remaining = (com_.position() - targets.com_target).norm();
     const double progress =
@@ -107,7 +113,7 @@ void ReferenceShaper::shape(FsmOutput& targets, const Eigen::Vector3d& moving_po
     targets.moving_target_orientation =
         moving_from_.slerp(moving_blend_, targets.moving_target_orientation.normalized());
     moving_.step(targets.moving_target_position, config_.moving_bandwidth,
-                 config_.moving_max_speed, dt);
+                 config_.moving_max_speed, config_.moving_max_acceleration, dt);
     targets.moving_target_position = moving_.position();
     targets.moving_target_velocity = moving_.velocity();
   } else {

@@ -4,8 +4,9 @@
 // lift-off, the goal after the threshold plane); a PD task on a step asks for an acceleration
 // proportional to the whole jump at once, which saturates torques and tips the robot. Each target
 // is therefore followed by a critically damped second-order reference,
-//     r̈ = ω² (target − r) − 2 ω ṙ,   |ṙ| ≤ v_max,
-// which leaves and reaches each target with zero velocity and never moves faster than v_max.
+//     r̈ = ω² (target − r) − 2 ω ṙ,   |ṙ| ≤ v_max,   |r̈| ≤ a_max while r̈ · ṙ ≥ 0,
+// which leaves and reaches each target with zero velocity, never moves faster than v_max, and
+// speeds up no harder than a_max.
 // The posture targets (joints and base orientation) blend from the previous transition's to the
 // current one's with a scalar reference of the same kind (joints linearly, base orientation by
 // slerp), for the same reason: the plan's postures differ by up to ~0.5 rad per joint.
@@ -31,6 +32,15 @@ struct ReferenceShaperConfig {
   double moving_bandwidth = 6.0;
   /// Speed limit of the moving-link reference, m/s.
   double moving_max_speed = 0.25;
+  /// Acceleration limits of the two references while they speed up, m/s² (braking is not
+  /// limited, so a reference never overshoots its target). From rest, the second-order law asks
+  /// for ω² times the whole jump at once: 36 × 0.4 m ≈ 14 m/s² of the trailing foot at the second
+  /// lift-off, 16 × 0.4 m ≈ 6 m/s² of the CoM at a transition (a ZMP shift of ~0.5 m). The QP
+  /// cannot deliver either inside the contact wrench cones; it came close enough to jolt the
+  /// support foot into a slide when the plant also held a torque for a missed step. The CoM's
+  /// limit keeps the centre of pressure's demand at g · a / h ≈ 0.5 m/s² · 0.08 ≈ 4 cm.
+  double com_max_acceleration = 0.5;
+  double moving_max_acceleration = 2.0;
   /// "Shift CoM" unloads the contact to remove linearly with the CoM reference's progress p
   /// (0 at the transition's start, 1 at the target): its normal-force bound is
   /// (1 − p / release_progress) of the weight, zero from p = release_progress on (in (0, 1]).
@@ -47,8 +57,11 @@ class SecondOrderReference {
     position_ = position;
     velocity_.setZero();
   }
-  /// Advances by dt towards `target` (semi-implicit Euler: stable for ω dt < 1).
-  void step(const Eigen::Vector3d& target, double omega, double max_speed, double dt);
+  /// Advances by dt towards `target` (semi-implicit Euler: stable for ω dt < 1); while the
+  /// acceleration does not oppose the velocity (speeding up, or starting from rest) its norm is
+  /// capped at max_acceleration.
+  void step(const Eigen::Vector3d& target, double omega, double max_speed,
+            double max_acceleration, double dt);
   const Eigen::Vector3d& position() const { return position_; }
   const Eigen::Vector3d& velocity() const { return velocity_; }
 

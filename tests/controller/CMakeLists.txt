@@ -21,6 +21,8 @@ mindstep_add_test(controller_stair_plan_test SOURCES stair_plan_test.cc LIBS min
 mindstep_add_test(controller_fsm_allocation_test SOURCES fsm_allocation_test.cc
   LIBS mindstep_controller mindstep_allocation_counter)
 if(TARGET mindstep_plant AND TARGET mindstep_qp)
+  mindstep_add_test(controller_reference_shaper_test SOURCES reference_shaper_test.cc
+    LIBS mindstep_controller)
   # Includes 28 s of simulated closed loop with the plant (about 10 s of wall time).
   mindstep_add_test(controller_whole_body_qp_test SOURCES whole_body_qp_test.cc
     LIBS mindstep_controller mindstep_plant GTest::gmock TIMEOUT 240)

@@ -302,6 +302,39 @@ TEST(Fsm, ShiftComKeepsTheLoadUntilTheCapturePointIsOverTheSupport) {
   EXPECT_EQ(out.phase, FsmPhase::MoveToWaypoint);
 }
 
+// The CoM target follows the measured support (FsmConfig::com_support_margin): a remaining sole
+// found 5 cm to the right of its placement leaves the plan's CoM 1 cm inside its inner edge; the
+// target moves 2 cm further right, to 3 cm inside, and nowhere else.
+TEST(Fsm, TheComTargetStaysInsideTheMeasuredSupport) {
+  const World w("stair");
+  FsmConfig config;
+  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config(config));
+  FsmInput in(w.robot);
+  const int right = w.surface("RightSole");
+  for (const ContactPlacement& c : w.plan.states.front().contacts) {
+    const auto i = static_cast<std::size_t>(w.surface(c.robot_surface));
+    in.surface_position[i] = placement_pose(w.scene, c).translation();
+    in.surface_rotation[i] = placement_pose(w.scene, c).linear();
+  }
+  in.com = w.plan.states[0].com;
+  FsmOutput out = fsm.make_output();
+  fsm.tick(in, out);
+  const Eigen::Vector3d planned = w.plan.states[1].com;
+  // On its placement the sole has the plan's CoM 6 cm inside: the target is the plan's.
+  EXPECT_EQ(out.com_target, planned);
+  const auto ri = static_cast<std::size_t>(right);
+  in.surface_position[ri].y() -= 0.05;
+  const double inner_edge = in.surface_position[ri].y() + w.robot.surface("RightSole").half_y;
+  ASSERT_NEAR(inner_edge - planned.y(), 0.01, 1e-9);
+  in.time = 0.001;
+  fsm.tick(in, out);
+  EXPECT_NEAR(out.com_target.x(), planned.x(), 1e-12);
+  EXPECT_NEAR(out.com_target.y(), inner_edge - config.com_support_margin, 1e-12);
+  EXPECT_EQ(out.com_target.z(), planned.z());
+  // The release test measures against the moved target.
+  EXPECT_NEAR(out.com_error, (in.com - out.com_target).norm(), 1e-12);
+}
+
 TEST(Fsm, PauseHoldsAndNextStepForces) {
   const World w("stair");
   Fsm fsm(w.plan, w.robot, w.scene, synthetic_config());

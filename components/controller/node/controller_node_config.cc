@@ -71,6 +71,7 @@ ControllerNodeConfig read_controller_node_config(common::ConfigNode& root) {
     f.get("release_force", core.fsm.release_force);
     f.get("release_com_distance", core.fsm.release_com_distance);
     f.get("release_support_margin", core.fsm.release_support_margin);
+    f.get("com_support_margin", core.fsm.com_support_margin);
     f.get("contact_force", core.fsm.contact_force);
     f.get("contact_speed", core.fsm.contact_speed);
     f.get("touchdown_depth", core.fsm.touchdown_depth);
@@ -88,9 +89,11 @@ ControllerNodeConfig read_controller_node_config(common::ConfigNode& root) {
     auto r = s.child("shaper");
     r.get("com_bandwidth", core.shaper.com_bandwidth);
     r.get("com_max_speed", core.shaper.com_max_speed);
+    r.get("com_max_acceleration", core.shaper.com_max_acceleration);
     r.get("posture_bandwidth", core.shaper.posture_bandwidth);
     r.get("moving_bandwidth", core.shaper.moving_bandwidth);
     r.get("moving_max_speed", core.shaper.moving_max_speed);
+    r.get("moving_max_acceleration", core.shaper.moving_max_acceleration);
     r.get("release_progress", core.shaper.release_progress);
     r.finish();
   }
