@@ -24,8 +24,8 @@ if(TARGET mindstep-decoder)
 endif()
 
 if(TARGET mindstep-plant AND TARGET mindstep-controller)
-  # Two lockstep climbs (~10 s wall each) and one real-time climb (~18 s), alone on the machine:
-  # the real-time plant and controller need a core each.
+  # Two lockstep climbs (~10 s wall each), a real-time climb (~15 s) and a real-time stand
+  # (~21 s), alone on the machine: the real-time plant and controller need a core each.
   mindstep_add_test(stair_climb_loopback_test SOURCES stair_climb_loopback_test.cc TIMEOUT 400 RUN_SERIAL)
   target_compile_definitions(stair_climb_loopback_test PRIVATE
     MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
@@ -35,7 +35,8 @@ endif()
 
 if(TARGET mindstep-plant AND TARGET mindstep-controller AND TARGET mindstep-scripted-decoder)
   # Figure 9 over DDS in lockstep: a stall without commands (~12 s simulated), then the climb
-  # with the scripted decoder's "up" commands (~16 s simulated). Serial, like the stair climb.
+  # with the scripted decoder's "up" commands (~16 s simulated); the commanded climb again in
+  # real time (~19 s wall). Serial, like the stair climb.
   mindstep_add_test(figure9_loopback_test SOURCES figure9_loopback_test.cc TIMEOUT 300 RUN_SERIAL)
   target_compile_definitions(figure9_loopback_test PRIVATE
     MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
