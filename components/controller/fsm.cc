@@ -169,6 +169,11 @@ double Fsm::capture_point_margin(const FsmInput& in, std::size_t k) {
   return signed_distance_inside(std::span<const Eigen::Vector2d>(hull_.data(), h), capture_point_);
 }
 
+Eigen::Vector3d Fsm::stall_target() const {
+  return phase_ == FsmPhase::MoveToGoal ? Eigen::Vector3d(moved_goal_[k_].translation())
+                                        : waypoint_.position();
+}
+
 void Fsm::update_com_target(const FsmInput& in) {
   // The contacts that carry the robot through the transition: the remaining ones of a removal,
   // the current ones during a move; where they are now (a loaded foot can still slip and turn
@@ -222,6 +227,7 @@ FsmOutput Fsm::make_output() const {
 void Fsm::begin_transition(const FsmInput& in) {
   started_ = true;
   touching_down_ = false;
+  settle_ = false;
   press_depth_ = config_.touchdown_depth;
   condition_since_ = -1.0;
   progress_since_ = -1.0;
@@ -339,9 +345,15 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
         const Eigen::Vector3d& n = moved_normal_[k_];
         const Eigen::Vector3d offset = p - moved_goal_[k_].translation();
         const double along_surface = (offset - offset.dot(n) * n).norm();
+        // A link stalled above its goal but near it (within 3 touchdown_radius) is set down
+        // where it is, and stays aimed down while it stays that near: on stair_kerb the second
+        // foot hovered 4 cm above the tread, 1.5 cm past its placement, unable to come back the
+        // last 5 mm to touchdown_radius (for 25 s in one DDS run).
+        const bool near = along_surface <= 3.0 * config_.touchdown_radius;
+        if (stalled_ && near) settle_ = true;
+        if (!near) settle_ = false;
         touching_down_ = along_surface <= config_.touchdown_radius ||
-                         (in.normal_force[m] > config_.release_force &&
-                          along_surface <= 3.0 * config_.touchdown_radius);
+                         (in.normal_force[m] > config_.release_force && near) || settle_;
         // Pressing on: a PD target a fixed depth beneath the surface pushes with only the
         // moving limb's small effective mass times the tracking stiffness times that depth (a
         // few N), and a contact added at that load lets the foot slip and spin once the weight
@@ -355,9 +367,7 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
                                   config_.touchdown_max_depth);
         }
       }
-      const Eigen::Vector3d& target =
-          phase_ == FsmPhase::MoveToGoal ? moved_goal_[k_].translation() : waypoint_.position();
-      const double distance = (p - target).norm();
+      const double distance = (p - stall_target()).norm();
       if (progress_since_ < 0.0 ||
           distance <= progress_distance_ - config_.stall_speed * config_.stall_time ||
           distance <= config_.stall_distance) {
@@ -438,8 +448,7 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
     }
     const Eigen::Vector3d& p = in.surface_position[static_cast<std::size_t>(out.moving_surface)];
     out.moving_distance = (p - out.moving_target_position).norm();
-    out.stall_distance =
-        (p - (phase_ == FsmPhase::MoveToGoal ? goal.translation() : waypoint_.position())).norm();
+    out.stall_distance = (p - stall_target()).norm();
     out.waypoint = waypoint_.position();
     out.threshold_point = waypoint_.threshold_point();
     out.threshold_normal = waypoint_.threshold_normal();

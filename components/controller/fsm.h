@@ -57,7 +57,8 @@ struct FsmConfig {
   double touchdown_depth = 0.03;
   /// ... but only while the link is within touchdown_radius (m, along the goal surface) of its
   /// goal, or touches the surface (normal force above release_force) within 3 touchdown_radius of
-  /// it; otherwise "to goal" aims touchdown_clearance (m) above the goal. The tracking lag along a
+  /// it, or has stalled (stall_*) within 3 touchdown_radius of it; otherwise "to goal" aims
+  /// touchdown_clearance (m) above the goal. The tracking lag along a
   /// path that meets the surface at a grazing angle would otherwise set the link down short of
   /// its placement, where friction then holds it.
   double touchdown_radius = 0.01;
@@ -241,6 +242,9 @@ class Fsm {
   /// plan_.states[k_].com moved horizontally com_support_margin inside the support of plan
   /// state `support` (unchanged when it already is, or when no polygon applies).
   Eigen::Vector3d supported_com(const FsmInput& in, std::size_t support);
+  /// What a moving link's stall is judged by: the way-point, or in "to goal" the goal placement
+  /// itself (not the aim above or beneath it).
+  Eigen::Vector3d stall_target() const;
   /// com_target_ for the current transition (supported_com on its carrying contacts).
   void update_com_target(const FsmInput& in);
 
@@ -266,6 +270,7 @@ class Fsm {
   FsmPhase phase_ = FsmPhase::Done;
   bool started_ = false;  // the current transition's start has been latched
   bool touching_down_ = false;  // "to goal" aims beneath the goal surface (this tick)
+  bool settle_ = false;         // stalled near the goal: set down where it is
   double press_depth_ = 0.0;       // m, how far beneath it
   double last_tick_time_ = -1.0;   // s, time of the previous tick (-1: none yet)
   bool paused_ = false;

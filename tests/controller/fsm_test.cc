@@ -467,6 +467,62 @@ TEST(Fsm, TouchDownPressesOnUntilTheContactIsLoaded) {
   EXPECT_EQ(out.contact_added, left);
 }
 
+// A foot that stalls in "to goal" above the surface but near its placement (here 1.5 cm past
+// it, 4 cm up, beyond touchdown_radius) is set down where it is, and stays aimed down while it
+// stays within 3 touchdown_radius; farther away it is lifted back above the goal.
+TEST(Fsm, AFootStalledNearItsGoalIsSetDownWhereItIs) {
+  const World w("stair");
+  const FsmConfig config;
+  Fsm fsm(w.plan, w.robot, w.scene, config);
+  FsmInput in(w.robot);
+  const int left = w.surface("LeftSole");
+  const auto li = static_cast<std::size_t>(left);
+  for (const ContactPlacement& c : w.plan.states.front().contacts) {
+    in.surface_position[static_cast<std::size_t>(w.surface(c.robot_surface))] =
+        placement_pose(w.scene, c).translation();
+  }
+  FsmOutput out = fsm.make_output();
+  fsm.tick(in, out);
+  fsm.request_next_step();  // through the first "Shift CoM"
+  fsm.tick(in, out);
+  ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
+  const Eigen::Vector3d goal =
+      placement_pose(w.scene, *w.plan.states[2].find_contact("LeftSole")).translation();
+  const Eigen::Isometry3d top = w.scene.surface_in_world("step_top");
+  const Eigen::Vector3d n = top.linear().col(2), x = top.linear().col(0);
+  in.surface_position[li] = goal + 0.015 * x + 0.04 * n;  // past the threshold plane
+  const double dt = 1e-3;
+  in.time += dt;
+  fsm.tick(in, out);
+  ASSERT_EQ(out.phase, FsmPhase::MoveToGoal);
+  EXPECT_NEAR((out.moving_target_position - goal).dot(n), config.touchdown_clearance, 1e-12);
+  // Held still: stalled after stall_time, and from then on aimed beneath the surface.
+  bool stalled = false;
+  for (int k = 0; k < 1500 && !stalled; ++k) {
+    in.time += dt;
+    fsm.tick(in, out);
+    stalled = out.stalled;
+    if (!stalled) {
+      ASSERT_NEAR((out.moving_target_position - goal).dot(n), config.touchdown_clearance, 1e-12);
+    }
+  }
+  ASSERT_TRUE(stalled);
+  in.time += dt;  // the tick after the stall is detected
+  fsm.tick(in, out);
+  EXPECT_NEAR(-(out.moving_target_position - goal).dot(n), config.touchdown_depth, 1e-12);
+  // Coming down (progress: no longer stalled) it stays aimed down ...
+  in.surface_position[li] = goal + 0.015 * x + 0.005 * n;
+  in.time += dt;
+  fsm.tick(in, out);
+  EXPECT_FALSE(out.stalled);
+  EXPECT_LT((out.moving_target_position - goal).dot(n), 0.0);
+  // ... and 4 cm off the placement it is lifted back above the goal.
+  in.surface_position[li] = goal + 0.04 * x + 0.005 * n;
+  in.time += dt;
+  fsm.tick(in, out);
+  EXPECT_NEAR((out.moving_target_position - goal).dot(n), config.touchdown_clearance, 1e-12);
+}
+
 TEST(Fsm, StallIsDetectedAndTheBrainCommandUnblocksIt) {
   // Figure 9: on stair_close the toe meets the step face below its top. The synthetic robot jams
   // the foot there (the QP's collision-avoidance equilibrium) until the way-point is at least
