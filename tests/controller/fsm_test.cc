@@ -98,6 +98,24 @@ class SyntheticRobot {
   double weight_ = 0.0;
 };
 
+// The plan's initial contacts where it puts them (positions and orientations).
+void place_initial_contacts(const World& w, FsmInput& in) {
+  for (const ContactPlacement& c : w.plan.states.front().contacts) {
+    const auto i = static_cast<std::size_t>(w.surface(c.robot_surface));
+    in.surface_position[i] = placement_pose(w.scene, c).translation();
+    in.surface_rotation[i] = placement_pose(w.scene, c).linear();
+  }
+}
+
+// Stands on the initial contacts and forces the first "Shift CoM" ("next step"): the left
+// sole's move has begun.
+void start_first_move(const World& w, Fsm& fsm, FsmInput& in, FsmOutput& out) {
+  place_initial_contacts(w, in);
+  fsm.tick(in, out);
+  fsm.request_next_step();
+  fsm.tick(in, out);
+}
+
 // The synthetic robot lands exactly on the goal: no touch-down offsets (those serve the plant).
 FsmConfig synthetic_config(FsmConfig c = {}) {
   c.touchdown_depth = 0.0;
@@ -256,13 +274,8 @@ TEST(Fsm, ShiftComKeepsTheLoadUntilTheCapturePointIsOverTheSupport) {
   FsmInput in(w.robot);
   const int left = w.surface("LeftSole");
   const int right = w.surface("RightSole");
-  Eigen::Vector3d right_sole = Eigen::Vector3d::Zero();
-  for (const ContactPlacement& c : w.plan.states.front().contacts) {
-    const auto i = static_cast<std::size_t>(w.surface(c.robot_surface));
-    in.surface_position[i] = placement_pose(w.scene, c).translation();
-    in.surface_rotation[i] = placement_pose(w.scene, c).linear();
-    if (static_cast<int>(i) == right) right_sole = in.surface_position[i];
-  }
+  place_initial_contacts(w, in);
+  const Eigen::Vector3d right_sole = in.surface_position[static_cast<std::size_t>(right)];
   const robot::ContactSurface& sole = w.robot.surface("RightSole");
   const Eigen::Vector3d com = w.plan.states[1].com;  // at the target: no com distance to wait for
   in.com = com;
@@ -311,11 +324,7 @@ TEST(Fsm, TheComTargetStaysInsideTheMeasuredSupport) {
   Fsm fsm(w.plan, w.robot, w.scene, synthetic_config(config));
   FsmInput in(w.robot);
   const int right = w.surface("RightSole");
-  for (const ContactPlacement& c : w.plan.states.front().contacts) {
-    const auto i = static_cast<std::size_t>(w.surface(c.robot_surface));
-    in.surface_position[i] = placement_pose(w.scene, c).translation();
-    in.surface_rotation[i] = placement_pose(w.scene, c).linear();
-  }
+  place_initial_contacts(w, in);
   in.com = w.plan.states[0].com;
   FsmOutput out = fsm.make_output();
   fsm.tick(in, out);
@@ -412,14 +421,8 @@ TEST(Fsm, TouchDownPressesOnUntilTheContactIsLoaded) {
   FsmInput in(w.robot);
   const int left = w.surface("LeftSole");
   const auto li = static_cast<std::size_t>(left);
-  for (const ContactPlacement& c : w.plan.states.front().contacts) {
-    in.surface_position[static_cast<std::size_t>(w.surface(c.robot_surface))] =
-        placement_pose(w.scene, c).translation();
-  }
   FsmOutput out = fsm.make_output();
-  fsm.tick(in, out);
-  fsm.request_next_step();  // through the first "Shift CoM"
-  fsm.tick(in, out);
+  start_first_move(w, fsm, in, out);
   ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
   const Eigen::Vector3d goal =
       placement_pose(w.scene, *w.plan.states[2].find_contact("LeftSole")).translation();
@@ -477,14 +480,8 @@ TEST(Fsm, AFootStalledNearItsGoalIsSetDownWhereItIs) {
   FsmInput in(w.robot);
   const int left = w.surface("LeftSole");
   const auto li = static_cast<std::size_t>(left);
-  for (const ContactPlacement& c : w.plan.states.front().contacts) {
-    in.surface_position[static_cast<std::size_t>(w.surface(c.robot_surface))] =
-        placement_pose(w.scene, c).translation();
-  }
   FsmOutput out = fsm.make_output();
-  fsm.tick(in, out);
-  fsm.request_next_step();  // through the first "Shift CoM"
-  fsm.tick(in, out);
+  start_first_move(w, fsm, in, out);
   ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
   const Eigen::Vector3d goal =
       placement_pose(w.scene, *w.plan.states[2].find_contact("LeftSole")).translation();
