@@ -279,7 +279,11 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
   if (phase_ != FsmPhase::Done && !started_) {
     begin_transition(in);
   }
+  // The support measures of the transition in progress: its completion test reads them.
   update_com_target(in);
+  support_distance_ = phase_ == FsmPhase::ShiftCom ? capture_point_margin(in, k_) : 0.0;
+  const std::size_t k_before = k_;
+  const FsmPhase phase_before = phase_;
   const bool moving = phase_ == FsmPhase::MoveToWaypoint || phase_ == FsmPhase::MoveToGoal;
   const int m = moving ? moved_index_[k_] : -1;
 
@@ -321,7 +325,6 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
     next_step_request_ = false;
     bool condition = false;
     if (phase_ == FsmPhase::ShiftCom) {
-      support_distance_ = capture_point_margin(in, k_);
       condition = in.normal_force[moved_index_[k_]] < config_.release_force &&
                   (in.com - com_target_).norm() < config_.release_com_distance &&
                   support_distance_ >= config_.release_support_margin;
@@ -390,9 +393,11 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
   } else {
     next_step_request_ = false;
   }
-  // Of the transition the output is about (this tick's may have just begun).
-  support_distance_ = phase_ == FsmPhase::ShiftCom ? capture_point_margin(in, k_) : 0.0;
-  update_com_target(in);
+  // A transition taken this tick: the output is about the one that has just begun.
+  if (k_ != k_before || phase_ != phase_before) {
+    update_com_target(in);
+    support_distance_ = phase_ == FsmPhase::ShiftCom ? capture_point_margin(in, k_) : 0.0;
+  }
   fill_output(in, out);
 }
 
