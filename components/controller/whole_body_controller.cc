@@ -167,8 +167,7 @@ void WholeBodyController::update(const WholeBodyControllerInput& in,
   if (out.fsm.moving_surface >= 0) {
     const auto m = static_cast<std::size_t>(out.fsm.moving_surface);
     moving_position = fsm_in_.surface_position[m];
-    moving_orientation =
-        Eigen::Quaterniond((measure_->link_pose(surface_link_[m]) * robot_.surfaces[m].pose).linear());
+    moving_orientation = Eigen::Quaterniond(fsm_in_.surface_rotation[m]);
   }
   shaper_.shape(out.fsm, moving_position, moving_orientation, dt);
 
