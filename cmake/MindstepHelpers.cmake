@@ -1,21 +1,41 @@
-# mindstep_add_test(<name> SOURCES <files...> LIBS <targets...> [TIMEOUT s] [LABELS ...] [RUN_SERIAL])
-# One GoogleTest executable registered with CTest; each TEST() becomes a CTest test. RUN_SERIAL:
-# CTest runs its tests alone (wall-clock-paced processes that a parallel test would starve).
+# mindstep_add_test(<name> SOURCES <files...> LIBS <targets...> [TIMEOUT s] [LABELS ...]
+#                   [REALTIME <gtest filter>] [RUN_SERIAL])
+# One GoogleTest executable registered with CTest; each TEST() becomes a CTest test.
+# LABELS is the test tier (README, "Tests"): unit (the default: fast, deterministic, in process),
+# closed_loop (in-process lockstep simulation of the controller and the plant, seconds to minutes),
+# process (the components as processes over DDS, in lockstep or without timing claims), acceptance
+# (slow checks on real data and full searches). REALTIME names the executable's wall-clock-paced
+# tests (a gtest filter such as "*.RealTime*"): they get the label realtime and run serially,
+# because a parallel test would starve them; the executable's other tests keep LABELS.
+# RUN_SERIAL: CTest runs all of the executable's tests alone.
 function(mindstep_add_test name)
-  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT;REALTIME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} mindstep_test_support GTest::gtest GTest::gtest_main mindstep_options)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  foreach(label IN LISTS ARG_LABELS)
+    if(NOT label MATCHES "^(unit|closed_loop|process|acceptance)$")
+      message(FATAL_ERROR "mindstep_add_test(${name}): label '${label}' is not one of unit, closed_loop, "
+                          "process, acceptance (realtime comes from REALTIME)")
+    endif()
+  endforeach()
   set(props TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "MINDSTEP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  if(ARG_LABELS)
-    list(APPEND props LABELS "${ARG_LABELS}")
-  endif()
+  set(tier_props ${props} LABELS "${ARG_LABELS}")
   if(ARG_RUN_SERIAL)
-    list(APPEND props RUN_SERIAL TRUE)
+    list(APPEND tier_props RUN_SERIAL TRUE)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
+  if(ARG_REALTIME)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_REALTIME}" PROPERTIES ${tier_props})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_REALTIME}"
+                         PROPERTIES ${props} LABELS realtime RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${tier_props})
+  endif()
 endfunction()
 
 # mindstep_add_benchmark(<name> SOURCES <files...> LIBS <targets...>)

@@ -1,5 +1,5 @@
 # Figure 9 (paper §5) over DDS: the plant on stair_kerb, the controller executing the one-step
-# plan with decoder commands on, and a scripted decoder output (issue #4 §6) standing in for the
+# plan with decoder commands on, and a scripted decoder output standing in for the
 # user: each stall against the kerb is answered with 32 "up" commands that lift the way-point
 # over it. The run ends when the controller reports the plan done (it prints the summary).
 deployment:

@@ -10,10 +10,23 @@ add_library(mindstep_allocation_counter OBJECT support/allocation_counter.cc sup
 target_include_directories(mindstep_allocation_counter PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(mindstep_allocation_counter PRIVATE mindstep_options)
 
-foreach(component idl common runtime eeg decoder source qp robot plant controller planner launcher
+foreach(component idl common runtime eeg decoder source qp robot plan dynamics plant controller planner launcher
                   scripted_decoder integration)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt" AND
      (NOT MINDSTEP_ONLY OR component IN_LIST MINDSTEP_ONLY))
     add_subdirectory(${component})
   endif()
 endforeach()
+
+# The layers of DESIGN.md: no component includes another (tools/checks/check_layers.cmake), and the
+# check itself finds a planner that includes the controller (a tree written here for the purpose).
+add_test(NAME layers_check COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+         -P ${PROJECT_SOURCE_DIR}/tools/checks/check_layers.cmake)
+set(bad_tree "${CMAKE_CURRENT_BINARY_DIR}/layers_check_bad_tree")
+file(WRITE "${bad_tree}/components/planner/uses_controller.cc" "#include \"controller/fsm.h\"\n")
+file(WRITE "${bad_tree}/components/planner/uses_plan.cc" "#include \"plan/contact_plan.h\"\n")
+file(WRITE "${bad_tree}/components/newfolder/unplaced.cc" "int unplaced = 0;\n")
+# Two violations: the controller include and the folder with no place (the plan include is allowed).
+add_test(NAME layers_check_finds_violations COMMAND ${CMAKE_COMMAND} -DROOT=${bad_tree} -DEXPECT_VIOLATIONS=2
+         -P ${PROJECT_SOURCE_DIR}/tools/checks/check_layers.cmake)
+set_tests_properties(layers_check layers_check_finds_violations PROPERTIES LABELS unit)

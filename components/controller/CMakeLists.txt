@@ -1,18 +1,17 @@
 # Whole-body controller layer around the QP: contact plan, brain-steered way-point (eq. 8-9) and
 # the FSM of the paper's §3/§5. Free of DDS.
 add_library(mindstep_controller STATIC
-  contact_plan.cc
   waypoint.cc
   support_polygon.cc
   fsm.cc)
 target_include_directories(mindstep_controller PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_link_libraries(mindstep_controller
-  PUBLIC Eigen3::Eigen mindstep_robot
+  PUBLIC Eigen3::Eigen mindstep_plan mindstep_robot
   PRIVATE mindstep_options)
 
 # Whole-body QP (paper §3): needs the controller's own Simbody model and the dense QP solver.
-if(TARGET mindstep_plant AND TARGET mindstep_qp)
+if(TARGET mindstep_dynamics AND TARGET mindstep_qp)
   target_sources(mindstep_controller PRIVATE whole_body_qp.cc damper_parameters.cc self_collision_dampers.cc
     reference_shaper.cc whole_body_controller.cc scene_collision_dampers.cc)
-  target_link_libraries(mindstep_controller PUBLIC mindstep_plant mindstep_qp PRIVATE fcl)
+  target_link_libraries(mindstep_controller PUBLIC mindstep_dynamics mindstep_qp PRIVATE fcl)
 endif()

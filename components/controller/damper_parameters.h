@@ -1,5 +1,5 @@
 #pragma once
-// The parameters every velocity damper of the whole-body QP shares (paper §3, eq. 5): influence
+// The parameters every velocity damper of the whole-body QP shares (paper §5, after Faverjon and Tournassoud 1987): influence
 // distance d_i, safety distance d_s, gain ξ and the clip on the acceleration a row may demand.
 
 namespace mindstep::controller {

@@ -88,10 +88,10 @@ FsmInput::FsmInput(const robot::RobotModel& robot)
       surface_velocity(robot.surfaces.size(), Eigen::Vector3d::Zero()),
       surface_rotation(robot.surfaces.size(), Eigen::Matrix3d::Identity()) {}
 
-Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::Scene& scene,
+Fsm::Fsm(const plans::ContactPlan& plan, const robot::RobotModel& robot, const robot::Scene& scene,
          const FsmConfig& config)
     : plan_(plan), config_(config), waypoint_((config.validate(), config.waypoint)) {
-  validate_contact_plan(plan_, robot, scene);
+  plans::validate_contact_plan(plan_, robot, scene);
   for (const robot::ContactSurface& s : robot.surfaces) {
     robot_surfaces_.push_back(s.name);
     surface_half_.emplace_back(s.half_x, s.half_y);
@@ -103,19 +103,19 @@ Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::S
     }
     return -1;  // unreachable: the plan was validated
   };
-  for (const PlanState& s : plan_.states) {
+  for (const plans::PlanState& s : plan_.states) {
     StateContacts sc;
-    for (const ContactPlacement& c : s.contacts) {
+    for (const plans::ContactPlacement& c : s.contacts) {
       sc.contacts.push_back({robot_surface_index(c.robot_surface), scene_index(c.scene_surface),
-                             placement_pose(scene, c)});
+                             plans::placement_pose(scene, c)});
     }
     max_contacts_ = std::max(max_contacts_, sc.contacts.size());
     state_contacts_.push_back(std::move(sc));
     moved_index_.push_back(s.moved_surface.empty() ? -1 : robot_surface_index(s.moved_surface));
-    const ContactPlacement* moved = s.find_contact(s.moved_surface);
+    const plans::ContactPlacement* moved = s.find_contact(s.moved_surface);
     if (moved != nullptr) {
       const Eigen::Isometry3d surface = scene.surface_in_world(moved->scene_surface);
-      moved_goal_.push_back(placement_pose(scene, *moved));
+      moved_goal_.push_back(plans::placement_pose(scene, *moved));
       moved_normal_.push_back(surface.linear().col(2));
       moved_x_.push_back(surface.linear().col(0));
       moved_scene_.push_back(scene_index(moved->scene_surface));
@@ -130,7 +130,7 @@ Fsm::Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::S
   hull_.resize(4 * max_contacts_ + 1);
   if (plan_.states.size() > 1) {
     k_ = 1;
-    phase_ = plan_.states[1].transition == TransitionType::RemoveContact ? FsmPhase::ShiftCom
+    phase_ = plan_.states[1].transition == plans::TransitionType::RemoveContact ? FsmPhase::ShiftCom
                                                                          : FsmPhase::MoveToWaypoint;
   }
   com_target_ = plan_.states[k_].com;  // until the first transition begins with measurements
@@ -253,7 +253,7 @@ void Fsm::finish_transition(const FsmInput& in, FsmOutput& out) {
     stalled_ = false;
     return;
   }
-  phase_ = plan_.states[k_].transition == TransitionType::RemoveContact ? FsmPhase::ShiftCom
+  phase_ = plan_.states[k_].transition == plans::TransitionType::RemoveContact ? FsmPhase::ShiftCom
                                                                         : FsmPhase::MoveToWaypoint;
   begin_transition(in);
 }
@@ -410,7 +410,7 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
   const std::vector<ActiveContact>& contacts = state_contacts_[active].contacts;
   out.active_contacts.assign(contacts.begin(), contacts.end());
 
-  const PlanState& target = plan_.states[k_];
+  const plans::PlanState& target = plan_.states[k_];
   out.com_target = com_target_;
   out.com_velocity.setZero();
   out.com_error = (in.com - com_target_).norm();

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "controller/waypoint.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
@@ -197,7 +197,7 @@ class Fsm {
   /// Validates `config` and the plan against robot and scene (throws std::invalid_argument naming
   /// the field), precomputes every state's contacts, and starts at the first transition (Done
   /// right away for a plan with a single state). The robot, scene and plan are copied from.
-  Fsm(const ContactPlan& plan, const robot::RobotModel& robot, const robot::Scene& scene,
+  Fsm(const plans::ContactPlan& plan, const robot::RobotModel& robot, const robot::Scene& scene,
       const FsmConfig& config = {});
 
   /// One control tick (200 Hz - 1 kHz): consumes measurements and operator requests, takes at most
@@ -221,7 +221,7 @@ class Fsm {
   bool paused() const { return paused_; }
   bool stalled() const { return stalled_; }
   const Waypoint& waypoint() const { return waypoint_; }
-  const ContactPlan& plan() const { return plan_; }
+  const plans::ContactPlan& plan() const { return plan_; }
   std::size_t num_surfaces() const { return n_surfaces_; }
 
  private:
@@ -248,7 +248,7 @@ class Fsm {
   /// com_target_ for the current transition (supported_com on its carrying contacts).
   void update_com_target(const FsmInput& in);
 
-  ContactPlan plan_;
+  plans::ContactPlan plan_;
   FsmConfig config_;
   std::vector<std::string> robot_surfaces_;
   std::size_t n_surfaces_ = 0;

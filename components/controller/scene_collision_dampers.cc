@@ -91,7 +91,7 @@ struct SceneCollisionDampers::Impl {
 };
 
 SceneCollisionDampers::SceneCollisionDampers(const robot::RobotModel& model,
-                                             const plant::SimbodyRobot& robot,
+                                             const dynamics::SimbodyRobot& robot,
                                              const robot::Scene& scene,
                                              const SceneCollisionConfig& config)
     : impl_(std::make_unique<Impl>()), config_(config) {
@@ -223,7 +223,7 @@ void SceneCollisionDampers::allow_landing(Exclusions& exclusions, int robot_surf
   if (code != Exclusions::kExcluded) code = scene_surface;
 }
 
-int SceneCollisionDampers::assemble(const plant::SimbodyRobot& robot,
+int SceneCollisionDampers::assemble(const dynamics::SimbodyRobot& robot,
                                     const Eigen::Ref<const Eigen::VectorXd>& nu, double dt,
                                     const Exclusions& exclusions, Eigen::Ref<Eigen::MatrixXd> C,
                                     Eigen::Ref<Eigen::VectorXd> lower) {

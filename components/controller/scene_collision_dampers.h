@@ -1,6 +1,6 @@
 #pragma once
 // Collision avoidance between the robot and the scene's fixed boxes in the whole-body QP, as
-// velocity-damper constraints (paper §3, eq. 5, after Faverjon–Tournassoud): for each (robot
+// velocity-damper constraints (paper §5, after Faverjon and Tournassoud 1987): for each (robot
 // collision shape, scene body) pair closer than the influence distance d_i, with d their FCL
 // distance, p the witness point on the link, q the one on the box and n = (q − p)/d (link → box),
 //     ḋ + Δt d̈ ≥ −ξ (d − d_s) / (d_i − d_s),
@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -95,7 +95,7 @@ class SceneCollisionDampers {
   /// One entry per (primitive shape of a checked link, scene body); mesh shapes are skipped.
   /// Throws std::invalid_argument for a bad config, for an unknown or duplicate link in
   /// config.links, or for a listed link without any primitive collision shape.
-  SceneCollisionDampers(const robot::RobotModel& model, const plant::SimbodyRobot& robot,
+  SceneCollisionDampers(const robot::RobotModel& model, const dynamics::SimbodyRobot& robot,
                         const robot::Scene& scene, const SceneCollisionConfig& config = {});
   ~SceneCollisionDampers();
   SceneCollisionDampers(const SceneCollisionDampers&) = delete;
@@ -132,7 +132,7 @@ class SceneCollisionDampers {
   /// returns how many. Throws std::invalid_argument for a mask not made by this object.
   /// 1 kHz path: allocates only inside FCL's distance queries and SimbodyRobot::frame_jacobian
   /// (called at most once per link that gets a row; it dominates the cost, ~10 µs on HRP-2).
-  int assemble(const plant::SimbodyRobot& robot, const Eigen::Ref<const Eigen::VectorXd>& nu,
+  int assemble(const dynamics::SimbodyRobot& robot, const Eigen::Ref<const Eigen::VectorXd>& nu,
                double dt, const Exclusions& exclusions, Eigen::Ref<Eigen::MatrixXd> C,
                Eigen::Ref<Eigen::VectorXd> lower);
 

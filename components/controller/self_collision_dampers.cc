@@ -33,7 +33,7 @@ struct SelfCollisionDampers::Impl {
 };
 
 SelfCollisionDampers::SelfCollisionDampers(const robot::RobotModel& model,
-                                           const plant::SimbodyRobot& robot,
+                                           const dynamics::SimbodyRobot& robot,
                                            const SelfCollisionConfig& config)
     : impl_(std::make_unique<Impl>()), config_(config) {
   config_.validate();
@@ -59,7 +59,7 @@ SelfCollisionDampers::~SelfCollisionDampers() = default;
 
 int SelfCollisionDampers::num_shape_pairs() const { return static_cast<int>(impl_->pairs.size()); }
 
-int SelfCollisionDampers::assemble(const plant::SimbodyRobot& robot,
+int SelfCollisionDampers::assemble(const dynamics::SimbodyRobot& robot,
                                    const Eigen::Ref<const Eigen::VectorXd>& nu, double dt,
                                    Eigen::Ref<Eigen::MatrixXd> C,
                                    Eigen::Ref<Eigen::VectorXd> lower) {

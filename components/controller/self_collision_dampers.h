@@ -1,5 +1,5 @@
 #pragma once
-// Self-collision avoidance of the whole-body QP as velocity-damper constraints (paper §3, eq. 5):
+// Self-collision avoidance of the whole-body QP as velocity-damper constraints (paper §5):
 // for each pair of robot collision shapes on the manifest's self_collision_pairs closer than the
 // influence distance d_i, the distance d between them (FCL, nearest points p_a, p_b, world) must
 // satisfy
@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 #include "robot/robot_model.h"
 
 namespace mindstep::controller {
@@ -35,7 +35,7 @@ class SelfCollisionDampers {
  public:
   /// One entry per (shape of link a, shape of link b) for every manifest pair; mesh shapes are
   /// skipped. Throws std::invalid_argument for a bad config, std::out_of_range for an unknown link.
-  SelfCollisionDampers(const robot::RobotModel& model, const plant::SimbodyRobot& robot,
+  SelfCollisionDampers(const robot::RobotModel& model, const dynamics::SimbodyRobot& robot,
                        const SelfCollisionConfig& config = {});
   ~SelfCollisionDampers();
   SelfCollisionDampers(const SelfCollisionDampers&) = delete;
@@ -47,7 +47,7 @@ class SelfCollisionDampers {
   /// At robot's current state (nu its generalized velocity, dt the control period, s): writes one
   /// row C_k (nv columns) and lower bound l_k (C_k nudot ≥ l_k) per close pair into the first rows
   /// of C and lower (each at least num_shape_pairs() rows) and returns how many. 1 kHz path.
-  int assemble(const plant::SimbodyRobot& robot, const Eigen::Ref<const Eigen::VectorXd>& nu,
+  int assemble(const dynamics::SimbodyRobot& robot, const Eigen::Ref<const Eigen::VectorXd>& nu,
                double dt, Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> lower);
 
   /// Smallest shape-pair distance found by the last assemble() (m; +inf without pairs). Pairs

@@ -49,10 +49,10 @@ const char* to_string(ControllerStatus status) {
 }
 
 WholeBodyControllerInput::WholeBodyControllerInput(const robot::RobotModel& robot)
-    : state(plant::FloatingBaseState::zero(static_cast<Eigen::Index>(robot.actuated_joints.size()))),
+    : state(dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(robot.actuated_joints.size()))),
       surface_force(robot.surfaces.size(), Eigen::Vector3d::Zero()) {}
 
-WholeBodyController::WholeBodyController(const ContactPlan& plan, const robot::RobotModel& robot,
+WholeBodyController::WholeBodyController(const plans::ContactPlan& plan, const robot::RobotModel& robot,
                                          const robot::Scene& scene,
                                          const WholeBodyControllerConfig& config)
     : robot_(robot),
@@ -61,7 +61,7 @@ WholeBodyController::WholeBodyController(const ContactPlan& plan, const robot::R
       fsm_(plan, robot_, scene_, config_.fsm),
       shaper_(config_.shaper),
       qp_(std::make_unique<WholeBodyQp>(robot_, scene_, config_.qp)),
-      measure_(std::make_unique<plant::SimbodyRobot>(robot_)),
+      measure_(std::make_unique<dynamics::SimbodyRobot>(robot_)),
       fsm_in_(robot_),
       nu_(Eigen::VectorXd::Zero(measure_->num_velocities())) {
   for (const robot::ContactSurface& s : robot_.surfaces) {
@@ -71,19 +71,19 @@ WholeBodyController::WholeBodyController(const ContactPlan& plan, const robot::R
 
 WholeBodyController::~WholeBodyController() = default;
 
-void WholeBodyController::check_initial_state(const plant::FloatingBaseState& state) const {
+void WholeBodyController::check_initial_state(const dynamics::FloatingBaseState& state) const {
   if (!qp_->state_valid(state)) {
     throw std::invalid_argument(
         "initial robot state: not finite, or not sized for the robot's " +
         std::to_string(robot_.actuated_joints.size()) + " joints");
   }
-  plant::SimbodyRobot probe(robot_);
+  dynamics::SimbodyRobot probe(robot_);
   probe.set_state(state);
-  const PlanState& first = fsm_.plan().states.front();
-  for (const ContactPlacement& c : first.contacts) {
+  const plans::PlanState& first = fsm_.plan().states.front();
+  for (const plans::ContactPlacement& c : first.contacts) {
     const robot::ContactSurface& s = robot_.surface(c.robot_surface);
     const Eigen::Isometry3d actual = probe.link_pose(probe.link_index(s.frame)) * s.pose;
-    const Eigen::Isometry3d planned = placement_pose(scene_, c);
+    const Eigen::Isometry3d planned = plans::placement_pose(scene_, c);
     const double distance = (actual.translation() - planned.translation()).norm();
     const double angle = Eigen::AngleAxisd(actual.linear() * planned.linear().transpose()).angle();
     if (distance > config_.start_position_tolerance ||

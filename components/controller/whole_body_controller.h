@@ -14,12 +14,12 @@
 
 #include <Eigen/Core>
 
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "controller/fsm.h"
 #include "controller/reference_shaper.h"
 #include "controller/whole_body_qp.h"
-#include "plant/floating_base_state.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/floating_base_state.h"
+#include "dynamics/simbody_robot.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -49,7 +49,7 @@ struct WholeBodyControllerInput {
   explicit WholeBodyControllerInput(const robot::RobotModel& robot);
 
   double time = 0.0;  ///< s, the state's (robot) time, monotonic
-  plant::FloatingBaseState state;
+  dynamics::FloatingBaseState state;
   /// Force the environment applies on each robot surface (RobotModel::surfaces order), world, N;
   /// zero for a surface not in contact.
   std::vector<Eigen::Vector3d> surface_force;
@@ -76,7 +76,7 @@ class WholeBodyController {
  public:
   /// Validates config and plan against robot and scene (std::invalid_argument naming the field or
   /// plan state). Robot, scene and plan are copied.
-  WholeBodyController(const ContactPlan& plan, const robot::RobotModel& robot,
+  WholeBodyController(const plans::ContactPlan& plan, const robot::RobotModel& robot,
                       const robot::Scene& scene, const WholeBodyControllerConfig& config = {});
   ~WholeBodyController();
   WholeBodyController(const WholeBodyController&) = delete;
@@ -85,7 +85,7 @@ class WholeBodyController {
   /// Throws std::invalid_argument when `state` does not realize the plan's first contact state
   /// (names the surface, its distance and angle to the placement, and the tolerance), or is not
   /// finite or not sized for the robot.
-  void check_initial_state(const plant::FloatingBaseState& state) const;
+  void check_initial_state(const dynamics::FloatingBaseState& state) const;
 
   /// An output sized for this controller (allocates; call once).
   WholeBodyControllerOutput make_output() const;
@@ -112,7 +112,7 @@ class WholeBodyController {
   Fsm fsm_;
   ReferenceShaper shaper_;
   std::unique_ptr<WholeBodyQp> qp_;
-  std::unique_ptr<plant::SimbodyRobot> measure_;  // forward kinematics of the measured state
+  std::unique_ptr<dynamics::SimbodyRobot> measure_;  // forward kinematics of the measured state
   std::vector<int> surface_link_;                 // per robot surface: SimbodyRobot link index
   FsmInput fsm_in_;
   Eigen::VectorXd nu_;

@@ -92,12 +92,12 @@ const char* to_string(WbcStatus status) {
 
 WholeBodyQp::WholeBodyQp(const robot::RobotModel& robot, const robot::Scene& scene,
                          const WholeBodyQpConfig& config,
-                         const plant::SimbodyRobotOptions& model_options)
+                         const dynamics::SimbodyRobotOptions& model_options)
     : config_(config), scene_(scene) {
   config_.validate();
   config_.self_collision.validate();
   qp::validate(qp::QpDimensions{1, 0, 0}, config_.qp);
-  robot_ = std::make_unique<plant::SimbodyRobot>(robot, model_options);
+  robot_ = std::make_unique<dynamics::SimbodyRobot>(robot, model_options);
   n_ = robot_->num_joints();
   nv_ = robot_->num_velocities();
   mass_ = robot_->total_mass();
@@ -184,7 +184,7 @@ WholeBodyQpOutput WholeBodyQp::make_output() const {
   return out;
 }
 
-bool WholeBodyQp::state_valid(const plant::FloatingBaseState& s) const {
+bool WholeBodyQp::state_valid(const dynamics::FloatingBaseState& s) const {
   if (s.joint_positions.size() != n_ || s.joint_velocities.size() != n_) return false;
   if (!s.base_position.allFinite() || !s.base_orientation.coeffs().allFinite() ||
       !s.base_linear_velocity.allFinite() || !s.base_angular_velocity.allFinite() ||
@@ -225,7 +225,7 @@ void WholeBodyQp::hold(WbcStatus status, WholeBodyQpOutput& out) const {
   out.torque = last_torque_;
 }
 
-void WholeBodyQp::update(const plant::FloatingBaseState& state, const FsmOutput& targets,
+void WholeBodyQp::update(const dynamics::FloatingBaseState& state, const FsmOutput& targets,
                          WholeBodyQpOutput& out) {
   const auto t0 = std::chrono::steady_clock::now();
   out.iterations = 0;

@@ -4,7 +4,7 @@
 // solution gives the joint torques.
 //
 // Decision variables x = [nudot (6+n), w (16 per active contact)]. nudot is the generalized
-// acceleration in the wire order of plant::FloatingBaseState. Each active contact carries a force
+// acceleration in the wire order of dynamics::FloatingBaseState. Each active contact carries a force
 // at each of the robot surface's 4 corners, and each corner force is a non-negative combination of
 // the 4 edges of the friction pyramid inscribed in the Coulomb cone of the scene surface,
 //   f_corner = s Σ_i w_i g_i,  g_i = (n ± μ' t₁ or n ± μ' t₂) / |·|,  w_i ≥ 0,
@@ -29,7 +29,7 @@
 //
 // Inequalities:
 //  - torque limits on x: −τ_max − h_j ≤ M_j nudot − (Σ J_cᵀ Γ_c s)_j w ≤ τ_max − h_j;
-//  - joint position limits as velocity dampers (paper eq. 5 with d the distance to the limit):
+//  - joint position limits as velocity dampers (the §5 damper with d the distance to the limit):
 //      q̇ + Δt q̈ ≥ −ξ (d − d_s) / (d_i − d_s) when d < d_i (mirror for the upper limit),
 //    which are simple bounds on the joint accelerations;
 //  - friction cones: w ≥ 0 (simple bounds);
@@ -66,8 +66,8 @@
 #include "controller/fsm.h"
 #include "controller/scene_collision_dampers.h"
 #include "controller/self_collision_dampers.h"
-#include "plant/floating_base_state.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/floating_base_state.h"
+#include "dynamics/simbody_robot.h"
 #include "qp/dense_qp_solver.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
@@ -206,7 +206,7 @@ class WholeBodyQp {
   /// std::invalid_argument for a bad config.
   WholeBodyQp(const robot::RobotModel& robot, const robot::Scene& scene,
               const WholeBodyQpConfig& config = {},
-              const plant::SimbodyRobotOptions& model_options = {});
+              const dynamics::SimbodyRobotOptions& model_options = {});
   ~WholeBodyQp();
   WholeBodyQp(const WholeBodyQp&) = delete;
   WholeBodyQp& operator=(const WholeBodyQp&) = delete;
@@ -218,18 +218,18 @@ class WholeBodyQp {
   /// targets' active contacts and tasks, fills `out`. Never throws; bad input or a failed solve is
   /// reported in out.status and the last valid torque is held (zero before the first success).
   /// No heap allocation in this class's code (the workspaces are sized at construction).
-  void update(const plant::FloatingBaseState& state, const FsmOutput& targets,
+  void update(const dynamics::FloatingBaseState& state, const FsmOutput& targets,
               WholeBodyQpOutput& out);
 
   /// The controller's model (at the last valid state).
-  const plant::SimbodyRobot& model() const { return *robot_; }
+  const dynamics::SimbodyRobot& model() const { return *robot_; }
   const WholeBodyQpConfig& config() const { return config_; }
   /// Torque limits used, N·m, actuated order.
   const Eigen::VectorXd& torque_limits() const { return tau_max_; }
 
   /// True when `state` is sized for the robot, finite and has a normalisable orientation (what
   /// update() requires before it touches the model).
-  bool state_valid(const plant::FloatingBaseState& state) const;
+  bool state_valid(const dynamics::FloatingBaseState& state) const;
   /// Reports `status` in `out` and puts the last valid torque there (zero before the first
   /// success): what update() does on bad input, for callers that reject a tick themselves.
   void hold(WbcStatus status, WholeBodyQpOutput& out) const;
@@ -246,7 +246,7 @@ class WholeBodyQp {
 
   WholeBodyQpConfig config_;
   robot::Scene scene_;
-  std::unique_ptr<plant::SimbodyRobot> robot_;
+  std::unique_ptr<dynamics::SimbodyRobot> robot_;
   int n_ = 0;   // actuated joints
   int nv_ = 0;  // 6 + n
   double mass_ = 0.0;

@@ -11,5 +11,5 @@ add_library(mindstep_planner STATIC
   contact_planner.cc)
 target_include_directories(mindstep_planner PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_link_libraries(mindstep_planner
-  PUBLIC mindstep_robot mindstep_controller Eigen3::Eigen
+  PUBLIC mindstep_plan mindstep_robot Eigen3::Eigen
   PRIVATE fcl Ceres::ceres mindstep_options)

@@ -654,7 +654,7 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
     }
   }
 
-  controller::ContactPlan& plan = out.plan;
+  plans::ContactPlan& plan = out.plan;
   plan.plan_id = plan_id;
   plan.robot = model_.name;
   plan.scene = scene_.name;
@@ -662,10 +662,10 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
   std::vector<Eigen::Isometry3d> poses(tree.num_links());
   for (int i : path) {
     const Node& n = nodes[static_cast<std::size_t>(i)];
-    controller::PlanState s;
-    s.transition = n.kind == TransitionKind::Initial ? controller::TransitionType::Initial
-                   : n.kind == TransitionKind::Add   ? controller::TransitionType::AddContact
-                                                     : controller::TransitionType::RemoveContact;
+    plans::PlanState s;
+    s.transition = n.kind == TransitionKind::Initial ? plans::TransitionType::Initial
+                   : n.kind == TransitionKind::Add   ? plans::TransitionType::AddContact
+                                                     : plans::TransitionType::RemoveContact;
     s.moved_surface = n.moved;
     for (const Contact& c : n.state.contacts) {
       s.contacts.push_back({c.robot_surface, c.scene_surface, c.position.x(), c.position.y(),

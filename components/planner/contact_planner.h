@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "planner/contact_state.h"
 #include "planner/posture_generator.h"
 
@@ -99,7 +99,7 @@ struct ContactPlannerConfig {
 
 /// Outcome of one planning query.
 struct PlanningResult {
-  controller::ContactPlan plan;  ///< complete = goal reached; else the best partial plan
+  plans::ContactPlan plan;  ///< complete = goal reached; else the best partial plan
   /// Per plan state: the posture generator's result and which contacts carry force (an added
   /// contact carries none in the state that adds it).
   std::vector<PostureResult> postures;

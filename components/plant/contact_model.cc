@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 #include "robot/collision_geometry.h"
 
 namespace mindstep::plant {
@@ -124,7 +124,7 @@ class ContactForceImpl : public SimTK::Force::Custom::Implementation {
   const ContactModel* model_;
 };
 
-ContactModel::ContactModel(const SimbodyRobot& robot, const robot::Scene& scene,
+ContactModel::ContactModel(const dynamics::SimbodyRobot& robot, const robot::Scene& scene,
                            const ContactConfig& config, SimTK::GeneralForceSubsystem& forces)
     : config_(config), matter_(&robot.matter()), forces_(&forces) {
   const ContactConfig& c = config_;
@@ -170,7 +170,7 @@ ContactModel::ContactModel(const SimbodyRobot& robot, const robot::Scene& scene,
       throw std::invalid_argument("robot '" + model.name + "': surface '" + s.name +
                                   "' is on unknown link '" + s.frame + "'");
     }
-    const LinkFrame& lf = robot.link_frame(link);
+    const dynamics::LinkFrame& lf = robot.link_frame(link);
     const SimTK::Transform X_BS = lf.X_BL * to_transform(s.pose);
     Group g;
     g.body = lf.body;
@@ -249,7 +249,7 @@ ContactModel::ContactModel(const SimbodyRobot& robot, const robot::Scene& scene,
     std::unordered_map<std::string, int> link_slot;
     for (const Primitive& p : prims) {
       const int link = robot.link_index(p.link);
-      const LinkFrame& lf = robot.link_frame(link);
+      const dynamics::LinkFrame& lf = robot.link_frame(link);
       Group g;
       g.body = lf.body;
       g.first = static_cast<int>(points_.size());

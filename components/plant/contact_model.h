@@ -8,13 +8,15 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include "plant/simbody.h"
+#include "dynamics/simbody.h"
 
 #include "robot/scene.h"
 
-namespace mindstep::plant {
-
+namespace mindstep::dynamics {
 class SimbodyRobot;
+}  // namespace mindstep::dynamics
+
+namespace mindstep::plant {
 
 /// Contact parameters (plain data; the lead maps YAML onto it). Validated by ContactModel.
 ///
@@ -112,7 +114,7 @@ class ContactModel {
  public:
   /// Throws std::invalid_argument naming the element for a bad configuration or scene (non-positive
   /// sizes, a surface on an unknown link or body, unknown collision links, ...).
-  ContactModel(const SimbodyRobot& robot, const robot::Scene& scene, const ContactConfig& config,
+  ContactModel(const dynamics::SimbodyRobot& robot, const robot::Scene& scene, const ContactConfig& config,
                SimTK::GeneralForceSubsystem& forces);
 
   /// Contact forces of a state of the robot's system realized to Velocity.

@@ -68,7 +68,7 @@ void validate_pushes(const std::vector<ExternalPush>& pushes,
   }
 }
 
-ExternalPushForce::ExternalPushForce(const SimbodyRobot& robot,
+ExternalPushForce::ExternalPushForce(const dynamics::SimbodyRobot& robot,
                                      SimTK::GeneralForceSubsystem& forces, double time_step)
     : robot_(&robot), time_step_(time_step) {
   if (!(time_step > 0.0)) {
@@ -83,7 +83,7 @@ void ExternalPushForce::set_schedule(const std::vector<ExternalPush>& pushes) {
   std::vector<Resolved> resolved;
   resolved.reserve(pushes.size());
   for (const ExternalPush& p : pushes) {
-    const LinkFrame& f = robot_->link_frame(robot_->link_index(p.link));
+    const dynamics::LinkFrame& f = robot_->link_frame(robot_->link_index(p.link));
     Resolved r;
     r.body = f.body;
     r.station = f.X_BL * SimTK::Vec3(p.point_m.x(), p.point_m.y(), p.point_m.z());

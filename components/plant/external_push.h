@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "plant/simbody.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody.h"
+#include "dynamics/simbody_robot.h"
 
 namespace mindstep::plant {
 
@@ -43,7 +43,7 @@ void validate_pushes(const std::vector<ExternalPush>& pushes,
 class ExternalPushForce {
  public:
   /// `time_step`: the plant's step h, the unit the windows are rounded to.
-  ExternalPushForce(const SimbodyRobot& robot, SimTK::GeneralForceSubsystem& forces,
+  ExternalPushForce(const dynamics::SimbodyRobot& robot, SimTK::GeneralForceSubsystem& forces,
                     double time_step);
   ExternalPushForce(const ExternalPushForce&) = delete;
   ExternalPushForce& operator=(const ExternalPushForce&) = delete;
@@ -70,7 +70,7 @@ class ExternalPushForce {
     long first_step = 0, end_step = 0;
   };
 
-  const SimbodyRobot* robot_;
+  const dynamics::SimbodyRobot* robot_;
   double time_step_;
   std::vector<ExternalPush> pushes_;
   std::vector<Resolved> resolved_;

@@ -32,9 +32,9 @@ PlantSimulation::PlantSimulation(const robot::RobotModel& robot, const robot::Sc
     throw std::invalid_argument("PlantConfig.initial_height_offset: must be finite");
   }
   config_.robot.time_step = config_.time_step;
-  robot_ = std::make_unique<SimbodyRobot>(
+  robot_ = std::make_unique<dynamics::SimbodyRobot>(
       robot, config_.robot,
-      [this](const SimbodyRobot& r, SimTK::GeneralForceSubsystem& forces) {
+      [this](const dynamics::SimbodyRobot& r, SimTK::GeneralForceSubsystem& forces) {
         contact_ = std::make_unique<ContactModel>(r, scene_, config_.contact, forces);
         pushes_ = std::make_unique<ExternalPushForce>(r, forces, config_.time_step);
       });
@@ -43,11 +43,11 @@ PlantSimulation::PlantSimulation(const robot::RobotModel& robot, const robot::Sc
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("PlantConfig.") + e.what());
   }
-  const SimbodyRobot& rb = *robot_;
+  const dynamics::SimbodyRobot& rb = *robot_;
   const int n = rb.num_joints();
 
   // ---- initial state from the scene ----
-  initial_ = FloatingBaseState::zero(n);
+  initial_ = dynamics::FloatingBaseState::zero(n);
   initial_.base_position = scene_.base_pose.translation();
   initial_.base_orientation = Eigen::Quaterniond(scene_.base_pose.linear()).normalized();
   for (const auto& [joint, value] : scene_.posture) {
@@ -104,7 +104,7 @@ PlantSimulation::PlantSimulation(const robot::RobotModel& robot, const robot::Sc
 
   held_torque_ = Eigen::VectorXd::Zero(n);
   state_.applied_torques = Eigen::VectorXd::Zero(n);
-  state_.robot = FloatingBaseState::zero(n);
+  state_.robot = dynamics::FloatingBaseState::zero(n);
   for (const std::string& name : contact_->surface_names()) {
     SurfaceContactState c;
     c.name = name;
@@ -123,7 +123,7 @@ PlantSimulation::~PlantSimulation() = default;
 
 void PlantSimulation::reset() { set_robot_state(initial_); }
 
-void PlantSimulation::set_robot_state(const FloatingBaseState& s) {
+void PlantSimulation::set_robot_state(const dynamics::FloatingBaseState& s) {
   SimTK::State& st = robot_->upd_state();
   st.setTime(0.0);
   contact_->clear_anchors(st);

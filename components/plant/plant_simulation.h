@@ -11,8 +11,8 @@
 
 #include "plant/contact_model.h"
 #include "plant/external_push.h"
-#include "plant/floating_base_state.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/floating_base_state.h"
+#include "dynamics/simbody_robot.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -24,7 +24,7 @@ struct PlantConfig {
   /// stable at this step (see ContactConfig, SimbodyRobotOptions).
   double time_step = 1e-3;
   /// Model options; its time_step is overwritten with the one above.
-  SimbodyRobotOptions robot;
+  dynamics::SimbodyRobotOptions robot;
   ContactConfig contact;
   /// Place the robot so that its initial-contact surfaces sink by their static share of the
   /// weight (the robot starts settled instead of dropping or popping out of the floor).
@@ -62,7 +62,7 @@ struct SurfaceContactState {
 struct PlantState {
   double time = 0.0;       ///< simulated time, s (step * time_step)
   std::uint64_t step = 0;  ///< steps since reset
-  FloatingBaseState robot;
+  dynamics::FloatingBaseState robot;
   /// Torques applied during the last step (after saturation / rejection), N·m, actuated order.
   Eigen::VectorXd applied_torques;
   std::vector<SurfaceContactState> contacts;  ///< RobotModel::surfaces order
@@ -100,7 +100,7 @@ class PlantSimulation {
   /// Called at 1 kHz: no allocation, no blocking.
   StepStatus step(const Eigen::VectorXd& tau);
   /// Teleports the robot (zero torque held, friction anchors freed); for tests and tools.
-  void set_robot_state(const FloatingBaseState& state);
+  void set_robot_state(const dynamics::FloatingBaseState& state);
   /// Replaces the push schedule (times since reset, like PlantConfig::pushes); between steps.
   /// Throws std::invalid_argument naming the push and field (an unknown link lists the valid
   /// ones); the previous schedule stays on error. Allocates: not for the 1-kHz path.
@@ -108,13 +108,13 @@ class PlantSimulation {
   const ExternalPushForce& pushes() const { return *pushes_; }
 
   const PlantState& state() const { return state_; }
-  const SimbodyRobot& robot() const { return *robot_; }
+  const dynamics::SimbodyRobot& robot() const { return *robot_; }
   const ContactModel& contact() const { return *contact_; }
   /// The full contact result of the current state (surfaces and link collisions).
   const ContactResult& contact_result() const;
   const PlantConfig& config() const { return config_; }
   /// The initial state used by reset().
-  const FloatingBaseState& initial_state() const { return initial_; }
+  const dynamics::FloatingBaseState& initial_state() const { return initial_; }
 
  private:
   void publish();
@@ -124,8 +124,8 @@ class PlantSimulation {
   robot::Scene scene_;
   std::unique_ptr<ContactModel> contact_;  // declared before robot_: outlives the system
   std::unique_ptr<ExternalPushForce> pushes_;  // idem
-  std::unique_ptr<SimbodyRobot> robot_;
-  FloatingBaseState initial_;
+  std::unique_ptr<dynamics::SimbodyRobot> robot_;
+  dynamics::FloatingBaseState initial_;
   PlantState state_;
   Eigen::VectorXd held_torque_;
   SimTK::Vector udot_;

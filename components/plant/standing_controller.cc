@@ -5,7 +5,7 @@
 
 namespace mindstep::plant {
 
-StandingController::StandingController(const SimbodyRobot& robot, const Eigen::VectorXd& posture,
+StandingController::StandingController(const dynamics::SimbodyRobot& robot, const Eigen::VectorXd& posture,
                                        const std::vector<std::string>& surfaces, double kp_max,
                                        double time_step)
     : robot_(robot), posture_(posture) {
@@ -35,7 +35,7 @@ StandingController::StandingController(const SimbodyRobot& robot, const Eigen::V
   Jc_ = Eigen::MatrixXd::Zero(6 * static_cast<int>(links_.size()), nv);
 }
 
-const Eigen::VectorXd& StandingController::torque(const FloatingBaseState& state) {
+const Eigen::VectorXd& StandingController::torque(const dynamics::FloatingBaseState& state) {
   const int n = robot_.num_joints();
   robot_.gravity_forces(g_);
   for (std::size_t k = 0; k < links_.size(); ++k) {

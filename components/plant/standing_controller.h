@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "plant/plant_simulation.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 
 namespace mindstep::plant {
 
@@ -19,15 +19,15 @@ class StandingController {
   /// robot: the model whose state the torques are computed at (the plant's own robot(), or a
   /// copy kept in sync with set_state()). Gains are capped so the explicit PD stays stable at
   /// time_step for each joint's lightest effective inertia.
-  StandingController(const SimbodyRobot& robot, const Eigen::VectorXd& posture,
+  StandingController(const dynamics::SimbodyRobot& robot, const Eigen::VectorXd& posture,
                      const std::vector<std::string>& surfaces, double kp_max = 2000.0,
                      double time_step = 1e-3);
   /// Torques (N·m, actuated order) for the robot's current state. Called at 1 kHz.
   const Eigen::VectorXd& torque(const PlantState& state) { return torque(state.robot); }
-  const Eigen::VectorXd& torque(const FloatingBaseState& state);
+  const Eigen::VectorXd& torque(const dynamics::FloatingBaseState& state);
 
  private:
-  const SimbodyRobot& robot_;
+  const dynamics::SimbodyRobot& robot_;
   Eigen::VectorXd posture_, kp_, kd_, tau_, g_;
   std::vector<int> links_;
   std::vector<Eigen::Vector3d> points_;

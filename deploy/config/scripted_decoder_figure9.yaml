@@ -1,4 +1,4 @@
-# Scripted decoder output for Figure 9 (issue #4 §6): in place of a BMI user, answer each new
+# Scripted decoder output for Figure 9: in place of a BMI user, answer each new
 # stall report of the controller with 32 "up" commands, one per 128-Hz decoder tick: +0.16 m by
 # eq. 9 (δh = 5 mm), the way-point 0.12 m above the kerb top.
 scripted_decoder:

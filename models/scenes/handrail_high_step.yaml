@@ -1,4 +1,4 @@
-# A step the legs alone cannot climb, beside a handrail the left palm can press on (issue #5).
+# A step the legs alone cannot climb, beside a handrail the left palm can press on.
 # The step is 0.56 m high (face at x = 0.40 m, 0.50 m deep, 1.0 m wide): with the rear sole still
 # on the floor under the step's edge, the posture generator finds no posture with the weight on
 # the sole on the step (the rear thigh meets the edge, or the CoM stays behind the sole), and the

@@ -9,56 +9,53 @@ target_link_libraries(mindstep_controller_test_support
 add_executable(controller_make_step_plan make_step_plan.cc)
 target_link_libraries(controller_make_step_plan PRIVATE mindstep_controller_test_support mindstep_options)
 
-mindstep_add_test(controller_contact_plan_test SOURCES contact_plan_test.cc
-  LIBS mindstep_controller GTest::gmock)
 mindstep_add_test(controller_waypoint_test SOURCES waypoint_test.cc
   LIBS mindstep_controller GTest::gmock)
 mindstep_add_test(controller_fsm_test SOURCES fsm_test.cc LIBS mindstep_controller GTest::gmock)
 mindstep_add_test(controller_support_polygon_test SOURCES support_polygon_test.cc
   LIBS mindstep_controller)
-mindstep_add_test(controller_stair_plan_test SOURCES stair_plan_test.cc LIBS mindstep_controller fcl)
 # Own binary: it replaces malloc and friends with counting wrappers.
 mindstep_add_test(controller_fsm_allocation_test SOURCES fsm_allocation_test.cc
   LIBS mindstep_controller mindstep_allocation_counter)
-if(TARGET mindstep_plant AND TARGET mindstep_qp)
+if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
   mindstep_add_test(controller_reference_shaper_test SOURCES reference_shaper_test.cc
     LIBS mindstep_controller)
   # Includes 28 s of simulated closed loop with the plant (about 10 s of wall time).
   mindstep_add_test(controller_whole_body_qp_test SOURCES whole_body_qp_test.cc
-    LIBS mindstep_controller mindstep_plant GTest::gmock TIMEOUT 240)
+    LIBS mindstep_controller mindstep_plant GTest::gmock TIMEOUT 240 LABELS closed_loop)
 endif()
-if(TARGET mindstep_plant AND TARGET mindstep_qp)
+if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
   # Own binary: it replaces malloc and friends with counting wrappers.
   mindstep_add_test(controller_whole_body_qp_allocation_test SOURCES whole_body_qp_allocation_test.cc
     LIBS mindstep_controller mindstep_allocation_counter)
 endif()
-if(TARGET mindstep_plant AND TARGET mindstep_qp)
+if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
   # In-process closed loop of the controller and the plant (stair climb, Figure 8/9, pushes).
   add_library(mindstep_closed_loop STATIC closed_loop.cc)
   target_include_directories(mindstep_closed_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(mindstep_closed_loop PUBLIC mindstep_controller mindstep_plant
     mindstep_test_support PRIVATE mindstep_options)
   mindstep_add_test(controller_stair_climb_test SOURCES stair_climb_test.cc
-    LIBS mindstep_closed_loop TIMEOUT 300)
+    LIBS mindstep_closed_loop TIMEOUT 300 LABELS closed_loop)
   mindstep_add_test(controller_brain_command_test SOURCES brain_command_test.cc
-    LIBS mindstep_closed_loop TIMEOUT 300)
+    LIBS mindstep_closed_loop TIMEOUT 300 LABELS closed_loop)
   # Figure 9: the stall without commands (12 s simulated) and the rescue by commands (~15 s).
   mindstep_add_test(controller_figure9_stall_test SOURCES figure9_stall_test.cc
-    LIBS mindstep_closed_loop TIMEOUT 300)
+    LIBS mindstep_closed_loop TIMEOUT 300 LABELS closed_loop)
   # 30 s of simulated standing under four pushes (about 10 s of CPU time in Release).
   mindstep_add_test(controller_push_standing_test SOURCES push_standing_test.cc
-    LIBS mindstep_closed_loop TIMEOUT 240)
+    LIBS mindstep_closed_loop TIMEOUT 240 LABELS closed_loop)
 endif()
 if(TARGET mindstep_closed_loop AND TARGET mindstep_planner)
   # The planner's stair plan (made in the test) climbed in closed loop.
   mindstep_add_test(controller_planned_stair_climb_test SOURCES planned_stair_climb_test.cc
-    LIBS mindstep_closed_loop mindstep_planner TIMEOUT 300)
+    LIBS mindstep_closed_loop mindstep_planner TIMEOUT 300 LABELS closed_loop)
 endif()
-if(TARGET mindstep_plant AND TARGET mindstep_qp)
+if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
   mindstep_add_test(controller_scene_collision_dampers_test SOURCES scene_collision_dampers_test.cc
     LIBS mindstep_controller GTest::gmock)
 endif()
-if(TARGET mindstep_plant AND TARGET mindstep_qp)
+if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
   # Own binary: it replaces malloc and friends with counting wrappers.
   mindstep_add_test(controller_scene_collision_dampers_allocation_test
     SOURCES scene_collision_dampers_allocation_test.cc

@@ -30,7 +30,7 @@ StepRun run(int up_commands) {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   bool lifted = false, first_step_over = false;
   const Eigen::Vector3d goal =
-      placement_pose(loop.scene, *loop.plan.states[2].find_contact("LeftSole")).translation();
+      plans::placement_pose(loop.scene, *loop.plan.states[2].find_contact("LeftSole")).translation();
   const Eigen::Vector3d n = loop.scene.surface_in_world("step_top").linear().col(2);
   for (int k = 0; k < 40000 && !r.done; ++k) {
     const bool moving_left = loop.out.fsm.target_state == 2 &&

@@ -15,13 +15,13 @@ ClosedLoop::ClosedLoop(const std::string& scene_name, const std::string& plan_fi
                        const WholeBodyControllerConfig& config)
     : robot(robot::load_robot(models() / "hrp2/robot.yaml")),
       scene(robot::load_scene(models() / "scenes" / (scene_name + ".yaml"), robot)),
-      plan(load_contact_plan(models() / "plans" / plan_file)),
+      plan(plans::load_contact_plan(models() / "plans" / plan_file)),
       sim(robot, scene),
       controller(plan, robot, scene, config),
       in(robot),
       out(controller.make_output()) {}
 
-ClosedLoop::ClosedLoop(const std::string& scene_name, const ContactPlan& contact_plan,
+ClosedLoop::ClosedLoop(const std::string& scene_name, const plans::ContactPlan& contact_plan,
                        const WholeBodyControllerConfig& config)
     : robot(robot::load_robot(models() / "hrp2/robot.yaml")),
       scene(robot::load_scene(models() / "scenes" / (scene_name + ".yaml"), robot)),
@@ -57,7 +57,7 @@ void ClosedLoop::step(int command) {
 Eigen::Isometry3d surface_pose(const plant::PlantSimulation& sim, const robot::RobotModel& robot,
                                const std::string& surface) {
   const robot::ContactSurface& s = robot.surface(surface);
-  const plant::SimbodyRobot& model = sim.robot();
+  const dynamics::SimbodyRobot& model = sim.robot();
   return model.link_pose(model.link_index(s.frame)) * s.pose;
 }
 

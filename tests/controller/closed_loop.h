@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "controller/whole_body_controller.h"
 #include "plant/plant_simulation.h"
 #include "robot/robot_model.h"
@@ -21,7 +21,7 @@ struct ClosedLoop {
   ClosedLoop(const std::string& scene_name, const std::string& plan_file,
              const WholeBodyControllerConfig& config = {});
   /// The same on a plan made in memory (e.g. by the planner).
-  ClosedLoop(const std::string& scene_name, const ContactPlan& plan,
+  ClosedLoop(const std::string& scene_name, const plans::ContactPlan& plan,
              const WholeBodyControllerConfig& config = {});
 
   /// One control tick and one plant step. `command`: c_t to deliver this tick (0: none).
@@ -29,7 +29,7 @@ struct ClosedLoop {
 
   robot::RobotModel robot;
   robot::Scene scene;
-  ContactPlan plan;
+  plans::ContactPlan plan;
   plant::PlantSimulation sim;
   WholeBodyController controller;
   WholeBodyControllerInput in;

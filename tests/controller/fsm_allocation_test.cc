@@ -31,7 +31,7 @@ TEST(FsmAllocation, TickAllocatesNothingOverAWholePlan) {
   const auto root = mindstep::test::source_dir();
   const robot::RobotModel robot = robot::load_robot(root / "models/hrp2/robot.yaml");
   const robot::Scene scene = robot::load_scene(root / "models/scenes/stair.yaml", robot);
-  const ContactPlan plan = load_contact_plan(root / "models/plans/stair.yaml");
+  const plans::ContactPlan plan = plans::load_contact_plan(root / "models/plans/stair.yaml");
   Fsm fsm(plan, robot, scene);
   FsmInput in(robot);
   in.normal_force.setConstant(100.0);

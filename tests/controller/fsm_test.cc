@@ -22,12 +22,12 @@ using ::testing::HasSubstr;
 struct World {
   robot::RobotModel robot;
   robot::Scene scene;
-  ContactPlan plan;
+  plans::ContactPlan plan;
   explicit World(const std::string& name)
       : robot(robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml")),
         scene(robot::load_scene(mindstep::test::source_dir() / "models/scenes" / (name + ".yaml"),
                                 robot)),
-        plan(load_contact_plan(mindstep::test::source_dir() / "models/plans" / (name + ".yaml"))) {}
+        plan(plans::load_contact_plan(mindstep::test::source_dir() / "models/plans" / (name + ".yaml"))) {}
   int surface(const std::string& name) const {
     for (std::size_t i = 0; i < robot.surfaces.size(); ++i) {
       if (robot.surfaces[i].name == name) return static_cast<int>(i);
@@ -43,10 +43,10 @@ class SyntheticRobot {
  public:
   SyntheticRobot(const World& w, double dt) : world_(w), in_(w.robot), dt_(dt) {
     weight_ = w.robot.total_mass() * 9.81;
-    for (const ContactPlacement& c : w.plan.states.front().contacts) {
+    for (const plans::ContactPlacement& c : w.plan.states.front().contacts) {
       const int i = w.surface(c.robot_surface);
-      in_.surface_position[static_cast<std::size_t>(i)] = placement_pose(w.scene, c).translation();
-      in_.surface_rotation[static_cast<std::size_t>(i)] = placement_pose(w.scene, c).linear();
+      in_.surface_position[static_cast<std::size_t>(i)] = plans::placement_pose(w.scene, c).translation();
+      in_.surface_rotation[static_cast<std::size_t>(i)] = plans::placement_pose(w.scene, c).linear();
       in_.normal_force[i] = weight_ / static_cast<double>(w.plan.states.front().contacts.size());
     }
   }
@@ -64,7 +64,7 @@ class SyntheticRobot {
     for (const ActiveContact& c : out.active_contacts) active.insert(c.robot_surface);
     if (out.phase == FsmPhase::ShiftCom) {
       // The surface to remove is the active one not in the next state.
-      const PlanState& next = world_.plan.states[static_cast<std::size_t>(out.target_state)];
+      const plans::PlanState& next = world_.plan.states[static_cast<std::size_t>(out.target_state)];
       for (int s : active) {
         if (next.find_contact(world_.robot.surfaces[static_cast<std::size_t>(s)].name) == nullptr) {
           in_.normal_force[s] = std::max(0.0, in_.normal_force[s] - weight_ * dt_ / 0.8);
@@ -100,10 +100,10 @@ class SyntheticRobot {
 
 // The plan's initial contacts where it puts them (positions and orientations).
 void place_initial_contacts(const World& w, FsmInput& in) {
-  for (const ContactPlacement& c : w.plan.states.front().contacts) {
+  for (const plans::ContactPlacement& c : w.plan.states.front().contacts) {
     const auto i = static_cast<std::size_t>(w.surface(c.robot_surface));
-    in.surface_position[i] = placement_pose(w.scene, c).translation();
-    in.surface_rotation[i] = placement_pose(w.scene, c).linear();
+    in.surface_position[i] = plans::placement_pose(w.scene, c).translation();
+    in.surface_rotation[i] = plans::placement_pose(w.scene, c).linear();
   }
 }
 
@@ -425,7 +425,7 @@ TEST(Fsm, TouchDownPressesOnUntilTheContactIsLoaded) {
   start_first_move(w, fsm, in, out);
   ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
   const Eigen::Vector3d goal =
-      placement_pose(w.scene, *w.plan.states[2].find_contact("LeftSole")).translation();
+      plans::placement_pose(w.scene, *w.plan.states[2].find_contact("LeftSole")).translation();
   const Eigen::Vector3d n = w.scene.surface_in_world("step_top").linear().col(2);
   const double dt = 1e-3;
   // The sole on its placement, touching with 10 N (between release_force and contact_force).
@@ -484,7 +484,7 @@ TEST(Fsm, AFootStalledNearItsGoalIsSetDownWhereItIs) {
   start_first_move(w, fsm, in, out);
   ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
   const Eigen::Vector3d goal =
-      placement_pose(w.scene, *w.plan.states[2].find_contact("LeftSole")).translation();
+      plans::placement_pose(w.scene, *w.plan.states[2].find_contact("LeftSole")).translation();
   const Eigen::Isometry3d top = w.scene.surface_in_world("step_top");
   const Eigen::Vector3d n = top.linear().col(2), x = top.linear().col(0);
   in.surface_position[li] = goal + 0.015 * x + 0.04 * n;  // past the threshold plane
@@ -694,14 +694,14 @@ TEST(Fsm, RejectsMisSizedInputAndBadConfig) {
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("FsmConfig.stall_time"));
   }
-  ContactPlan broken = w.plan;
+  plans::ContactPlan broken = w.plan;
   broken.states[2].moved_surface = "RightSole";
   EXPECT_THROW(Fsm(broken, w.robot, w.scene), std::invalid_argument);
 }
 
 TEST(Fsm, SingleStatePlanIsDoneAtOnce) {
   const World w("stair");
-  ContactPlan plan = w.plan;
+  plans::ContactPlan plan = w.plan;
   plan.states.resize(1);
   Fsm fsm(plan, w.robot, w.scene);
   FsmInput in(w.robot);

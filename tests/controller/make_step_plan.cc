@@ -9,16 +9,16 @@
 #include <exception>
 #include <string>
 
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 #include "stance_ik.h"
 
 using namespace mindstep;
-using controller::ContactPlacement;
-using controller::PlanState;
-using controller::TransitionType;
+using plans::ContactPlacement;
+using plans::PlanState;
+using plans::TransitionType;
 
 int main(int argc, char** argv) {
   if (argc != 4) {
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     const robot::KinematicTree tree(model);
     std::vector<Eigen::Isometry3d> poses(tree.num_links());
 
-    controller::ContactPlan plan;
+    plans::ContactPlan plan;
     plan.plan_id = scene_name + "_climb";
     plan.robot = model.name;
     plan.scene = scene.name;
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     const ContactPlacement left_step{"LeftSole", "step_top", step_x, 0.095, 0.0};
     const ContactPlacement right_step{"RightSole", "step_top", step_x, -0.095, 0.0};
     const auto sole_xy = [&](const ContactPlacement& p) {
-      return Eigen::Vector2d(controller::placement_pose(scene, p).translation().head<2>());
+      return Eigen::Vector2d(plans::placement_pose(scene, p).translation().head<2>());
     };
     const ContactPlacement* right_floor = s0.find_contact("RightSole");
     const ContactPlacement* left_floor = s0.find_contact("LeftSole");
@@ -103,11 +103,11 @@ int main(int argc, char** argv) {
     for (const Step& st : steps) {
       std::vector<controller::test::SurfaceTarget> targets;
       for (const ContactPlacement& f : st.feet) {
-        targets.push_back({f.robot_surface, controller::placement_pose(scene, f)});
+        targets.push_back({f.robot_surface, plans::placement_pose(scene, f)});
       }
       const auto res = controller::test::solve_stance(model, tree, targets, st.com, base, q);
       std::fprintf(stderr, "%s %s: sole error %.2e m / %.2e rad, CoM xy error %.2e m\n",
-                   controller::transition_name(st.type), st.moved.c_str(), res.max_position_error,
+                   plans::transition_name(st.type), st.moved.c_str(), res.max_position_error,
                    res.max_orientation_error, res.com_xy_error);
       PlanState s;
       s.transition = st.type;
@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
       base = res.base;
       q = res.q;
     }
-    controller::validate_contact_plan(plan, model, scene, argv[3]);
-    controller::save_contact_plan(
+    plans::validate_contact_plan(plan, model, scene, argv[3]);
+    plans::save_contact_plan(
         plan, argv[3],
         "One-step climb of scene '" + scene_name +
             "' (paper Figure 5); format: "

@@ -17,8 +17,8 @@
 namespace mindstep::controller::test {
 namespace {
 
-const ContactPlan& planned_stair() {
-  static const ContactPlan plan = [] {
+const plans::ContactPlan& planned_stair() {
+  static const plans::ContactPlan plan = [] {
     const auto models = mindstep::test::source_dir() / "models";
     const robot::RobotModel model = robot::load_robot(models / "hrp2/robot.yaml");
     const robot::Scene scene = robot::load_scene(models / "scenes/stair.yaml", model);
@@ -49,7 +49,7 @@ bool climb(int ups, ClosedLoop& loop) {
 }
 
 TEST(PlannedStairClimbTest, TheControllerClimbsThePlannersStairPlan) {
-  const ContactPlan& plan = planned_stair();
+  const plans::ContactPlan& plan = planned_stair();
   ASSERT_TRUE(plan.complete);
   ASSERT_EQ(plan.states.size(), 5u);  // Figure 5: remove, add, remove, add
   for (const int ups : {0, 12}) {
@@ -60,8 +60,8 @@ TEST(PlannedStairClimbTest, TheControllerClimbsThePlannersStairPlan) {
     // Both soles at rest on the step top at their planned placements, carrying the weight.
     const robot::Scene& scene = loop.scene;
     double normal = 0.0;
-    for (const ContactPlacement& c : plan.states.back().contacts) {
-      const Eigen::Isometry3d planned = placement_pose(scene, c);
+    for (const plans::ContactPlacement& c : plan.states.back().contacts) {
+      const Eigen::Isometry3d planned = plans::placement_pose(scene, c);
       const Eigen::Isometry3d actual = surface_pose(loop.sim, loop.robot, c.robot_surface);
       EXPECT_NEAR(actual.translation().z(), planned.translation().z(), 0.01) << c.robot_surface;
       EXPECT_LT((actual.translation() - planned.translation()).head<2>().norm(), 0.03)

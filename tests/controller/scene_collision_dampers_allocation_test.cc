@@ -23,13 +23,13 @@ struct World {
       robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
   robot::Scene stair =
       robot::load_scene(mindstep::test::source_dir() / "models/scenes/stair.yaml", model);
-  plant::SimbodyRobot robot{model};
+  dynamics::SimbodyRobot robot{model};
   robot::CollisionShape foot;
   Eigen::Isometry3d foot_pose;  // the sole box in the world
 
   World() {
-    plant::FloatingBaseState s =
-        plant::FloatingBaseState::zero(static_cast<Eigen::Index>(model.actuated_joints.size()));
+    dynamics::FloatingBaseState s =
+        dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(model.actuated_joints.size()));
     s.base_position = stair.base_pose.translation();
     s.base_orientation = Eigen::Quaterniond(stair.base_pose.linear());
     s.joint_positions = model.half_sitting_vector();
@@ -52,7 +52,7 @@ struct World {
   }
 };
 
-long assemble_allocations(SceneCollisionDampers& dampers, const plant::SimbodyRobot& robot,
+long assemble_allocations(SceneCollisionDampers& dampers, const dynamics::SimbodyRobot& robot,
                           int ticks, int& rows) {
   Eigen::VectorXd nu = Eigen::VectorXd::Constant(robot.num_velocities(), 0.05);
   Eigen::MatrixXd C(dampers.num_shape_pairs(), robot.num_velocities());

@@ -30,9 +30,9 @@ robot::RobotModel load_hrp2() {
   return robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
 }
 
-plant::FloatingBaseState initial_state(const robot::RobotModel& model, const robot::Scene& scene) {
-  plant::FloatingBaseState s =
-      plant::FloatingBaseState::zero(static_cast<Eigen::Index>(model.actuated_joints.size()));
+dynamics::FloatingBaseState initial_state(const robot::RobotModel& model, const robot::Scene& scene) {
+  dynamics::FloatingBaseState s =
+      dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(model.actuated_joints.size()));
   s.base_position = scene.base_pose.translation();
   s.base_orientation = Eigen::Quaterniond(scene.base_pose.linear());
   for (std::size_t j = 0; j < model.actuated_joints.size(); ++j) {
@@ -44,9 +44,9 @@ plant::FloatingBaseState initial_state(const robot::RobotModel& model, const rob
 
 // The state reached from `s` after moving with constant generalized velocity nu for time h
 // (world-frame base angular velocity: orientation ← exp(ω h) · orientation).
-plant::FloatingBaseState advanced(const plant::FloatingBaseState& s, const Eigen::VectorXd& nu,
+dynamics::FloatingBaseState advanced(const dynamics::FloatingBaseState& s, const Eigen::VectorXd& nu,
                                   double h) {
-  plant::FloatingBaseState out = s;
+  dynamics::FloatingBaseState out = s;
   out.base_position += h * nu.head<3>();
   const Eigen::Vector3d w = nu.segment<3>(3);
   if (w.norm() > 0.0) {
@@ -64,7 +64,7 @@ struct FootBox {
   Eigen::Vector3d half;
 };
 
-FootBox left_foot_box(const robot::RobotModel& model, const plant::SimbodyRobot& robot) {
+FootBox left_foot_box(const robot::RobotModel& model, const dynamics::SimbodyRobot& robot) {
   for (const robot::CollisionShape& s : robot::collision_shapes(model, "LLEG_LINK5")) {
     if (s.type == robot::CollisionShape::Type::Box) {
       return {robot.link_pose(robot.link_index("LLEG_LINK5")) * s.origin, s.half_extents};
@@ -96,8 +96,8 @@ struct SceneCollisionDampersTest : ::testing::Test {
   robot::RobotModel model = load_hrp2();
   robot::Scene stair =
       robot::load_scene(mindstep::test::source_dir() / "models/scenes/stair.yaml", model);
-  plant::SimbodyRobot robot{model};
-  plant::FloatingBaseState state = initial_state(model, stair);
+  dynamics::SimbodyRobot robot{model};
+  dynamics::FloatingBaseState state = initial_state(model, stair);
   int nv = 0;
   Eigen::MatrixXd C;
   Eigen::VectorXd lower;
@@ -251,7 +251,7 @@ TEST_F(SceneCollisionDampersTest, RowMatchesFiniteDifferencesOfTheDistanceAlongA
   for (int trial = 0; trial < 5; ++trial) {
     Eigen::VectorXd nu(nv);
     for (int i = 0; i < nv; ++i) nu[i] = (i < 6 ? 0.2 : 0.5) * u(rng);
-    const plant::FloatingBaseState s0 = advanced(state, nu, 0.0);
+    const dynamics::FloatingBaseState s0 = advanced(state, nu, 0.0);
     const double h = 1e-4;
     auto distance_at = [&](double time) {
       robot.set_state(advanced(s0, nu, time));
@@ -433,7 +433,7 @@ TEST_F(SceneCollisionDampersTest, TheDamperHoldsAFootPushedAgainstTheStepFace) {
   auto ex = dampers.make_exclusions();
   dampers.exclude_contact(ex, surface(model.surfaces, "LeftSole"),
                           surface(close.surfaces, "floor_top"));
-  plant::FloatingBaseState s = initial_state(model, close);
+  dynamics::FloatingBaseState s = initial_state(model, close);
   Eigen::VectorXd nu = Eigen::VectorXd::Zero(nv);
   double closest = std::numeric_limits<double>::infinity();
   int constrained_ticks = 0;

@@ -91,7 +91,7 @@ TEST(StairClimbTest, ClimbsTheStairWithTheDefaultWaypoint) {
 
 TEST(StairClimbTest, APlanThatDoesNotStartWhereTheRobotIsIsRefused) {
   ClosedLoop loop("stair", "stair.yaml");
-  plant::FloatingBaseState moved = loop.sim.state().robot;
+  dynamics::FloatingBaseState moved = loop.sim.state().robot;
   moved.base_position.x() += 0.2;
   try {
     loop.controller.check_initial_state(moved);

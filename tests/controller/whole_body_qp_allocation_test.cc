@@ -26,8 +26,8 @@ int index_of(const std::vector<robot::ContactSurface>& surfaces, const std::stri
 }
 
 // Allocations of the model queries of one tick with `contacts` contacts and `moving` surfaces.
-long query_allocations(plant::SimbodyRobot& m, const robot::RobotModel& robot,
-                       const plant::FloatingBaseState& state, int contacts, int moving) {
+long query_allocations(dynamics::SimbodyRobot& m, const robot::RobotModel& robot,
+                       const dynamics::FloatingBaseState& state, int contacts, int moving) {
   Eigen::MatrixXd M(m.num_velocities(), m.num_velocities());
   Eigen::MatrixXd J(6, m.num_velocities());
   Eigen::VectorXd h(m.num_velocities());
@@ -56,8 +56,8 @@ TEST(WholeBodyQpAllocation, UpdateAllocatesNothingBeyondTheModelQueries) {
   WholeBodyQp wbc(robot, scene, config);
   WholeBodyQpOutput out = wbc.make_output();
 
-  plant::FloatingBaseState state =
-      plant::FloatingBaseState::zero(static_cast<Eigen::Index>(robot.actuated_joints.size()));
+  dynamics::FloatingBaseState state =
+      dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(robot.actuated_joints.size()));
   state.base_position = scene.base_pose.translation();
   state.base_orientation = Eigen::Quaterniond(scene.base_pose.linear());
   state.joint_positions = robot.half_sitting_vector();
@@ -81,12 +81,12 @@ TEST(WholeBodyQpAllocation, UpdateAllocatesNothingBeyondTheModelQueries) {
   wbc.update(state, single, out);
   ASSERT_EQ(out.status, WbcStatus::kOk);
 
-  plant::SimbodyRobot reference(robot);
+  dynamics::SimbodyRobot reference(robot);
   (void)query_allocations(reference, robot, state, 2, 0);  // warm-up
   const long per_double = query_allocations(reference, robot, state, 2, 0);
   const long per_single = query_allocations(reference, robot, state, 1, 1);
 
-  plant::FloatingBaseState bad = state;
+  dynamics::FloatingBaseState bad = state;
   bad.joint_velocities[0] = std::numeric_limits<double>::quiet_NaN();
   long allocations = 0;
   long hold_allocations = 0;

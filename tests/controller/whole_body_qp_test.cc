@@ -11,7 +11,7 @@
 #include <string>
 
 #include "plant/plant_simulation.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 #include "support/shared_data.h"
 
 namespace mindstep::controller {
@@ -38,8 +38,8 @@ struct World {
     }
     return -1;
   }
-  plant::FloatingBaseState initial_state() const {
-    plant::FloatingBaseState s = plant::FloatingBaseState::zero(
+  dynamics::FloatingBaseState initial_state() const {
+    dynamics::FloatingBaseState s = dynamics::FloatingBaseState::zero(
         static_cast<Eigen::Index>(robot.actuated_joints.size()));
     s.base_position = scene.base_pose.translation();
     s.base_orientation = Eigen::Quaterniond(scene.base_pose.linear());
@@ -50,7 +50,7 @@ struct World {
   }
 };
 
-Eigen::Isometry3d surface_pose(const plant::SimbodyRobot& model, const robot::ContactSurface& s) {
+Eigen::Isometry3d surface_pose(const dynamics::SimbodyRobot& model, const robot::ContactSurface& s) {
   return model.link_pose(model.link_index(s.frame)) * s.pose;
 }
 
@@ -71,7 +71,7 @@ void release_contact(FsmOutput& targets, int surface, const Eigen::Quaterniond& 
 }
 
 // Targets of quiet standing on the scene's initial contacts, at the model's current state.
-FsmOutput standing_targets(const World& w, const plant::SimbodyRobot& model) {
+FsmOutput standing_targets(const World& w, const dynamics::SimbodyRobot& model) {
   FsmOutput t;
   for (const robot::InitialContact& c : w.scene.initial_contacts) {
     ActiveContact a;
@@ -89,10 +89,10 @@ FsmOutput standing_targets(const World& w, const plant::SimbodyRobot& model) {
 // Checks the solution of one tick against an independent model: full equations of motion through
 // Simbody's inverse dynamics and per-corner Jacobians, the contact acceleration constraint, the
 // friction cones and the torque limits.
-void expect_consistent(const World& w, const WholeBodyQp& wbc, const plant::FloatingBaseState& state,
+void expect_consistent(const World& w, const WholeBodyQp& wbc, const dynamics::FloatingBaseState& state,
                        const FsmOutput& targets, const WholeBodyQpOutput& out) {
   ASSERT_EQ(out.status, WbcStatus::kOk) << qp::to_string(out.qp_status);
-  plant::SimbodyRobot ref(w.robot);
+  dynamics::SimbodyRobot ref(w.robot);
   ref.set_state(state);
   const int nv = ref.num_velocities();
   const int n = ref.num_joints();
@@ -141,7 +141,7 @@ TEST(WholeBodyQpTest, DerivedTorquesSatisfyTheEquationsOfMotionInDoubleSupport) 
   const World w("flat_ground");
   WholeBodyQp wbc(w.robot, w.scene);
   WholeBodyQpOutput out = wbc.make_output();
-  plant::FloatingBaseState state = w.initial_state();
+  dynamics::FloatingBaseState state = w.initial_state();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (Eigen::Index j = 0; j < state.joint_velocities.size(); ++j) {
@@ -149,7 +149,7 @@ TEST(WholeBodyQpTest, DerivedTorquesSatisfyTheEquationsOfMotionInDoubleSupport) 
   }
   state.base_linear_velocity = Eigen::Vector3d(0.05 * u(rng), 0.05 * u(rng), 0.02 * u(rng));
   state.base_angular_velocity = Eigen::Vector3d(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng));
-  plant::SimbodyRobot ref(w.robot);
+  dynamics::SimbodyRobot ref(w.robot);
   ref.set_state(state);
   FsmOutput targets = standing_targets(w, ref);
   targets.com_target += Eigen::Vector3d(0.02, -0.03, -0.01);
@@ -168,13 +168,13 @@ TEST(WholeBodyQpTest, SingleSupportWithAMovingFootSatisfiesTheEquationsOfMotion)
   const World w("flat_ground");
   WholeBodyQp wbc(w.robot, w.scene);
   WholeBodyQpOutput out = wbc.make_output();
-  plant::FloatingBaseState state = w.initial_state();
+  dynamics::FloatingBaseState state = w.initial_state();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (Eigen::Index j = 0; j < state.joint_velocities.size(); ++j) {
     state.joint_velocities[j] = 0.2 * u(rng);
   }
-  plant::SimbodyRobot ref(w.robot);
+  dynamics::SimbodyRobot ref(w.robot);
   ref.set_state(state);
   FsmOutput targets = standing_targets(w, ref);
   const int left = w.robot_surface("LeftSole");
@@ -215,7 +215,7 @@ LoopResult run_closed_loop(const World& w, double seconds, ComTarget com_target)
   plant::PlantSimulation sim(w.robot, w.scene);
   WholeBodyQp wbc(w.robot, w.scene);
   WholeBodyQpOutput out = wbc.make_output();
-  plant::SimbodyRobot probe(w.robot);  // measurement only: CoM of the plant's state
+  dynamics::SimbodyRobot probe(w.robot);  // measurement only: CoM of the plant's state
   probe.set_state(sim.state().robot);
   FsmOutput targets = standing_targets(w, probe);
   const Eigen::Vector3d com0 = probe.center_of_mass();
@@ -228,7 +228,7 @@ LoopResult run_closed_loop(const World& w, double seconds, ComTarget com_target)
     if (out.status != WbcStatus::kOk) ++r.failures;
     r.max_iterations = std::max(r.max_iterations, out.iterations);
     sim.step(out.torque);
-    const plant::FloatingBaseState& s = sim.state().robot;
+    const dynamics::FloatingBaseState& s = sim.state().robot;
     r.max_height_error = std::max(r.max_height_error, std::abs(s.base_position.z() - z0));
     const Eigen::Vector3d up = s.base_orientation * Eigen::Vector3d::UnitZ();
     r.max_tilt = std::max(r.max_tilt, std::acos(std::clamp(up.z(), -1.0, 1.0)));
@@ -255,7 +255,7 @@ TEST(WholeBodyQpTest, ClosedLoopStandsTenSecondsOnThePlant) {
 
 TEST(WholeBodyQpTest, ClosedLoopShiftsTheComOverTheRightSole) {
   const World w("flat_ground");
-  plant::SimbodyRobot probe(w.robot);
+  dynamics::SimbodyRobot probe(w.robot);
   {
     plant::PlantSimulation sim(w.robot, w.scene);
     probe.set_state(sim.state().robot);
@@ -283,7 +283,7 @@ TEST(WholeBodyQpTest, ClosedLoopLiftsTheLeftFootInSingleSupport) {
   plant::PlantSimulation sim(w.robot, w.scene);
   WholeBodyQp wbc(w.robot, w.scene);
   WholeBodyQpOutput out = wbc.make_output();
-  plant::SimbodyRobot probe(w.robot);
+  dynamics::SimbodyRobot probe(w.robot);
   probe.set_state(sim.state().robot);
   FsmOutput targets = standing_targets(w, probe);
   const int left = w.robot_surface("LeftSole");
@@ -335,7 +335,7 @@ double min_leg_distance_driving_the_left_foot_into_the_right_leg(bool avoidance)
   config.self_collision_avoidance = avoidance;
   WholeBodyQp wbc(w.robot, w.scene, config);
   WholeBodyQpOutput out = wbc.make_output();
-  plant::SimbodyRobot probe(w.robot);
+  dynamics::SimbodyRobot probe(w.robot);
   probe.set_state(sim.state().robot);
   SelfCollisionDampers meter(w.robot, probe);
   Eigen::MatrixXd C(meter.num_shape_pairs(), probe.num_velocities());
@@ -382,8 +382,8 @@ TEST(WholeBodyQpTest, BadInputHoldsTheLastTorqueWithoutThrowing) {
   const World w("flat_ground");
   WholeBodyQp wbc(w.robot, w.scene);
   WholeBodyQpOutput out = wbc.make_output();
-  const plant::FloatingBaseState good = w.initial_state();
-  plant::SimbodyRobot ref(w.robot);
+  const dynamics::FloatingBaseState good = w.initial_state();
+  dynamics::SimbodyRobot ref(w.robot);
   ref.set_state(good);
   const FsmOutput targets = standing_targets(w, ref);
   wbc.update(good, targets, out);
@@ -391,7 +391,7 @@ TEST(WholeBodyQpTest, BadInputHoldsTheLastTorqueWithoutThrowing) {
   EXPECT_FALSE(out.holding);
   const Eigen::VectorXd valid = out.torque;
 
-  plant::FloatingBaseState bad = good;
+  dynamics::FloatingBaseState bad = good;
   bad.joint_positions[3] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NO_THROW(wbc.update(bad, targets, out));
   EXPECT_EQ(out.status, WbcStatus::kInvalidState);

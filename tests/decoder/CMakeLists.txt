@@ -28,11 +28,13 @@ mindstep_add_test(decoder_online_tests
 mindstep_add_test(decoder_real_eeg_tests
   SOURCES real_eeg_acceptance_test.cc
   LIBS mindstep_decoder
-  TIMEOUT 120)
+  TIMEOUT 120
+  LABELS acceptance)
 
 if(EXISTS "${PROJECT_SOURCE_DIR}/components/eeg/synthetic_eeg.cc")
   mindstep_add_test(decoder_synthetic_tests
     SOURCES synthetic_acceptance_test.cc
     LIBS mindstep_decoder
-    TIMEOUT 120)
+    TIMEOUT 120
+    LABELS acceptance)
 endif()

@@ -1,6 +1,6 @@
 # Components as separate processes over DDS on loopback.
 if(TARGET mindstep-source AND TARGET mindstep-decoder)
-  mindstep_add_test(bmi_loopback_test SOURCES bmi_loopback_test.cc LIBS mindstep_runtime TIMEOUT 400)
+  mindstep_add_test(bmi_loopback_test SOURCES bmi_loopback_test.cc LIBS mindstep_runtime TIMEOUT 400 REALTIME "*")
   target_compile_definitions(bmi_loopback_test PRIVATE
     MINDSTEP_SOURCE_EXE="$<TARGET_FILE:mindstep-source>"
     MINDSTEP_DECODER_EXE="$<TARGET_FILE:mindstep-decoder>")
@@ -10,7 +10,8 @@ endif()
 if(TARGET mindstep-plant AND TARGET mindstep-hold)
   # Serial: its real-time run must not share the two cores with another process-heavy test (it
   # fell once beside the BMI loopback test).
-  mindstep_add_test(plant_loopback_test SOURCES plant_loopback_test.cc TIMEOUT 200 RUN_SERIAL)
+  mindstep_add_test(plant_loopback_test SOURCES plant_loopback_test.cc TIMEOUT 200 LABELS process
+    REALTIME "*.RealTime*")
   target_compile_definitions(plant_loopback_test PRIVATE
     MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
     MINDSTEP_HOLD_EXE="$<TARGET_FILE:mindstep-hold>")
@@ -18,7 +19,7 @@ if(TARGET mindstep-plant AND TARGET mindstep-hold)
 endif()
 
 if(TARGET mindstep-decoder)
-  mindstep_add_test(decoder_cli_test SOURCES decoder_cli_test.cc LIBS mindstep_decoder TIMEOUT 120)
+  mindstep_add_test(decoder_cli_test SOURCES decoder_cli_test.cc LIBS mindstep_decoder TIMEOUT 120 LABELS process)
   target_compile_definitions(decoder_cli_test PRIVATE MINDSTEP_DECODER_EXE="$<TARGET_FILE:mindstep-decoder>")
   add_dependencies(decoder_cli_test mindstep-decoder)
 endif()
@@ -26,7 +27,8 @@ endif()
 if(TARGET mindstep-plant AND TARGET mindstep-controller)
   # Two lockstep climbs (~10 s wall each), a real-time climb (~15 s) and a real-time stand
   # (~21 s), alone on the machine: the real-time plant and controller need a core each.
-  mindstep_add_test(stair_climb_loopback_test SOURCES stair_climb_loopback_test.cc TIMEOUT 400 RUN_SERIAL)
+  mindstep_add_test(stair_climb_loopback_test SOURCES stair_climb_loopback_test.cc TIMEOUT 400
+    LABELS process REALTIME "*.RealTime*")
   target_compile_definitions(stair_climb_loopback_test PRIVATE
     MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
     MINDSTEP_CONTROLLER_EXE="$<TARGET_FILE:mindstep-controller>")
@@ -37,7 +39,8 @@ if(TARGET mindstep-plant AND TARGET mindstep-controller AND TARGET mindstep-scri
   # Figure 9 over DDS in lockstep: a stall without commands (~12 s simulated), then the climb
   # with the scripted decoder's "up" commands (~16 s simulated); the commanded climb again in
   # real time (~19 s wall). Serial, like the stair climb.
-  mindstep_add_test(figure9_loopback_test SOURCES figure9_loopback_test.cc TIMEOUT 300 RUN_SERIAL)
+  mindstep_add_test(figure9_loopback_test SOURCES figure9_loopback_test.cc TIMEOUT 300
+    LABELS process REALTIME "*.RealTime*")
   target_compile_definitions(figure9_loopback_test PRIVATE
     MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
     MINDSTEP_CONTROLLER_EXE="$<TARGET_FILE:mindstep-controller>"

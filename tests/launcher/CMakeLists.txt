@@ -1,2 +1,3 @@
 mindstep_add_test(deployment_test SOURCES deployment_test.cc LIBS mindstep_launcher)
-mindstep_add_test(process_supervisor_test SOURCES process_supervisor_test.cc LIBS mindstep_launcher)
+mindstep_add_test(process_supervisor_test SOURCES process_supervisor_test.cc LIBS mindstep_launcher
+  LABELS process)

@@ -16,12 +16,12 @@ mindstep_add_test(planner_posture_generator_test SOURCES posture_generator_test.
 # searched twice (soles only, then with the palms) (~20-30 s in Release), every plan re-checked
 # by plan_check.h.
 mindstep_add_test(planner_contact_planner_test SOURCES contact_planner_test.cc
-  LIBS mindstep_planner fcl TIMEOUT 300)
+  LIBS mindstep_planner fcl TIMEOUT 300 LABELS acceptance)
 
 # The mindstep-planner process: offline `plan` subcommand and PlanRequest -> ContactPlan over DDS.
 if(TARGET mindstep-planner)
   mindstep_add_test(planner_process_test SOURCES planner_process_test.cc
-    LIBS mindstep_planner mindstep_runtime mindstep_idl TIMEOUT 180)
+    LIBS mindstep_planner mindstep_runtime mindstep_idl TIMEOUT 180 LABELS process)
   target_compile_definitions(planner_process_test PRIVATE
     MINDSTEP_PLANNER_EXE="$<TARGET_FILE:mindstep-planner>")
   add_dependencies(planner_process_test mindstep-planner)

@@ -24,7 +24,7 @@ namespace {
 /// posture generator's support_margin is 0.015 m).
 constexpr double kComMargin = 0.01;
 
-using controller::TransitionType;
+using plans::TransitionType;
 
 robot::RobotModel load_hrp2() {
   return robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
@@ -69,9 +69,9 @@ double inside_hull_margin(std::vector<Eigen::Vector2d> points, const Eigen::Vect
 /// contacts hold the robot alone (expect_valid_plan's NNLS uses only the state's contacts); and
 /// the CoM projects at least `com_margin` inside their support polygon. Returns that margin.
 double expect_executable_remove(const robot::RobotModel& model, const robot::Scene& scene,
-                                const controller::PlanState& parent,
-                                const controller::PlanState& s, double com_margin) {
-  const controller::ContactPlacement* freed = parent.find_contact(s.moved_surface);
+                                const plans::PlanState& parent,
+                                const plans::PlanState& s, double com_margin) {
+  const plans::ContactPlacement* freed = parent.find_contact(s.moved_surface);
   EXPECT_NE(freed, nullptr);
   if (freed == nullptr) return 0.0;
   robot::KinematicTree tree(model);
@@ -90,7 +90,7 @@ double expect_executable_remove(const robot::RobotModel& model, const robot::Sce
   // Support polygon of the remaining contacts, when they lie in one horizontal plane (friction
   // cannot hold a CoM outside it then).
   std::vector<Eigen::Vector2d> corners;
-  for (const controller::ContactPlacement& k : s.contacts) {
+  for (const plans::ContactPlacement& k : s.contacts) {
     const Eigen::Isometry3d ksf = scene.surface_in_world(k.scene_surface);
     const Eigen::Isometry3d first = scene.surface_in_world(s.contacts.front().scene_surface);
     if (ksf.linear().col(2).z() < 0.999 ||
@@ -110,19 +110,19 @@ double expect_executable_remove(const robot::RobotModel& model, const robot::Sce
 /// Every state of `result` against the robot, the scene and the goal, independently.
 void expect_valid_plan(const PlanningResult& result, const robot::RobotModel& model,
                        const robot::Scene& scene) {
-  const controller::ContactPlan& plan = result.plan;
+  const plans::ContactPlan& plan = result.plan;
   ASSERT_FALSE(plan.states.empty());
-  EXPECT_NO_THROW(controller::validate_contact_plan(plan, model, scene, "planned"));
+  EXPECT_NO_THROW(plans::validate_contact_plan(plan, model, scene, "planned"));
   ASSERT_EQ(result.loaded.size(), plan.states.size());
   for (std::size_t i = 0; i < plan.states.size(); ++i) {
     SCOPED_TRACE("state " + std::to_string(i) + " (" +
-                 controller::transition_name(plan.states[i].transition) + " " +
+                 plans::transition_name(plan.states[i].transition) + " " +
                  plan.states[i].moved_surface + ")");
-    const controller::PlanState& s = plan.states[i];
+    const plans::PlanState& s = plan.states[i];
     // An added contact carries no load in the state that adds it: the previous contacts hold the
     // robot while the controller moves the link (Figure 5).
     for (std::size_t k = 0; k < s.contacts.size(); ++k) {
-      const bool added = s.transition == TransitionType::AddContact &&
+      const bool added = s.transition == plans::TransitionType::AddContact &&
                          s.contacts[k].robot_surface == s.moved_surface;
       EXPECT_EQ(result.loaded[i][k], !added);
     }
@@ -138,7 +138,7 @@ void expect_valid_plan(const PlanningResult& result, const robot::RobotModel& mo
     EXPECT_LE(c.joint_limit, 1e-9);
     EXPECT_LT((c.com - s.com).norm(), 1e-9);
     EXPECT_LT(result.postures[i].residuals.torque_limit, 1.0);
-    if (s.transition == TransitionType::RemoveContact) {
+    if (s.transition == plans::TransitionType::RemoveContact) {
       ASSERT_GT(i, 0u);
       const double margin =
           expect_executable_remove(model, scene, plan.states[i - 1], s, kComMargin);
@@ -148,9 +148,9 @@ void expect_valid_plan(const PlanningResult& result, const robot::RobotModel& mo
   }
 }
 
-std::vector<TransitionType> transitions(const controller::ContactPlan& plan) {
-  std::vector<TransitionType> t;
-  for (const controller::PlanState& s : plan.states) t.push_back(s.transition);
+std::vector<plans::TransitionType> transitions(const plans::ContactPlan& plan) {
+  std::vector<plans::TransitionType> t;
+  for (const plans::PlanState& s : plan.states) t.push_back(s.transition);
   return t;
 }
 
@@ -169,17 +169,17 @@ TEST_F(ContactPlannerTest, StairFollowsFigure5) {
   expect_valid_plan(r, model, scene);
   // Figure 5: weight onto one foot (remove), that foot... the free foot onto the step (add),
   // weight onto it (remove the other), the other foot onto the step (add).
-  const std::vector<TransitionType> figure5{TransitionType::Initial, TransitionType::RemoveContact,
-                                            TransitionType::AddContact,
-                                            TransitionType::RemoveContact,
-                                            TransitionType::AddContact};
+  const std::vector<plans::TransitionType> figure5{plans::TransitionType::Initial, plans::TransitionType::RemoveContact,
+                                            plans::TransitionType::AddContact,
+                                            plans::TransitionType::RemoveContact,
+                                            plans::TransitionType::AddContact};
   EXPECT_EQ(transitions(r.plan), figure5);
   ASSERT_EQ(r.plan.states.size(), 5u);
   // The foot lifted first is the one put on the step, then the other follows.
   EXPECT_EQ(r.plan.states[1].moved_surface, r.plan.states[2].moved_surface);
   EXPECT_EQ(r.plan.states[3].moved_surface, r.plan.states[4].moved_surface);
   EXPECT_NE(r.plan.states[1].moved_surface, r.plan.states[3].moved_surface);
-  for (const controller::ContactPlacement& c : r.plan.states.back().contacts) {
+  for (const plans::ContactPlacement& c : r.plan.states.back().contacts) {
     EXPECT_EQ(c.scene_surface, "step_top");
   }
   EXPECT_EQ(r.posture_calls, r.explored + r.infeasible + r.polished + r.led);
@@ -189,26 +189,26 @@ TEST_F(ContactPlannerTest, StairFollowsFigure5) {
   const ContactPlannerConfig& cfg = planner.config();
   const robot::ContactSurface& step = scene.surface("step_top");
   for (std::size_t i : {2u, 4u}) {
-    const controller::PlanState& added = r.plan.states[i];
-    const controller::ContactPlacement* c = added.find_contact(added.moved_surface);
+    const plans::PlanState& added = r.plan.states[i];
+    const plans::ContactPlacement* c = added.find_contact(added.moved_surface);
     ASSERT_NE(c, nullptr);
     const robot::ContactSurface& sole = model.surface(c->robot_surface);
     EXPECT_NEAR(c->x - sole.half_x, -step.half_x + cfg.edge_margin, 1e-6) << "state " << i;
     // Beside the floor placement it left (same lateral position).
-    const controller::ContactPlacement* before =
+    const plans::ContactPlacement* before =
         r.plan.states[i - 2].find_contact(c->robot_surface);
     ASSERT_NE(before, nullptr);
     EXPECT_NEAR(c->y, before->y, 1e-6) << "state " << i;
   }
   // CoM lead: the first weight shift puts the CoM ahead of the stance sole's centre, toward the
   // step (the stance sole is the floor placement the plan keeps in state 1).
-  const controller::PlanState& shift = r.plan.states[1];
+  const plans::PlanState& shift = r.plan.states[1];
   ASSERT_EQ(shift.contacts.size(), 1u);
   const Eigen::Vector3d stance = scene.surface_in_world(shift.contacts[0].scene_surface) *
                                  Eigen::Vector3d(shift.contacts[0].x, shift.contacts[0].y, 0.0);
   EXPECT_GT(shift.com.x() - stance.x(), 0.5 * cfg.com_lead);
   // The pelvis faces the heading in every state (no twist for the controller to undo).
-  for (const controller::PlanState& st : r.plan.states) {
+  for (const plans::PlanState& st : r.plan.states) {
     const Eigen::Vector3d x = st.base_orientation * Eigen::Vector3d::UnitX();
     EXPECT_LT(std::abs(std::atan2(x.y(), x.x())), 0.1) << st.base_orientation.coeffs().transpose();
   }
@@ -224,10 +224,10 @@ TEST_F(ContactPlannerTest, FlightOfThreeStairs) {
   expect_valid_plan(r, model, scene);
   // Transitions alternate remove / add and both soles end on the top tread.
   for (std::size_t i = 1; i < r.plan.states.size(); ++i) {
-    EXPECT_EQ(r.plan.states[i].transition, i % 2 == 1 ? TransitionType::RemoveContact
-                                                      : TransitionType::AddContact);
+    EXPECT_EQ(r.plan.states[i].transition, i % 2 == 1 ? plans::TransitionType::RemoveContact
+                                                      : plans::TransitionType::AddContact);
   }
-  for (const controller::ContactPlacement& c : r.plan.states.back().contacts) {
+  for (const plans::ContactPlacement& c : r.plan.states.back().contacts) {
     EXPECT_EQ(c.scene_surface, "step3_top");
   }
 }
@@ -249,15 +249,15 @@ TEST_F(ContactPlannerTest, HandrailStepWithTheHandOnTheRail) {
   for (const std::string& line : r.trace) std::cout << line << "\n";
   ASSERT_TRUE(r.plan.complete) << r.plan.report;
   expect_valid_plan(r, model, scene);
-  const controller::PlanState& last = r.plan.states.back();
+  const plans::PlanState& last = r.plan.states.back();
   ASSERT_NE(last.find_contact("LeftPalm"), nullptr);
   EXPECT_EQ(last.find_contact("LeftPalm")->scene_surface, "rail_top");
   EXPECT_EQ(last.find_contact("LeftSole")->scene_surface, "step_top");
   EXPECT_EQ(last.find_contact("RightSole")->scene_surface, "step_top");
   // The palm is added by an "add" transition of its own, onto the rail.
   bool palm_added = false;
-  for (const controller::PlanState& s : r.plan.states) {
-    palm_added |= s.transition == TransitionType::AddContact && s.moved_surface == "LeftPalm";
+  for (const plans::PlanState& s : r.plan.states) {
+    palm_added |= s.transition == plans::TransitionType::AddContact && s.moved_surface == "LeftPalm";
   }
   EXPECT_TRUE(palm_added);
 }
@@ -280,8 +280,8 @@ TEST_F(ContactPlannerTest, HighStepNeedsAHandOnTheRail) {
   EXPECT_NE(l.plan.report.find("NOT reached"), std::string::npos) << l.plan.report;
   EXPECT_EQ(l.posture_calls, soles.max_posture_calls);
   EXPECT_GT(l.explored, 10);
-  for (const controller::PlanState& s : l.plan.states) {
-    for (const controller::ContactPlacement& c : s.contacts) EXPECT_FALSE(is_palm(c.robot_surface));
+  for (const plans::PlanState& s : l.plan.states) {
+    for (const plans::ContactPlacement& c : s.contacts) EXPECT_FALSE(is_palm(c.robot_surface));
   }
   expect_valid_plan(l, model, scene);  // the partial plan is still executable
 
@@ -292,10 +292,10 @@ TEST_F(ContactPlannerTest, HighStepNeedsAHandOnTheRail) {
   for (const std::string& line : r.trace) std::cout << line << "\n";
   ASSERT_TRUE(r.plan.complete) << r.plan.report;
   expect_valid_plan(r, model, scene);
-  const std::vector<controller::PlanState>& states = r.plan.states;
+  const std::vector<plans::PlanState>& states = r.plan.states;
   // The goal: the two soles on the step top, nothing else.
   ASSERT_EQ(states.back().contacts.size(), 2u);
-  for (const controller::ContactPlacement& c : states.back().contacts) {
+  for (const plans::ContactPlacement& c : states.back().contacts) {
     EXPECT_FALSE(is_palm(c.robot_surface));
     EXPECT_EQ(c.scene_surface, "step_top");
   }
@@ -305,21 +305,21 @@ TEST_F(ContactPlannerTest, HighStepNeedsAHandOnTheRail) {
   std::size_t added = 0, removed = 0;
   std::string palm;
   for (std::size_t i = 1; i < states.size(); ++i) {
-    const controller::PlanState& s = states[i];
+    const plans::PlanState& s = states[i];
     if (!is_palm(s.moved_surface)) continue;
-    if (s.transition == TransitionType::AddContact && added == 0) {
+    if (s.transition == plans::TransitionType::AddContact && added == 0) {
       added = i;
       palm = s.moved_surface;
       ASSERT_NE(s.find_contact(palm), nullptr);
       EXPECT_EQ(s.find_contact(palm)->scene_surface, "rail_top");
-    } else if (s.transition == TransitionType::RemoveContact && s.moved_surface == palm) {
+    } else if (s.transition == plans::TransitionType::RemoveContact && s.moved_surface == palm) {
       removed = i;
     }
   }
   ASSERT_GT(added, 0u) << "no palm added";
   ASSERT_GT(removed, added) << "the palm is not removed after it is added";
   int soles_on_step = 0;
-  for (const controller::ContactPlacement& c : states[removed - 1].contacts) {
+  for (const plans::ContactPlacement& c : states[removed - 1].contacts) {
     soles_on_step += !is_palm(c.robot_surface) && c.scene_surface == "step_top";
   }
   EXPECT_EQ(soles_on_step, 2) << "the palm is let go before both soles are on the step";
@@ -327,8 +327,8 @@ TEST_F(ContactPlannerTest, HighStepNeedsAHandOnTheRail) {
   // sole, and the independent NNLS check finds that posture out of equilibrium without it.
   double worst_without_palm = 0.0;
   for (std::size_t i = added + 1; i < removed; ++i) {
-    const controller::PlanState& s = states[i];
-    const controller::ContactPlacement* p = s.find_contact(palm);
+    const plans::PlanState& s = states[i];
+    const plans::ContactPlacement* p = s.find_contact(palm);
     if (p == nullptr || s.contacts.size() != 2) continue;
     std::vector<bool> without = r.loaded[i];
     for (std::size_t k = 0; k < s.contacts.size(); ++k) {
@@ -394,9 +394,9 @@ TEST_F(ContactPlannerTest, InvalidGoalsAreErrors) {
 // posture bent at one knee, or a CoM moved off the support, is flagged.
 TEST_F(ContactPlannerTest, CheckerFlagsBrokenPostures) {
   const robot::Scene scene = load("stair", model);
-  const controller::ContactPlan plan = controller::load_contact_plan(
+  const plans::ContactPlan plan = plans::load_contact_plan(
       mindstep::test::source_dir() / "models/plans/stair.yaml");
-  controller::PlanState s = plan.states[1];  // right foot only, CoM over it
+  plans::PlanState s = plan.states[1];  // right foot only, CoM over it
   const std::vector<bool> loaded(s.contacts.size(), true);
   const test::PostureCheck ok = test::check_state_posture(model, scene, s, loaded);
   EXPECT_LT(ok.position, 1e-3);
@@ -410,12 +410,12 @@ TEST_F(ContactPlannerTest, CheckerFlagsBrokenPostures) {
   // An adding state whose new contact carried load would hide an unbalanced posture: state 2 of
   // the hand-written plan balances on the right foot alone, so it passes both ways, but a CoM
   // far from the right foot fails once only the right foot may push.
-  const controller::PlanState add = plan.states[2];
+  const plans::PlanState add = plan.states[2];
   const test::PostureCheck both = test::check_state_posture(model, scene, add, {true, true});
   const test::PostureCheck right_only = test::check_state_posture(model, scene, add, {true, false});
   EXPECT_LT(both.nnls_moment, 0.5);
   EXPECT_LT(right_only.nnls_moment, 0.5);
-  const controller::PlanState lean = plan.states[4];  // both feet on the step, CoM over the left one
+  const plans::PlanState lean = plan.states[4];  // both feet on the step, CoM over the left one
   const test::PostureCheck lean_right = test::check_state_posture(model, scene, lean, {false, true});
   EXPECT_GT(lean_right.nnls_moment, 5.0) << "CoM over the left sole cannot be held by the right";
 }

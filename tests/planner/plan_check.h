@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "nnls.h"
 #include "robot/collision_geometry.h"
 #include "robot/kinematics.h"
@@ -62,7 +62,7 @@ inline double fcl_distance(const fcl::CollisionGeometryd& a, const Eigen::Isomet
 /// further contacts the posture keeps kinematically without load (a remove state's freed
 /// surface, still down): their link is not collision-checked against their scene body.
 inline PostureCheck check_state_posture(const robot::RobotModel& model, const robot::Scene& scene,
-                                        const controller::PlanState& state,
+                                        const plans::PlanState& state,
                                         const std::vector<bool>& loaded,
                                         const std::vector<robot::GoalContact>& held = {}) {
   PostureCheck c;
@@ -77,7 +77,7 @@ inline PostureCheck check_state_posture(const robot::RobotModel& model, const ro
                      scene.surface(h.scene_surface).frame});
   }
   for (std::size_t i = 0; i < state.contacts.size(); ++i) {
-    const controller::ContactPlacement& k = state.contacts[i];
+    const plans::ContactPlacement& k = state.contacts[i];
     const robot::ContactSurface& rs = model.surface(k.robot_surface);
     const Eigen::Isometry3d link = poses[tree.link_index(rs.frame)];
     const Eigen::Isometry3d surface = link * rs.pose;

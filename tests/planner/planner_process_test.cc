@@ -11,7 +11,7 @@
 #include <limits>
 #include <thread>
 
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "mindstep/msg/ContactPlanPubSubTypes.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
@@ -46,11 +46,11 @@ TEST(PlannerProcess, OfflinePlanOfTheStair) {
   ASSERT_EQ(test::stop(p, 0), 0);
   const auto model = robot::load_robot(src("models/hrp2/robot.yaml"));
   const auto scene = robot::load_scene(src("models/scenes/stair.yaml"), model);
-  const controller::ContactPlan plan = controller::load_contact_plan(out);
-  EXPECT_NO_THROW(controller::validate_contact_plan(plan, model, scene, out.string()));
+  const plans::ContactPlan plan = plans::load_contact_plan(out);
+  EXPECT_NO_THROW(plans::validate_contact_plan(plan, model, scene, out.string()));
   EXPECT_TRUE(plan.complete);
   ASSERT_EQ(plan.states.size(), 5u);
-  using T = controller::TransitionType;
+  using T = plans::TransitionType;
   const T expected[] = {T::Initial, T::RemoveContact, T::AddContact, T::RemoveContact, T::AddContact};
   for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(plan.states[i].transition, expected[i]) << i;
 }
@@ -116,7 +116,7 @@ TEST(PlannerProcess, AnswersPlanRequestsOverDds) {
   EXPECT_EQ(plan.states()[2].transition(), msg::TRANSITION_ADD_CONTACT);
   EXPECT_EQ(plan.scene().to_string(), "stair");
   // The file written is the same plan.
-  const controller::ContactPlan file = controller::load_contact_plan(out);
+  const plans::ContactPlan file = plans::load_contact_plan(out);
   ASSERT_EQ(file.states.size(), 5u);
   EXPECT_EQ(file.plan_id, "stair-1");
   for (std::size_t i = 0; i < 5; ++i) {

@@ -93,7 +93,7 @@ LinearRun linear_run(const robot::RobotModel& model, const Eigen::Vector3d& forc
   // The same through the CoM velocity (m·v_com), a second reading of the mass properties.
   Eigen::MatrixXd J(3, sim.robot().num_velocities());
   sim.robot().com_jacobian(J);
-  const FloatingBaseState& s = sim.state().robot;
+  const dynamics::FloatingBaseState& s = sim.state().robot;
   Eigen::VectorXd nu(sim.robot().num_velocities());
   nu << s.base_linear_velocity, s.base_angular_velocity, s.joint_velocities;
   run.error_com = m * J * nu - expected;
@@ -169,8 +169,8 @@ TEST(ExternalPushTest, APushOutsideItsWindowAppliesNothing) {
     later.step(zero);
     ASSERT_EQ(later.state().push_force, Eigen::Vector3d::Zero()) << "step " << k;
   }
-  const FloatingBaseState& a = plain.state().robot;
-  const FloatingBaseState& b = later.state().robot;
+  const dynamics::FloatingBaseState& a = plain.state().robot;
+  const dynamics::FloatingBaseState& b = later.state().robot;
   EXPECT_EQ(a.base_position, b.base_position);
   EXPECT_EQ(a.base_linear_velocity, b.base_linear_velocity);
   EXPECT_EQ(a.base_angular_velocity, b.base_angular_velocity);

@@ -128,13 +128,13 @@ robot::Scene empty_scene(const Eigen::Isometry3d& base,
   return scene;
 }
 
-FloatingBaseState random_state(const SimbodyRobot& robot, std::mt19937& rng, double vmax,
+dynamics::FloatingBaseState random_state(const dynamics::SimbodyRobot& robot, std::mt19937& rng, double vmax,
                                double margin) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> vel(-vmax, vmax);
   std::normal_distribution<double> normal(0.0, 1.0);
   const int n = robot.num_joints();
-  FloatingBaseState s = FloatingBaseState::zero(n);
+  dynamics::FloatingBaseState s = dynamics::FloatingBaseState::zero(n);
   for (int j = 0; j < n; ++j) {
     const robot::JointInfo& info = robot.model().joint(robot.joint_names()[j]);
     double lo = info.lower + margin, hi = info.upper - margin;

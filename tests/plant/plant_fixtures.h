@@ -13,7 +13,7 @@
 
 #include "plant/plant_simulation.h"
 #include "plant/standing_controller.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -40,7 +40,7 @@ robot::Scene empty_scene(const Eigen::Isometry3d& base,
 
 /// A random state: joints uniform within their limits shrunk by `margin` (rad), random base pose
 /// and velocities uniform in [-vmax, vmax].
-FloatingBaseState random_state(const SimbodyRobot& robot, std::mt19937& rng, double vmax,
+dynamics::FloatingBaseState random_state(const dynamics::SimbodyRobot& robot, std::mt19937& rng, double vmax,
                                double margin = 0.1);
 
 using ::mindstep::plant::StandingController;

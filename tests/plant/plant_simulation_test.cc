@@ -50,7 +50,7 @@ EnergyRun energy_drift(const robot::RobotModel& model, const Eigen::Vector3d& gr
   PlantSimulation sim(model, test::empty_scene(base, model.half_sitting), config);
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> vel(-0.5, 0.5);
-  FloatingBaseState s = sim.initial_state();
+  dynamics::FloatingBaseState s = sim.initial_state();
   for (int j = 0; j < s.joint_velocities.size(); ++j) s.joint_velocities[j] = vel(rng);
   s.base_angular_velocity = Eigen::Vector3d(vel(rng), vel(rng), vel(rng));
   s.base_linear_velocity = Eigen::Vector3d(vel(rng), vel(rng), 2.0);

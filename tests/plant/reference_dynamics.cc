@@ -61,7 +61,7 @@ double ReferenceDynamics::total_mass() const {
   return m;
 }
 
-ReferenceDynamics::Kinematics ReferenceDynamics::forward(const FloatingBaseState& s) const {
+ReferenceDynamics::Kinematics ReferenceDynamics::forward(const dynamics::FloatingBaseState& s) const {
   Kinematics k;
   k.R.resize(links_.size());
   k.o.resize(links_.size());
@@ -89,7 +89,7 @@ ReferenceDynamics::Kinematics ReferenceDynamics::forward(const FloatingBaseState
   return k;
 }
 
-std::vector<Eigen::Isometry3d> ReferenceDynamics::link_poses(const FloatingBaseState& s) const {
+std::vector<Eigen::Isometry3d> ReferenceDynamics::link_poses(const dynamics::FloatingBaseState& s) const {
   const Kinematics k = forward(s);
   std::vector<Eigen::Isometry3d> out(links_.size(), Eigen::Isometry3d::Identity());
   for (std::size_t i = 0; i < links_.size(); ++i) {
@@ -99,7 +99,7 @@ std::vector<Eigen::Isometry3d> ReferenceDynamics::link_poses(const FloatingBaseS
   return out;
 }
 
-Eigen::Vector3d ReferenceDynamics::center_of_mass(const FloatingBaseState& s) const {
+Eigen::Vector3d ReferenceDynamics::center_of_mass(const dynamics::FloatingBaseState& s) const {
   const Kinematics k = forward(s);
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < links_.size(); ++i) {
@@ -108,7 +108,7 @@ Eigen::Vector3d ReferenceDynamics::center_of_mass(const FloatingBaseState& s) co
   return c / total_mass();
 }
 
-Eigen::VectorXd ReferenceDynamics::inverse_dynamics(const FloatingBaseState& s,
+Eigen::VectorXd ReferenceDynamics::inverse_dynamics(const dynamics::FloatingBaseState& s,
                                                     const Eigen::VectorXd& nudot,
                                                     const Eigen::Vector3d& gravity) const {
   const std::size_t nl = links_.size();
@@ -173,8 +173,8 @@ Eigen::VectorXd ReferenceDynamics::inverse_dynamics(const FloatingBaseState& s,
   return tau;
 }
 
-Eigen::MatrixXd ReferenceDynamics::mass_matrix(const FloatingBaseState& s) const {
-  FloatingBaseState still = s;
+Eigen::MatrixXd ReferenceDynamics::mass_matrix(const dynamics::FloatingBaseState& s) const {
+  dynamics::FloatingBaseState still = s;
   still.base_linear_velocity.setZero();
   still.base_angular_velocity.setZero();
   still.joint_velocities.setZero();

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "plant/floating_base_state.h"
+#include "dynamics/floating_base_state.h"
 #include "robot/robot_model.h"
 
 namespace mindstep::plant::test {
@@ -20,14 +20,14 @@ class ReferenceDynamics {
 
   /// Generalized forces M nudot + h for a wire-order state and acceleration (6 + n), with the
   /// gravity vector g (world, m/s²).
-  Eigen::VectorXd inverse_dynamics(const FloatingBaseState& state, const Eigen::VectorXd& nudot,
+  Eigen::VectorXd inverse_dynamics(const dynamics::FloatingBaseState& state, const Eigen::VectorXd& nudot,
                                    const Eigen::Vector3d& gravity) const;
   /// Mass matrix by columns of inverse dynamics at zero velocity and zero gravity.
-  Eigen::MatrixXd mass_matrix(const FloatingBaseState& state) const;
+  Eigen::MatrixXd mass_matrix(const dynamics::FloatingBaseState& state) const;
   /// World poses of every link (URDF names in `link_names()` order).
-  std::vector<Eigen::Isometry3d> link_poses(const FloatingBaseState& state) const;
+  std::vector<Eigen::Isometry3d> link_poses(const dynamics::FloatingBaseState& state) const;
   /// Whole-body CoM, world.
-  Eigen::Vector3d center_of_mass(const FloatingBaseState& state) const;
+  Eigen::Vector3d center_of_mass(const dynamics::FloatingBaseState& state) const;
   const std::vector<std::string>& link_names() const { return names_; }
   double total_mass() const;
 
@@ -47,7 +47,7 @@ class ReferenceDynamics {
     std::vector<Eigen::Matrix3d> R;
     std::vector<Eigen::Vector3d> o;
   };
-  Kinematics forward(const FloatingBaseState& state) const;
+  Kinematics forward(const dynamics::FloatingBaseState& state) const;
 
   std::vector<Link> links_;  // topological order, root first
   std::vector<std::string> names_;

@@ -1,7 +1,7 @@
 // The Simbody model builder against an independent Newton–Euler implementation, finite
 // differences and physical invariants; and its errors for unsupported or broken models.
 
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 
 #include <cmath>
 #include <filesystem>
@@ -28,12 +28,12 @@ double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 // M, h, g and inverse dynamics of the Simbody model against the reference at random states.
-void check_against_reference(const robot::RobotModel& model, MimicMode mode, int expected_nv) {
-  SimbodyRobotOptions options;
+void check_against_reference(const robot::RobotModel& model, dynamics::MimicMode mode, int expected_nv) {
+  dynamics::SimbodyRobotOptions options;
   options.mimic_mode = mode;
-  SimbodyRobot robot(model, options);
+  dynamics::SimbodyRobot robot(model, options);
   ASSERT_EQ(robot.num_velocities(), expected_nv);
-  const ReferenceDynamics ref(model, mode == MimicMode::Lock);
+  const ReferenceDynamics ref(model, mode == dynamics::MimicMode::Lock);
   EXPECT_NEAR(robot.total_mass(), ref.total_mass(), 1e-12 * ref.total_mass());
   std::mt19937 rng(20240611);
   std::uniform_real_distribution<double> acc(-2.0, 2.0);
@@ -41,7 +41,7 @@ void check_against_reference(const robot::RobotModel& model, MimicMode mode, int
   Eigen::MatrixXd M(nv, nv);
   Eigen::VectorXd h(nv), g(nv), tau(nv), nudot(nv);
   for (int trial = 0; trial < 5; ++trial) {
-    const FloatingBaseState s = test::random_state(robot, rng, 1.5);
+    const dynamics::FloatingBaseState s = test::random_state(robot, rng, 1.5);
     robot.set_state(s);
     for (int i = 0; i < nv; ++i) nudot[i] = acc(rng);
 
@@ -62,7 +62,7 @@ void check_against_reference(const robot::RobotModel& model, MimicMode mode, int
     EXPECT_LT(relative_error(tau, M * nudot + h), 1e-9);
 
     robot.gravity_forces(g);
-    FloatingBaseState still = s;
+    dynamics::FloatingBaseState still = s;
     still.base_linear_velocity.setZero();
     still.base_angular_velocity.setZero();
     still.joint_velocities.setZero();
@@ -87,25 +87,25 @@ void check_against_reference(const robot::RobotModel& model, MimicMode mode, int
 
 TEST(SimbodyRobotTest, Hrp2DynamicsMatchReferenceNewtonEuler) {
   const robot::RobotModel model = test::hrp2_model();
-  check_against_reference(model, MimicMode::Couple, 36);
+  check_against_reference(model, dynamics::MimicMode::Couple, 36);
 }
 
 TEST(SimbodyRobotTest, Jvrc1DynamicsMatchReferenceWithCoupledMimicJoints) {
   const auto model = test::jvrc1_model();
   if (!model) GTEST_SKIP() << "shared data missing: models/jvrc1 (set MINDSTEP_SHARED_DIR)";
-  check_against_reference(*model, MimicMode::Couple, 40);
+  check_against_reference(*model, dynamics::MimicMode::Couple, 40);
 }
 
 TEST(SimbodyRobotTest, Jvrc1DynamicsMatchReferenceWithLockedMimicJoints) {
   const auto model = test::jvrc1_model();
   if (!model) GTEST_SKIP() << "shared data missing: models/jvrc1 (set MINDSTEP_SHARED_DIR)";
-  check_against_reference(*model, MimicMode::Lock, 40);
+  check_against_reference(*model, dynamics::MimicMode::Lock, 40);
 }
 
 TEST(SimbodyRobotTest, Jvrc1MergesMasslessFixedLinksIntoTheirParents) {
   const auto model = test::jvrc1_model();
   if (!model) GTEST_SKIP() << "shared data missing: models/jvrc1 (set MINDSTEP_SHARED_DIR)";
-  SimbodyRobot robot(*model);
+  dynamics::SimbodyRobot robot(*model);
   EXPECT_NEAR(robot.total_mass(), 62.4, 1e-9);
   EXPECT_EQ(robot.num_joints(), 34);
   EXPECT_TRUE(robot.has_constraints());
@@ -120,11 +120,11 @@ TEST(SimbodyRobotTest, Jvrc1MergesMasslessFixedLinksIntoTheirParents) {
 }
 
 TEST(SimbodyRobotTest, WireStateRoundTripsThroughSimbody) {
-  SimbodyRobot robot(test::hrp2_model());
+  dynamics::SimbodyRobot robot(test::hrp2_model());
   std::mt19937 rng(7);
-  const FloatingBaseState s = test::random_state(robot, rng, 2.0);
+  const dynamics::FloatingBaseState s = test::random_state(robot, rng, 2.0);
   robot.set_state(s);
-  FloatingBaseState back;
+  dynamics::FloatingBaseState back;
   robot.get_state(back);
   EXPECT_LT((back.base_position - s.base_position).norm(), 1e-15);
   EXPECT_LT(back.base_orientation.angularDistance(s.base_orientation), 1e-12);
@@ -139,8 +139,8 @@ TEST(SimbodyRobotTest, WireStateRoundTripsThroughSimbody) {
 }
 
 // Moves a state along nu for dt (base rotation by the exact exponential).
-FloatingBaseState advance(const FloatingBaseState& s, double dt) {
-  FloatingBaseState out = s;
+dynamics::FloatingBaseState advance(const dynamics::FloatingBaseState& s, double dt) {
+  dynamics::FloatingBaseState out = s;
   out.base_position += dt * s.base_linear_velocity;
   const double angle = s.base_angular_velocity.norm() * dt;
   if (angle != 0.0) {
@@ -153,10 +153,10 @@ FloatingBaseState advance(const FloatingBaseState& s, double dt) {
 }
 
 TEST(SimbodyRobotTest, JacobiansMatchFiniteDifferencesOfTheKinematics) {
-  SimbodyRobot robot(test::hrp2_model());
+  dynamics::SimbodyRobot robot(test::hrp2_model());
   const int nv = robot.num_velocities();
   std::mt19937 rng(11);
-  const FloatingBaseState s = test::random_state(robot, rng, 1.0);
+  const dynamics::FloatingBaseState s = test::random_state(robot, rng, 1.0);
   Eigen::VectorXd nu(nv);
   s.generalized_velocity(nu);
   const double eps = 1e-6;
@@ -196,7 +196,7 @@ TEST(SimbodyRobotTest, JacobiansMatchFiniteDifferencesOfTheKinematics) {
 }
 
 TEST(SimbodyRobotTest, QueriesCheckOutputSizes) {
-  SimbodyRobot robot(test::hrp2_model());
+  dynamics::SimbodyRobot robot(test::hrp2_model());
   Eigen::MatrixXd M(35, 36);
   EXPECT_THROW(robot.mass_matrix(M), std::invalid_argument);
   Eigen::VectorXd h(30);
@@ -207,16 +207,16 @@ TEST(SimbodyRobotTest, QueriesCheckOutputSizes) {
     EXPECT_NE(std::string(e.what()).find("30"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("36"), std::string::npos);
   }
-  FloatingBaseState s = FloatingBaseState::zero(29);
+  dynamics::FloatingBaseState s = dynamics::FloatingBaseState::zero(29);
   EXPECT_THROW(robot.set_state(s), std::invalid_argument);
   EXPECT_THROW(robot.link_index("NO_SUCH_LINK"), std::out_of_range);
 }
 
 TEST(SimbodyRobotTest, JointStopsAreCappedForStabilityAndDampingComesFromTheUrdf) {
-  SimbodyRobotOptions options;
-  SimbodyRobot robot(test::hrp2_model(), options);
+  dynamics::SimbodyRobotOptions options;
+  dynamics::SimbodyRobot robot(test::hrp2_model(), options);
   ASSERT_EQ(robot.passive_joints().size(), 30u);
-  for (const JointPassiveParameters& p : robot.passive_joints()) {
+  for (const dynamics::JointPassiveParameters& p : robot.passive_joints()) {
     EXPECT_TRUE(p.limited);
     EXPECT_LE(p.limit_stiffness, options.limit_stiffness);
     EXPECT_GT(p.limit_stiffness, 0.0);
@@ -259,7 +259,7 @@ TEST(SimbodyRobotTest, FloatingJointInTheTreeIsAnErrorNamingIt) {
   model.name = "bad";
   model.urdf = urdf::parseURDF(xml);
   ASSERT_TRUE(model.urdf);
-  const std::string msg = expect_error([&] { SimbodyRobot r(model); });
+  const std::string msg = expect_error([&] { dynamics::SimbodyRobot r(model); });
   EXPECT_NE(msg.find("'loose'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("floating"), std::string::npos) << msg;
 }
@@ -271,12 +271,12 @@ TEST(SimbodyRobotTest, MasslessMovedLeafLinkIsAnErrorUnlessGivenAMass) {
       "<child link='tip'/><axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='10' "
       "velocity='1'/></joint></robot>";
   const robot::RobotModel model = robot::load_robot_urdf(write_file("leaf.urdf", xml));
-  const std::string msg = expect_error([&] { SimbodyRobot r(model); });
+  const std::string msg = expect_error([&] { dynamics::SimbodyRobot r(model); });
   EXPECT_NE(msg.find("'tip'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("tip_joint"), std::string::npos) << msg;
-  SimbodyRobotOptions options;
+  dynamics::SimbodyRobotOptions options;
   options.massless_link_mass = 1e-3;
-  SimbodyRobot r(model, options);
+  dynamics::SimbodyRobot r(model, options);
   EXPECT_NEAR(r.total_mass(), 1.001, 1e-12);
 }
 
@@ -285,7 +285,7 @@ TEST(SimbodyRobotTest, BadInertiaAndEffortAndOptionsAreErrorsNamingThem) {
       "<robot name='bi'><link name='base'><inertial><mass value='1'/><inertia ixx='0.01' "
       "ixy='0' ixz='0' iyy='0.01' iyz='0' izz='0.05'/></inertial></link></robot>";
   const std::string msg =
-      expect_error([&] { SimbodyRobot r(robot::load_robot_urdf(write_file("bi.urdf", bad_inertia))); });
+      expect_error([&] { dynamics::SimbodyRobot r(robot::load_robot_urdf(write_file("bi.urdf", bad_inertia))); });
   EXPECT_NE(msg.find("'base'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("triangle"), std::string::npos) << msg;
 
@@ -294,13 +294,13 @@ TEST(SimbodyRobotTest, BadInertiaAndEffortAndOptionsAreErrorsNamingThem) {
       "<joint name='shoulder' type='revolute'><parent link='base'/><child link='arm'/>"
       "<axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='0' velocity='1'/></joint></robot>";
   const std::string msg2 = expect_error(
-      [&] { SimbodyRobot r(robot::load_robot_urdf(write_file("ze.urdf", zero_effort))); });
+      [&] { dynamics::SimbodyRobot r(robot::load_robot_urdf(write_file("ze.urdf", zero_effort))); });
   EXPECT_NE(msg2.find("'shoulder'"), std::string::npos) << msg2;
   EXPECT_NE(msg2.find("effort"), std::string::npos) << msg2;
 
-  SimbodyRobotOptions options;
+  dynamics::SimbodyRobotOptions options;
   options.time_step = 0.0;
-  const std::string msg3 = expect_error([&] { SimbodyRobot r(test::hrp2_model(), options); });
+  const std::string msg3 = expect_error([&] { dynamics::SimbodyRobot r(test::hrp2_model(), options); });
   EXPECT_NE(msg3.find("time_step"), std::string::npos) << msg3;
 
   // A damping far too high for the explicit 1-ms step.
@@ -310,7 +310,7 @@ TEST(SimbodyRobotTest, BadInertiaAndEffortAndOptionsAreErrorsNamingThem) {
       "<origin xyz='0 0 0'/><axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='10' "
       "velocity='1'/><dynamics damping='1000'/></joint></robot>";
   const std::string msg4 =
-      expect_error([&] { SimbodyRobot r(robot::load_robot_urdf(write_file("sd.urdf", stiff))); });
+      expect_error([&] { dynamics::SimbodyRobot r(robot::load_robot_urdf(write_file("sd.urdf", stiff))); });
   EXPECT_NE(msg4.find("'elbow'"), std::string::npos) << msg4;
   EXPECT_NE(msg4.find("damping"), std::string::npos) << msg4;
 }
@@ -320,7 +320,7 @@ TEST(SimbodyRobotTest, BadInertiaAndEffortAndOptionsAreErrorsNamingThem) {
 // links, points and directions, into a contiguous row and into a strided row of a column-major
 // matrix (how the collision dampers call it); with coupled mimic joints when JVRC-1 is available.
 void check_jacobian_rows(const robot::RobotModel& model, const std::vector<std::string>& links) {
-  SimbodyRobot robot(model);
+  dynamics::SimbodyRobot robot(model);
   const int nv = robot.num_velocities();
   std::mt19937 rng(20261213);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -329,7 +329,7 @@ void check_jacobian_rows(const robot::RobotModel& model, const std::vector<std::
   Eigen::MatrixXd rows(3, nv);
   Eigen::VectorXd nu(nv);
   for (int trial = 0; trial < 4; ++trial) {
-    const FloatingBaseState s = test::random_state(robot, rng, 1.0);
+    const dynamics::FloatingBaseState s = test::random_state(robot, rng, 1.0);
     robot.set_state(s);
     s.generalized_velocity(nu);
     for (const std::string& link : links) {
@@ -368,13 +368,13 @@ void check_jacobian_rows(const robot::RobotModel& model, const std::vector<std::
 
 TEST(SimbodyRobotTest, JacobianRowEqualsTheDirectionTimesTheLinearJacobian) {
   const robot::RobotModel model = test::hrp2_model();
-  check_jacobian_rows(model, SimbodyRobot(model).link_names());  // every link
+  check_jacobian_rows(model, dynamics::SimbodyRobot(model).link_names());  // every link
 }
 
 TEST(SimbodyRobotTest, JacobianRowWithCoupledMimicJoints) {
   const auto model = test::jvrc1_model();
   if (!model) GTEST_SKIP() << "shared data missing: models/jvrc1 (set MINDSTEP_SHARED_DIR)";
-  check_jacobian_rows(*model, SimbodyRobot(*model).link_names());  // mimic-driven links included
+  check_jacobian_rows(*model, dynamics::SimbodyRobot(*model).link_names());  // mimic-driven links included
 }
 
 }  // namespace

@@ -10,7 +10,7 @@ mindstep_add_test(scripted_decoder_unit_tests
 
 if(TARGET mindstep-scripted-decoder)
   mindstep_add_test(scripted_decoder_process_test SOURCES scripted_decoder_process_test.cc
-    LIBS mindstep_runtime TIMEOUT 120)
+    LIBS mindstep_runtime TIMEOUT 120 LABELS process)
   target_compile_definitions(scripted_decoder_process_test PRIVATE
     MINDSTEP_SCRIPTED_DECODER_EXE="$<TARGET_FILE:mindstep-scripted-decoder>")
   add_dependencies(scripted_decoder_process_test mindstep-scripted-decoder)

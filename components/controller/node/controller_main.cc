@@ -14,8 +14,8 @@
 #include <optional>
 
 #include "common/clock.h"
-#include "controller/contact_plan.h"
-#include "controller/node/contact_plan_codec.h"
+#include "plan/contact_plan.h"
+#include "plan/codec/contact_plan_codec.h"
 #include "controller/node/controller_node_config.h"
 #include "controller/whole_body_controller.h"
 #include "mindstep/msg/ContactPlanPubSubTypes.h"
@@ -24,7 +24,7 @@
 #include "mindstep/msg/JointTorquesPubSubTypes.h"
 #include "mindstep/msg/OperatorCommandPubSubTypes.h"
 #include "mindstep/msg/RobotStatePubSubTypes.h"
-#include "plant/node/robot_state_codec.h"
+#include "dynamics/codec/robot_state_codec.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 #include "runtime/component_main.h"
@@ -178,13 +178,13 @@ int run(runtime::ComponentContext& ctx) {
   }
 
   // The plan: from its file, or the first one the planner publishes.
-  controller::ContactPlan plan;
+  plans::ContactPlan plan;
   const auto start_deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg.start_timeout_s);
   if (!cfg.plan_file.empty()) {
     try {
-      plan = controller::load_contact_plan(cfg.plan_file);
-      controller::validate_contact_plan(plan, model, scene, cfg.plan_file.filename().string());
+      plan = plans::load_contact_plan(cfg.plan_file);
+      plans::validate_contact_plan(plan, model, scene, cfg.plan_file.filename().string());
     } catch (const std::exception& e) {
       // A bad plan file is a configuration error (exit code 2), like a bad key.
       throw common::ConfigError(std::string("controller.plan_file: ") + e.what());
@@ -200,11 +200,11 @@ int run(runtime::ComponentContext& ctx) {
       }
       inbox.cv.wait_for(lock, std::chrono::milliseconds(50));
     }
-    plan = controller::plan_from_message(*inbox.plan);
+    plan = plans::plan_from_message(*inbox.plan);
     if (plan.states.empty()) {
       throw std::runtime_error("the planner returned no plan for '" + scene.name + "': " + plan.report);
     }
-    controller::validate_contact_plan(plan, model, scene, "planned '" + plan.plan_id + "'");
+    plans::validate_contact_plan(plan, model, scene, "planned '" + plan.plan_id + "'");
     spdlog::info("plan received from the planner: {} states{}", plan.states.size(),
                  plan.complete ? "" : " (partial)");
   }
@@ -289,7 +289,7 @@ int run(runtime::ComponentContext& ctx) {
     ctx.health.add_in();
     std::string error;
     in.time = static_cast<double>(state_msg.source_time_ns()) * 1e-9;
-    if (!plant::from_message(state_msg, n, in.state, error)) {
+    if (!dynamics::from_message(state_msg, n, in.state, error)) {
       // The controller core holds the last torque on a non-finite state; a wrongly sized one is
       // answered the same way (the plant must not wait in lockstep).
       if (summary.bad_states++ < 10) spdlog::warn("robot state {}: {}", state_msg.step(), error);
@@ -418,7 +418,7 @@ int run(runtime::ComponentContext& ctx) {
   std::vector<std::string> names;
   std::vector<Eigen::Vector3d> positions;
   if (summary.ticks > 0 && in.state.joint_positions.allFinite()) {
-    plant::SimbodyRobot probe(model);
+    dynamics::SimbodyRobot probe(model);
     probe.set_state(in.state);
     com = probe.center_of_mass();
     for (const robot::ContactSurface& s : model.surfaces) {

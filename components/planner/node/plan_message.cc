@@ -1,12 +1,12 @@
 #include "planner/node/plan_message.h"
 
-#include "controller/node/contact_plan_codec.h"
+#include "plan/codec/contact_plan_codec.h"
 
 namespace mindstep::planner {
 
-msg::ContactPlan to_message(const controller::ContactPlan& plan, std::int64_t publish_time_ns) {
+msg::ContactPlan to_message(const plans::ContactPlan& plan, std::int64_t publish_time_ns) {
   msg::ContactPlan m;
-  controller::plan_to_message(plan, m);
+  plans::plan_to_message(plan, m);
   m.publish_time_ns(publish_time_ns);
   return m;
 }

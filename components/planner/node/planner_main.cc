@@ -15,7 +15,7 @@
 #include <mutex>
 
 #include "common/clock.h"
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "mindstep/msg/ContactPlanPubSubTypes.h"
 #include "planner/contact_planner.h"
 #include "planner/node/plan_message.h"
@@ -32,9 +32,9 @@ using namespace mindstep;
 
 namespace {
 
-void write_plan(const controller::ContactPlan& plan, const std::filesystem::path& file,
+void write_plan(const plans::ContactPlan& plan, const std::filesystem::path& file,
                 const std::string& scene_file) {
-  save_contact_plan(plan, file,
+  plans::save_contact_plan(plan, file,
                     "Planned by mindstep-planner for scene '" + plan.scene + "' (" + scene_file +
                         "); format: models/plans/README.md.\n" + plan.report);
 }
@@ -48,12 +48,12 @@ int plan_offline(const planner::PlannerNodeConfig& cfg, const std::filesystem::p
   }
   const planner::ContactPlanner planner(model, scene, cfg.search);
   const planner::PlanningResult r = planner.plan(plan_id.empty() ? scene.name : plan_id);
-  controller::validate_contact_plan(r.plan, model, scene, "planned '" + r.plan.plan_id + "'");
+  plans::validate_contact_plan(r.plan, model, scene, "planned '" + r.plan.plan_id + "'");
   write_plan(r.plan, output, scene_file.string());
   std::printf("%s: %s\n", output.c_str(), r.plan.report.c_str());
   for (std::size_t i = 0; i < r.plan.states.size(); ++i) {
     const auto& s = r.plan.states[i];
-    std::printf("  %zu %-7s %-10s com [%.3f %.3f %.3f]\n", i, controller::transition_name(s.transition),
+    std::printf("  %zu %-7s %-10s com [%.3f %.3f %.3f]\n", i, plans::transition_name(s.transition),
                 s.moved_surface.c_str(), s.com.x(), s.com.y(), s.com.z());
   }
   return r.plan.complete ? 0 : 1;
@@ -100,7 +100,7 @@ int run_online(runtime::ComponentContext& ctx, const planner::PlannerNodeConfig&
     ctx.health.add_in();
     const std::string id = request.request_id().to_string();
     const std::string scene_name = request.scene().to_string();
-    controller::ContactPlan plan;
+    plans::ContactPlan plan;
     plan.plan_id = id;
     plan.robot = model.name;
     plan.scene = scene_name;

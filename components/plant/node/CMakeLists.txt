@@ -2,8 +2,10 @@
 if(NOT TARGET mindstep_plant)
   return()
 endif()
-add_library(mindstep_plant_node STATIC plant_node_config.cc plant_node_config.h robot_state_codec.cc robot_state_codec.h)
-target_link_libraries(mindstep_plant_node PUBLIC mindstep_plant mindstep_idl mindstep_common mindstep_options)
+add_library(mindstep_plant_node STATIC plant_node_config.cc plant_node_config.h plant_state_codec.cc
+  plant_state_codec.h)
+target_link_libraries(mindstep_plant_node PUBLIC mindstep_plant mindstep_dynamics_codec mindstep_idl
+  mindstep_common mindstep_options)
 
 add_executable(mindstep-plant plant_main.cc)
 target_link_libraries(mindstep-plant PRIVATE mindstep_plant_node mindstep_runtime mindstep_options)

@@ -10,8 +10,8 @@
 #include "mindstep/msg/JointTorquesPubSubTypes.h"
 #include "mindstep/msg/RobotStatePubSubTypes.h"
 #include "plant/node/plant_node_config.h"
-#include "plant/node/robot_state_codec.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/codec/robot_state_codec.h"
+#include "dynamics/simbody_robot.h"
 #include "plant/standing_controller.h"
 #include "robot/robot_model.h"
 #include "runtime/component_main.h"
@@ -29,7 +29,7 @@ int run(runtime::ComponentContext& ctx) {
   ctx.config.finish();
   const auto model = robot::load_robot(cfg.robot);
   for (const auto& s : cfg.hold_surfaces) (void)model.surface(s);  // throws naming an unknown surface
-  plant::SimbodyRobot robot(model);
+  dynamics::SimbodyRobot robot(model);
   plant::StandingController controller(robot, model.half_sitting_vector(), cfg.hold_surfaces, cfg.hold_kp_max);
   const bool lockstep = cfg.mode == plant::TimeMode::Lockstep;
   const std::size_t n = model.actuated_joints.size();
@@ -39,7 +39,7 @@ int run(runtime::ComponentContext& ctx) {
   runtime::Writer<msg::JointTorquesPubSubType> writer(
       participant, lockstep ? runtime::topics::kJointTorquesLockstep : runtime::topics::kJointTorques);
   std::mutex mutex;
-  plant::FloatingBaseState state = plant::FloatingBaseState::zero(static_cast<Eigen::Index>(n));
+  dynamics::FloatingBaseState state = dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(n));
   msg::JointTorques out;
   out.robot_id(cfg.robot_id);
   out.torque().resize(n);
@@ -51,7 +51,7 @@ int run(runtime::ComponentContext& ctx) {
          ctx.health.add_in();
          std::string err;
          if (s.robot_id().to_string() != cfg.robot_id) return;
-         if (!plant::from_message(s, n, state, err)) {
+         if (!dynamics::from_message(s, n, state, err)) {
            // A bad state gets no torque: the plant holds the last one (real time) or times out.
            if (bad++ < 10) spdlog::warn("{}", err);
            return;

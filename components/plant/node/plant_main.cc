@@ -16,7 +16,8 @@
 #include "mindstep/msg/JointTorquesPubSubTypes.h"
 #include "mindstep/msg/RobotStatePubSubTypes.h"
 #include "plant/node/plant_node_config.h"
-#include "plant/node/robot_state_codec.h"
+#include "dynamics/codec/robot_state_codec.h"
+#include "plant/node/plant_state_codec.h"
 #include "plant/plant_simulation.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
@@ -102,7 +103,7 @@ int run(runtime::ComponentContext& ctx) {
          std::lock_guard lock(inbox.mutex);
          ++inbox.received;
          if (t.robot_id().to_string() != cfg.robot_id) return;
-         if (!plant::torques_from_message(t, scratch, err)) {
+         if (!dynamics::torques_from_message(t, scratch, err)) {
            ++inbox.rejected;
            inbox.last_error = err;
            return;

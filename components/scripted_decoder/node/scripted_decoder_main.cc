@@ -1,4 +1,4 @@
-// mindstep-scripted-decoder: a scripted decoder output (issue #4 §6) in place of the EEG decoder.
+// mindstep-scripted-decoder: a scripted decoder output in place of the EEG decoder.
 // It publishes DecoderOutput on the decoder's topic with the decoder's QoS at the decoder's rate
 // (128 Hz, wall clock), so the controller cannot tell it from mindstep-decoder, and its commands
 // c_t come from a command script (scripted_decoder/command_script.h) whose rules react to the
@@ -195,7 +195,7 @@ class ScriptedDecoderNode {
 int main(int argc, char** argv) {
   runtime::ComponentMain main{
       "scripted_decoder",
-      "Scripted decoder output (issue #4 section 6): scheduled c_t in place of the EEG decoder",
+      "Scripted decoder output: scheduled c_t in place of the EEG decoder",
       {},
       [](runtime::ComponentContext& ctx) {
         auto cfg = scripted_decoder::read_scripted_decoder_config(ctx.config);

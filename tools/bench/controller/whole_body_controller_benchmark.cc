@@ -28,10 +28,10 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support/sample_counters.h"
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "controller/whole_body_controller.h"
 #include "plant/plant_simulation.h"
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -59,7 +59,7 @@ struct Loop {
       : robot(mindstep::robot::load_robot(source_dir() / "models/hrp2/robot.yaml")),
         scene(mindstep::robot::load_scene(source_dir() / "models/scenes/stair.yaml", robot)),
         sim(robot, scene),
-        controller(mindstep::controller::load_contact_plan(source_dir() / "models/plans/stair.yaml"),
+        controller(mindstep::plans::load_contact_plan(source_dir() / "models/plans/stair.yaml"),
                    robot, scene),
         in(robot),
         out(controller.make_output()) {}
@@ -219,7 +219,7 @@ void BM_StairClimbLockstep(benchmark::State& bench) {
 struct HandQuery {
   HandQuery()
       : robot(mindstep::robot::load_robot(source_dir() / "models/hrp2/robot.yaml")), model(robot) {
-    mindstep::plant::FloatingBaseState s = mindstep::plant::FloatingBaseState::zero(
+    mindstep::dynamics::FloatingBaseState s = mindstep::dynamics::FloatingBaseState::zero(
         static_cast<Eigen::Index>(robot.actuated_joints.size()));
     s.joint_positions = robot.half_sitting_vector();
     s.joint_velocities.setConstant(0.1);
@@ -227,7 +227,7 @@ struct HandQuery {
     link = model.link_index("RARM_LINK6");
   }
   mindstep::robot::RobotModel robot;
-  mindstep::plant::SimbodyRobot model;
+  mindstep::dynamics::SimbodyRobot model;
   int link = 0;
   const Eigen::Vector3d point{0.02, -0.01, -0.05};
   const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();

@@ -31,7 +31,7 @@ using mindstep::controller::FsmOutput;
 using mindstep::controller::WbcStatus;
 using mindstep::controller::WholeBodyQp;
 using mindstep::controller::WholeBodyQpOutput;
-using mindstep::plant::FloatingBaseState;
+using mindstep::dynamics::FloatingBaseState;
 
 std::filesystem::path source_dir() {
   if (const char* env = std::getenv("MINDSTEP_SOURCE_DIR"); env != nullptr && *env != '\0') {
@@ -59,7 +59,7 @@ Recording record(const mindstep::robot::RobotModel& model, const mindstep::robot
   mindstep::plant::PlantSimulation sim(model, scene);
   WholeBodyQp wbc(model, scene);
   WholeBodyQpOutput out = wbc.make_output();
-  mindstep::plant::SimbodyRobot probe(model);
+  mindstep::dynamics::SimbodyRobot probe(model);
   probe.set_state(sim.state().robot);
   FsmOutput t;
   for (const auto& c : scene.initial_contacts) {

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace mindstep::plant {
+namespace mindstep::dynamics {
 
 /// Configuration and velocity of a floating-base robot, in the convention of the robot-state topic.
 ///
@@ -49,4 +49,4 @@ struct FloatingBaseState {
   }
 };
 
-}  // namespace mindstep::plant
+}  // namespace mindstep::dynamics

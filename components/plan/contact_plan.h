@@ -12,7 +12,7 @@
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
-namespace mindstep::controller {
+namespace mindstep::plans {
 
 /// How a plan state is reached from the previous one (msg::TransitionType).
 enum class TransitionType {
@@ -88,4 +88,4 @@ void save_contact_plan(const ContactPlan& plan, const std::filesystem::path& fil
 void validate_contact_plan(const ContactPlan& plan, const robot::RobotModel& robot,
                            const robot::Scene& scene, const std::string& origin = "");
 
-}  // namespace mindstep::controller
+}  // namespace mindstep::plans

@@ -1,4 +1,4 @@
-#include "plant/simbody_robot.h"
+#include "dynamics/simbody_robot.h"
 
 #include <cmath>
 #include <sstream>
@@ -7,7 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
-namespace mindstep::plant {
+namespace mindstep::dynamics {
 namespace {
 
 using robot::JointInfo;
@@ -740,4 +740,4 @@ double SimbodyRobot::potential_energy() const {
   return system_.calcPotentialEnergy(state_);
 }
 
-}  // namespace mindstep::plant
+}  // namespace mindstep::dynamics

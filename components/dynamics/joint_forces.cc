@@ -1,10 +1,10 @@
-#include "plant/joint_forces.h"
+#include "dynamics/joint_forces.h"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
-namespace mindstep::plant {
+namespace mindstep::dynamics {
 
 JointForcesImpl::JointForcesImpl(std::vector<JointPassiveParameters> joints)
     : joints_(std::move(joints)) {}
@@ -44,4 +44,4 @@ SimTK::Real JointForcesImpl::calcPotentialEnergy(const SimTK::State& state) cons
   return energy;
 }
 
-}  // namespace mindstep::plant
+}  // namespace mindstep::dynamics

@@ -1,8 +1,8 @@
-#include "controller/node/contact_plan_codec.h"
+#include "plan/codec/contact_plan_codec.h"
 
 #include <stdexcept>
 
-namespace mindstep::controller {
+namespace mindstep::plans {
 
 ContactPlan plan_from_message(const msg::ContactPlan& in) {
   ContactPlan plan;
@@ -119,4 +119,4 @@ void plan_to_message(const ContactPlan& plan, msg::ContactPlan& out) {
   }
 }
 
-}  // namespace mindstep::controller
+}  // namespace mindstep::plans

@@ -1,4 +1,4 @@
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 
 #include <cmath>
 #include <fstream>
@@ -10,7 +10,7 @@
 
 #include "robot/yaml_reader.h"
 
-namespace mindstep::controller {
+namespace mindstep::plans {
 
 const char* transition_name(TransitionType type) {
   switch (type) {
@@ -369,4 +369,4 @@ void validate_contact_plan(const ContactPlan& plan, const robot::RobotModel& rob
   }
 }
 
-}  // namespace mindstep::controller
+}  // namespace mindstep::plans

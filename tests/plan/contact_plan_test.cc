@@ -1,4 +1,4 @@
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 
 #include "support/shared_data.h"
 
-namespace mindstep::controller {
+namespace mindstep::plans {
 namespace {
 
 using ::testing::AllOf;
@@ -300,4 +300,4 @@ TEST(ContactPlanFile, BadValuesAreNamed) {
 }
 
 }  // namespace
-}  // namespace mindstep::controller
+}  // namespace mindstep::plans

@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "robot/fcl_geometry.h"
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "robot/collision_geometry.h"
 #include "robot/kinematics.h"
 #include "support/shared_data.h"
 
-namespace mindstep::controller {
+namespace mindstep::plans {
 namespace {
 
 using Polygon = std::vector<Eigen::Vector2d>;
@@ -168,4 +168,4 @@ TEST(SupportPolygon, HullAndMarginAgreeWithAHandComputedSquare) {
 INSTANTIATE_TEST_SUITE_P(Plans, StairPlan, ::testing::Values("stair", "stair_close", "stair_kerb"));
 
 }  // namespace
-}  // namespace mindstep::controller
+}  // namespace mindstep::plans

@@ -13,13 +13,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include "plant/simbody.h"
+#include "dynamics/simbody.h"
 
-#include "plant/floating_base_state.h"
-#include "plant/joint_forces.h"
+#include "dynamics/floating_base_state.h"
+#include "dynamics/joint_forces.h"
 #include "robot/robot_model.h"
 
-namespace mindstep::plant {
+namespace mindstep::dynamics {
 
 /// How URDF <mimic> joints are modelled.
 enum class MimicMode {
@@ -238,4 +238,4 @@ class SimbodyRobot {
   std::vector<double> body_masses_;  // per entry of mass_bodies_
 };
 
-}  // namespace mindstep::plant
+}  // namespace mindstep::dynamics

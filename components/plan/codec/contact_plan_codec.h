@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "controller/contact_plan.h"
+#include "plan/contact_plan.h"
 #include "mindstep/msg/ContactPlan.h"
 
-namespace mindstep::controller {
+namespace mindstep::plans {
 
 /// Reads a plan message. Throws std::invalid_argument naming the state and field for an
 /// unknown transition value or a joint count that differs from joint_names.
@@ -18,4 +18,4 @@ ContactPlan plan_from_message(const msg::ContactPlan& in);
 /// "...", being free text).
 void plan_to_message(const ContactPlan& plan, msg::ContactPlan& out);
 
-}  // namespace mindstep::controller
+}  // namespace mindstep::plans

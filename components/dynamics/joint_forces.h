@@ -5,9 +5,9 @@
 #include <utility>
 #include <vector>
 
-#include "plant/simbody.h"
+#include "dynamics/simbody.h"
 
-namespace mindstep::plant {
+namespace mindstep::dynamics {
 
 /// Passive behaviour of one single-DOF joint (revolute, continuous or prismatic).
 /// Units: N·m and rad for revolute joints, N and m for prismatic ones.
@@ -52,4 +52,4 @@ class JointForcesImpl : public SimTK::Force::Custom::Implementation {
   std::vector<JointPassiveParameters> joints_;
 };
 
-}  // namespace mindstep::plant
+}  // namespace mindstep::dynamics
