@@ -6,6 +6,8 @@ add_library(mindstep_planner STATIC
   static_torques.cc
   chain_jacobian.cc
   collision_checker.cc
+  posture_costs.cc
+  posture_problem.cc
   posture_generator.cc
   contact_state.cc
   contact_planner.cc)

@@ -24,6 +24,10 @@
 
 namespace mindstep::planner {
 
+namespace costs {
+struct SolveContext;
+}  // namespace costs
+
 /// A contact to realize: the robot surface lies on the scene surface, its centre at `position`
 /// (m, in the scene surface's x-y plane) and its x axis turned by `yaw` (rad) about the normal.
 using Contact = robot::GoalContact;
@@ -143,7 +147,8 @@ class PostureGenerator {
   /// `shift_weight_first` (a remove state: the unloaded contacts are where `initial` has them,
   /// loaded): first solve with every contact loaded and the CoM pulled horizontally over the
   /// loaded contacts (weight_com_shift), then as above from there — the weight shift the
-  /// controller performs with the contact still down; see solve() for why it is needed.
+  /// controller performs with the contact still down (a direct solve settles in a local minimum
+  /// that trades the contacts against the equilibrium).
   /// `com_target` (world, m; z NaN: any height): the CoM is pulled to this point (horizontally
   /// over it when z is NaN) instead of over the loaded contacts' centroid — weight_com_shift in
   /// the pre-stage, weight_com_hold after it (without shift_weight_first only the latter). The
@@ -172,6 +177,14 @@ class PostureGenerator {
   std::vector<std::size_t> active_pairs(const std::vector<Contact>& contacts) const;
 
  private:
+  /// The constant data of a solve for `contacts`; throws std::invalid_argument on a bad state.
+  costs::SolveContext context(const std::vector<Contact>& contacts) const;
+  /// `result`'s posture, corner forces, static torques, residuals and feasibility at the
+  /// parameters (base: position + rotation vector; joints; per contact the edge weights).
+  void assemble(const std::vector<Contact>& contacts, const costs::SolveContext& ctx,
+                const double* base, const Eigen::VectorXd& q,
+                const std::vector<Eigen::VectorXd>& weights, PostureResult& result) const;
+
   const robot::RobotModel& model_;
   const robot::Scene& scene_;
   PostureGeneratorConfig config_;

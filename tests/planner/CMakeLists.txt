@@ -10,6 +10,10 @@ mindstep_add_test(planner_collision_checker_test SOURCES collision_checker_test.
   LIBS mindstep_planner)
 # Analytic Jacobians (chain walk, contact and equilibrium residuals) against central differences.
 mindstep_add_test(planner_chain_jacobian_test SOURCES chain_jacobian_test.cc LIBS mindstep_planner)
+# Each posture cost's analytic Jacobian against central differences and its residual against an
+# independent computation; the problem builder's terms and their order.
+mindstep_add_test(planner_posture_costs_test SOURCES posture_costs_test.cc
+  LIBS mindstep_planner Ceres::ceres)
 mindstep_add_test(planner_posture_generator_test SOURCES posture_generator_test.cc
   LIBS mindstep_planner fcl TIMEOUT 300)
 # The contact-transition search on the stair, three stairs and handrail scenes, and the high step
