@@ -10,6 +10,10 @@ add_library(mindstep_planner STATIC
   posture_problem.cc
   posture_generator.cc
   contact_state.cc
+  contact_planner_config.cc
+  contact_heuristic.cc
+  contact_candidates.cc
+  contact_search.cc
   contact_planner.cc)
 target_include_directories(mindstep_planner PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_link_libraries(mindstep_planner

@@ -16,6 +16,12 @@ mindstep_add_test(planner_posture_costs_test SOURCES posture_costs_test.cc
   LIBS mindstep_planner Ceres::ceres)
 mindstep_add_test(planner_posture_generator_test SOURCES posture_generator_test.cc
   LIBS mindstep_planner fcl TIMEOUT 300)
+# The search's goal test and heuristic against hand-worked values, and its candidate generator
+# (placements on their surfaces, the goal and short-stride candidates, seeding, hand starts).
+mindstep_add_test(planner_contact_heuristic_test SOURCES contact_heuristic_test.cc
+  LIBS mindstep_planner)
+mindstep_add_test(planner_contact_candidates_test SOURCES contact_candidates_test.cc
+  LIBS mindstep_planner)
 # The contact-transition search on the stair, three stairs and handrail scenes, and the high step
 # searched twice (soles only, then with the palms) (~20-30 s in Release), every plan re-checked
 # by plan_check.h.
