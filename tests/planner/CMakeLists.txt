@@ -22,6 +22,9 @@ mindstep_add_test(planner_contact_heuristic_test SOURCES contact_heuristic_test.
   LIBS mindstep_planner)
 mindstep_add_test(planner_contact_candidates_test SOURCES contact_candidates_test.cc
   LIBS mindstep_planner)
+# The search as a tree (path, counters, budgets, CoM lead) on the stair.
+mindstep_add_test(planner_contact_search_test SOURCES contact_search_test.cc
+  LIBS mindstep_planner TIMEOUT 120)
 # The contact-transition search on the stair, three stairs and handrail scenes, and the high step
 # searched twice (soles only, then with the palms) (~20-30 s in Release), every plan re-checked
 # by plan_check.h.
