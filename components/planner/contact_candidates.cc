@@ -26,9 +26,9 @@ struct ContactCandidates::Slot {
   const robot::ContactSurface* ss = nullptr;
   const Contact* goal_contact = nullptr;  ///< the goal's contact of the robot surface, if any
   Eigen::Isometry3d sf = Eigen::Isometry3d::Identity();  ///< scene surface in world
-  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  ///< limb root above the support, world
-  double reach = 0.0, crouch = 0.0;                  ///< m
-  double yaw = 0.0;                                  ///< rad, scene surface frame
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();      ///< limb root above the support, world
+  double reach = 0.0, crouch = 0.0;                      ///< m
+  double yaw = 0.0;                                      ///< rad, scene surface frame
   double hx = 0.0, hy = 0.0;  ///< m: half-sizes of the rectangle the surface centre may take
   double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;  ///< m: that rectangle within reach
   std::array<Eigen::Vector3d, 4> corners;         ///< robot surface corners, link frame
@@ -164,7 +164,8 @@ double ContactCandidates::placement_yaw(const Slot& slot, double heading) const 
   }
   double world_yaw = 0.0;
   if (goal_contact != nullptr && std::isfinite(goal_contact->yaw)) {
-    world_yaw = goal_contact->yaw + heading_of(scene_.surface_in_world(goal_contact->scene_surface));
+    world_yaw =
+        goal_contact->yaw + heading_of(scene_.surface_in_world(goal_contact->scene_surface));
   } else {
     const auto d = config_.default_yaw.find(*slot.name);
     world_yaw = heading + (d == config_.default_yaw.end() ? 0.0 : d->second);
@@ -194,9 +195,10 @@ bool ContactCandidates::usable(const Slot& slot, const Eigen::Vector2d& p) const
   return true;
 }
 
-void ContactCandidates::slot_placements(
-    const Slot& slot, const std::map<std::string, Eigen::Vector3d>& last_point,
-    std::mt19937_64& rng, std::vector<Eigen::Vector2d>& candidates) const {
+void ContactCandidates::slot_placements(const Slot& slot,
+                                        const std::map<std::string, Eigen::Vector3d>& last_point,
+                                        std::mt19937_64& rng,
+                                        std::vector<Eigen::Vector2d>& candidates) const {
   const Contact* goal_contact = slot.goal_contact;
   const double hx = slot.hx, hy = slot.hy, tol = config_.goal_tolerance;
   if (goal_contact != nullptr && goal_contact->scene_surface == slot.ss->name &&

@@ -21,8 +21,8 @@ namespace mindstep::planner {
 
 /// The reach of one configured robot surface, measured on the scene's initial posture.
 struct Limb {
-  std::size_t root_link = 0;          ///< KinematicTree index of the limb's first link
-  double length = 0.0;                ///< m, upper bound of root-to-surface distance
+  std::size_t root_link = 0;  ///< KinematicTree index of the limb's first link
+  double length = 0.0;        ///< m, upper bound of root-to-surface distance
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< root - initial support centre, ref.
   bool can_crouch = false;  ///< limb root above the root link in the reference posture
   /// Actuated index of the joint that turns the surface's own link (a palm: the wrist pitch),
@@ -63,8 +63,7 @@ class ContactCandidates {
   double placement_yaw(const Slot& slot, double heading) const;
   /// The placement lies within reach and the robot surface's footprint is in no scene body.
   bool usable(const Slot& slot, const Eigen::Vector2d& p) const;
-  void slot_placements(const Slot& slot,
-                       const std::map<std::string, Eigen::Vector3d>& last_point,
+  void slot_placements(const Slot& slot, const std::map<std::string, Eigen::Vector3d>& last_point,
                        std::mt19937_64& rng, std::vector<Eigen::Vector2d>& out) const;
 
   const robot::RobotModel& model_;

@@ -30,10 +30,13 @@ double heading_of(const Eigen::Isometry3d& pose) {
   return std::atan2(x.y(), x.x());
 }
 
-ContactHeuristic::ContactHeuristic(const robot::Scene& scene, ContactState goal,
-                                   double tolerance, double yaw_tolerance, double step_length)
-    : scene_(scene), goal_(std::move(goal)), tolerance_(tolerance),
-      yaw_tolerance_(yaw_tolerance), step_length_(step_length) {}
+ContactHeuristic::ContactHeuristic(const robot::Scene& scene, ContactState goal, double tolerance,
+                                   double yaw_tolerance, double step_length)
+    : scene_(scene),
+      goal_(std::move(goal)),
+      tolerance_(tolerance),
+      yaw_tolerance_(yaw_tolerance),
+      step_length_(step_length) {}
 
 bool ContactHeuristic::matches(const Contact& c, const Contact& g) const {
   if (c.robot_surface != g.robot_surface || c.scene_surface != g.scene_surface) return false;
@@ -54,8 +57,8 @@ bool ContactHeuristic::is_goal(const ContactState& s) const {
   return true;
 }
 
-double ContactHeuristic::estimate(
-    const ContactState& s, const std::map<std::string, Eigen::Vector3d>& last_point) const {
+double ContactHeuristic::estimate(const ContactState& s,
+                                  const std::map<std::string, Eigen::Vector3d>& last_point) const {
   double h = 0.0;
   for (const Contact& g : goal_.contacts) {
     const Contact* c = s.find(g.robot_surface);

@@ -56,8 +56,8 @@ std::string report(const SearchOutcome& search, const ContactHeuristic& heuristi
   if (out.plan.complete) {
     report << "goal reached in " << transitions << " transitions";
   } else {
-    report << "goal NOT reached (" << search.stop_reason << "); best partial plan: "
-           << transitions << " transitions";
+    report << "goal NOT reached (" << search.stop_reason << "); best partial plan: " << transitions
+           << " transitions";
     if (search.last >= 0) {
       const SearchNode& last = search.nodes[static_cast<std::size_t>(search.last)];
       report << ", remaining heuristic " << last.h
@@ -65,9 +65,9 @@ std::string report(const SearchOutcome& search, const ContactHeuristic& heuristi
     }
   }
   report << "; " << out.explored << " states explored, " << out.posture_calls
-         << " posture-generator calls (" << out.polished << " polish, " << out.led
-         << " CoM lead, " << out.infeasible << " infeasible states), " << out.generated
-         << " states generated, " << out.seconds << " s";
+         << " posture-generator calls (" << out.polished << " polish, " << out.led << " CoM lead, "
+         << out.infeasible << " infeasible states), " << out.generated << " states generated, "
+         << out.seconds << " s";
   return report.str();
 }
 
@@ -75,15 +75,19 @@ std::string report(const SearchOutcome& search, const ContactHeuristic& heuristi
 
 ContactPlanner::ContactPlanner(const robot::RobotModel& model, const robot::Scene& scene,
                                ContactPlannerConfig config)
-    : model_(model), scene_(scene), config_(std::move(config)),
+    : model_(model),
+      scene_(scene),
+      config_(std::move(config)),
       generator_(model, scene, config_.posture),
-      polisher_(model, scene, [this] {
-        PostureGeneratorConfig c = config_.posture;
-        const PostureGeneratorConfig defaults;
-        c.weight_position = std::max(c.weight_position, defaults.weight_position);
-        c.weight_orientation = std::max(c.weight_orientation, defaults.weight_orientation);
-        return c;
-      }()),
+      polisher_(model, scene,
+                [this] {
+                  PostureGeneratorConfig c = config_.posture;
+                  const PostureGeneratorConfig defaults;
+                  c.weight_position = std::max(c.weight_position, defaults.weight_position);
+                  c.weight_orientation =
+                      std::max(c.weight_orientation, defaults.weight_orientation);
+                  return c;
+                }()),
       candidates_(model, scene, generator_.tree(), validated(config_)) {}
 
 Posture ContactPlanner::scene_posture() const {
@@ -116,15 +120,15 @@ PlanningResult ContactPlanner::plan(const ContactState& initial, const Posture& 
   check_state(initial, model_, scene_, "initial state");
   check_state(goal, model_, scene_, "goal state", /*allow_any=*/true);
   for (const Contact& g : goal.contacts) {
-    if (std::find(config_.robot_surfaces.begin(), config_.robot_surfaces.end(),
-                  g.robot_surface) == config_.robot_surfaces.end() &&
+    if (std::find(config_.robot_surfaces.begin(), config_.robot_surfaces.end(), g.robot_surface) ==
+            config_.robot_surfaces.end() &&
         initial.find(g.robot_surface) == nullptr) {
       throw std::invalid_argument("goal state: robot surface '" + g.robot_surface +
                                   "' is not among the planner's robot_surfaces");
     }
   }
-  const ContactHeuristic heuristic(scene_, goal, config_.goal_tolerance,
-                                   config_.goal_yaw_tolerance, config_.step_length);
+  const ContactHeuristic heuristic(scene_, goal, config_.goal_tolerance, config_.goal_yaw_tolerance,
+                                   config_.step_length);
   const ContactSearch search(model_, scene_, config_, generator_, polisher_, candidates_);
   SearchOutcome found = search.run(initial, initial_posture, heuristic);
   search.lead_com(found);

@@ -33,13 +33,13 @@ struct PlanningResult {
   /// C, so the remaining contacts alone must hold this posture (postures[i] lists the state's
   /// contacts first, then these).
   std::vector<std::vector<Contact>> held;
-  int explored = 0;        ///< states validated feasible and expanded or accepted as goal
-  int posture_calls = 0;   ///< posture-generator calls (feasible or not)
-  int infeasible = 0;      ///< states the posture generator rejected
-  int polished = 0;        ///< of the calls, second solves with stiff contact weights
-  int led = 0;             ///< of the calls, re-solves of path states with the CoM lead
-  int generated = 0;       ///< states put on the open list
-  double seconds = 0.0;    ///< wall time of the query
+  int explored = 0;       ///< states validated feasible and expanded or accepted as goal
+  int posture_calls = 0;  ///< posture-generator calls (feasible or not)
+  int infeasible = 0;     ///< states the posture generator rejected
+  int polished = 0;       ///< of the calls, second solves with stiff contact weights
+  int led = 0;            ///< of the calls, re-solves of path states with the CoM lead
+  int generated = 0;      ///< states put on the open list
+  double seconds = 0.0;   ///< wall time of the query
   /// One line per posture-generator call: the state, feasible or why not (for reports).
   std::vector<std::string> trace;
 };

@@ -15,22 +15,22 @@ namespace mindstep::planner {
 struct ContactPlannerConfig {
   /// Robot surfaces the search may put in contact (soles and palms by default).
   std::vector<std::string> robot_surfaces{"LeftSole", "RightSole", "LeftPalm", "RightPalm"};
-  int max_contacts = 3;          ///< at most this many simultaneous contacts
-  int samples_per_surface = 6;   ///< random placements per (robot surface, scene surface) expansion
-  std::uint64_t seed = 1;        ///< of the placement sampler
+  int max_contacts = 3;         ///< at most this many simultaneous contacts
+  int samples_per_surface = 6;  ///< random placements per (robot surface, scene surface) expansion
+  std::uint64_t seed = 1;       ///< of the placement sampler
   /// A placement is reachable when it lies within reach_scale * limb length + reach_slack of
   /// where the limb's root (hip, shoulder) would be above the current support.
   double reach_scale = 1.0;
-  double reach_slack = 0.05;     ///< m
+  double reach_slack = 0.05;  ///< m
   /// m a limb root above the robot's root link (a shoulder) may sink below its upright height
   /// (the legs bend): a palm reaches a rail at hip height from the step top. Legs do not get it:
   /// lowering the hips does not bring a foot closer to a step above.
   double crouch = 0.3;
-  double step_length = 0.4;      ///< m a contact moves at most per remove + add (heuristic)
-  double heuristic_weight = 2.0; ///< weighted A*: f = g + w h (w = 1: A*)
-  double goal_tolerance = 0.15;  ///< m: a goal contact is reached within this of its placement
+  double step_length = 0.4;         ///< m a contact moves at most per remove + add (heuristic)
+  double heuristic_weight = 2.0;    ///< weighted A*: f = g + w h (w = 1: A*)
+  double goal_tolerance = 0.15;     ///< m: a goal contact is reached within this of its placement
   double goal_yaw_tolerance = 0.2;  ///< rad
-  double grid_step = 0.02;       ///< m: grid of the goal-directed candidate search on a surface
+  double grid_step = 0.02;          ///< m: grid of the goal-directed candidate search on a surface
   /// m: a sampled placement keeps the whole robot surface at least this far inside its scene
   /// surface's edges (capped at the room the surface leaves): a sole on the step with its heel
   /// on the edge lands half off it in closed loop.
@@ -39,7 +39,7 @@ struct ContactPlannerConfig {
   /// (a palm is needed) 48-60 depending on the seed: 100 leaves room without letting an
   /// unreachable goal search for long.
   int max_posture_calls = 100;
-  int max_expansions = 100;      ///< budget: expanded (validated) states
+  int max_expansions = 100;  ///< budget: expanded (validated) states
   /// Yaw (rad) of a robot surface's x axis from the robot's heading when it has no goal
   /// placement; surfaces not listed use 0. Palms: pi (the hand reaches forward, the palm's x
   /// axis points back to the wrist).

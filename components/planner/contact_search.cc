@@ -34,8 +34,14 @@ class SearchRun {
   SearchRun(const ContactPlannerConfig& config, const PostureGenerator& generator,
             const PostureGenerator& polisher, const ContactCandidates& candidates,
             const ContactHeuristic& heuristic, const robot::Scene& scene, SearchOutcome& out)
-      : config_(config), generator_(generator), polisher_(polisher), candidates_(candidates),
-        heuristic_(heuristic), scene_(scene), out_(out), rng_(config.seed) {}
+      : config_(config),
+        generator_(generator),
+        polisher_(polisher),
+        candidates_(candidates),
+        heuristic_(heuristic),
+        scene_(scene),
+        out_(out),
+        rng_(config.seed) {}
 
   void run(const ContactState& initial, const Posture& initial_posture);
 
@@ -94,8 +100,7 @@ void SearchRun::add_children(int id) {
     child.loaded.assign(n.state.contacts.size(), true);
     child.loaded.push_back(false);
     child.last_point = n.last_point;
-    child.last_point[placement.robot_surface] =
-        contact_point(scene_, child.state.contacts.back());
+    child.last_point[placement.robot_surface] = contact_point(scene_, child.state.contacts.back());
     push(std::move(child));
   }
 }
@@ -124,11 +129,10 @@ bool SearchRun::evaluate(int id, const Posture& initial_posture) {
   // rail or the arm against it (handrail_high_step, seeds 1-4: without it 3 searches miss
   // the plan within 250 calls and one takes 195; with it all take 48-60).
   const SearchNode& parent = nodes_[static_cast<std::size_t>(std::max(n.parent, 0))];
-  const Posture warm =
-      n.parent < 0 ? initial_posture
-      : n.kind == TransitionKind::Add && candidates_.limb(n.moved).can_crouch
-          ? candidates_.facing_start(parent.result.posture, *n.state.find(n.moved))
-          : parent.result.posture;
+  const Posture warm = n.parent < 0 ? initial_posture
+                       : n.kind == TransitionKind::Add && candidates_.limb(n.moved).can_crouch
+                           ? candidates_.facing_start(parent.result.posture, *n.state.find(n.moved))
+                           : parent.result.posture;
   std::vector<Contact> contacts = n.state.contacts;
   std::vector<bool> loaded = n.loaded;
   contacts.insert(contacts.end(), n.held.begin(), n.held.end());
@@ -156,10 +160,10 @@ void SearchRun::trace(const SearchNode& n) {
        << (n.kind == TransitionKind::Add      ? "add "
            : n.kind == TransitionKind::Remove ? "remove "
                                               : "")
-       << n.moved << " -> " << n.state.key(1e-2) << " [pos " << r.contact_position
-       << " m, force " << r.equilibrium_force << " N, moment " << r.equilibrium_moment
-       << " Nm, torque " << r.torque_limit << " Nm, dist " << r.min_distance << " m "
-       << r.closest_pair << ", " << n.result.solve_seconds << " s]";
+       << n.moved << " -> " << n.state.key(1e-2) << " [pos " << r.contact_position << " m, force "
+       << r.equilibrium_force << " N, moment " << r.equilibrium_moment << " Nm, torque "
+       << r.torque_limit << " Nm, dist " << r.min_distance << " m " << r.closest_pair << ", "
+       << n.result.solve_seconds << " s]";
   out_.trace.push_back(line.str());
 }
 
@@ -181,8 +185,8 @@ void SearchRun::run(const ContactState& initial, const Posture& initial_posture)
       break;
     }
     if (out_.explored >= config_.max_expansions) {
-      out_.stop_reason = "expansion budget of " + std::to_string(config_.max_expansions) +
-                         " states exhausted";
+      out_.stop_reason =
+          "expansion budget of " + std::to_string(config_.max_expansions) + " states exhausted";
       break;
     }
     const int id = open_.top().id;
@@ -228,10 +232,13 @@ int SearchRun::last_node() const {
 }  // namespace
 
 ContactSearch::ContactSearch(const robot::RobotModel& model, const robot::Scene& scene,
-                             const ContactPlannerConfig& config,
-                             const PostureGenerator& generator, const PostureGenerator& polisher,
-                             const ContactCandidates& candidates)
-    : model_(model), scene_(scene), config_(config), generator_(generator), polisher_(polisher),
+                             const ContactPlannerConfig& config, const PostureGenerator& generator,
+                             const PostureGenerator& polisher, const ContactCandidates& candidates)
+    : model_(model),
+      scene_(scene),
+      config_(config),
+      generator_(generator),
+      polisher_(polisher),
       candidates_(candidates) {}
 
 SearchOutcome ContactSearch::run(const ContactState& initial, const Posture& initial_posture,
@@ -247,8 +254,8 @@ void ContactSearch::lead_com(SearchOutcome& out) const {
   for (std::size_t j = 0; config_.com_lead > 0.0 && j + 1 < path.size(); ++j) {
     SearchNode& r = out.nodes[static_cast<std::size_t>(path[j])];
     SearchNode& a = out.nodes[static_cast<std::size_t>(path[j + 1])];
-    if (r.kind != TransitionKind::Remove || a.kind != TransitionKind::Add ||
-        a.moved != r.moved || r.parent < 0) {
+    if (r.kind != TransitionKind::Remove || a.kind != TransitionKind::Add || a.moved != r.moved ||
+        r.parent < 0) {
       continue;
     }
     const Contact* placed = a.state.find(a.moved);

@@ -44,7 +44,7 @@ struct SearchOutcome {
   /// The goal node, else the feasible node nearest the goal (lowest h, then fewest steps);
   /// -1 when no node is feasible.
   int last = -1;
-  std::vector<int> path;  ///< node indices from the initial state to `last`
+  std::vector<int> path;    ///< node indices from the initial state to `last`
   std::string stop_reason;  ///< why the search stopped without the goal
   int explored = 0;         ///< see PlanningResult for these counters
   int posture_calls = 0;

@@ -24,8 +24,12 @@ class FiniteDiffCost : public ceres::CostFunction {
  public:
   FiniteDiffCost(std::unique_ptr<Functor> functor, int num_residuals, std::vector<int> blocks,
                  double step, bool central, bool hinges)
-      : functor_(std::move(functor)), step_(step), central_(central), hinges_(hinges),
-        plus_(static_cast<std::size_t>(num_residuals)), minus_(plus_.size()),
+      : functor_(std::move(functor)),
+        step_(step),
+        central_(central),
+        hinges_(hinges),
+        plus_(static_cast<std::size_t>(num_residuals)),
+        minus_(plus_.size()),
         active_(plus_.size(), 1) {
     set_num_residuals(num_residuals);
     *mutable_parameter_block_sizes() = std::move(blocks);

@@ -91,8 +91,11 @@ void scatter_rows(const Eigen::MatrixXd& rows, int row, int num_joints, double**
 class ContactCost : public ceres::CostFunction {
  public:
   explicit ContactCost(const SolveContext& c)
-      : ctx_(c), kin_(c), n_(static_cast<int>(c.tree->num_actuated())),
-        jp_(3, c.chain->num_params()), jw_(3, c.chain->num_params()),
+      : ctx_(c),
+        kin_(c),
+        n_(static_cast<int>(c.tree->num_actuated())),
+        jp_(3, c.chain->num_params()),
+        jw_(3, c.chain->num_params()),
         rows_(6, c.chain->num_params()) {
     set_num_residuals(static_cast<int>(6 * c.contacts.size()));
     *mutable_parameter_block_sizes() = {kBaseSize, n_};
@@ -133,8 +136,11 @@ class ContactCost : public ceres::CostFunction {
 class EquilibriumCost : public ceres::CostFunction {
  public:
   explicit EquilibriumCost(const SolveContext& c)
-      : ctx_(c), kin_(c), n_(static_cast<int>(c.tree->num_actuated())),
-        jc_(3, c.chain->num_params()), jp_(3, c.chain->num_params()),
+      : ctx_(c),
+        kin_(c),
+        n_(static_cast<int>(c.tree->num_actuated())),
+        jc_(3, c.chain->num_params()),
+        jp_(3, c.chain->num_params()),
         jm_(3, c.chain->num_params()) {
     set_num_residuals(6);
     *mutable_parameter_block_sizes() = equilibrium_blocks(c);
@@ -256,8 +262,12 @@ struct CollisionFunctor {
 class ComPullCost : public ceres::CostFunction {
  public:
   ComPullCost(const SolveContext& c, Eigen::Vector3d target, double weight)
-      : ctx_(c), kin_(c), n_(static_cast<int>(c.tree->num_actuated())), target_(target),
-        rows_(std::isfinite(target.z()) ? 3 : 2), weight_(weight),
+      : ctx_(c),
+        kin_(c),
+        n_(static_cast<int>(c.tree->num_actuated())),
+        target_(target),
+        rows_(std::isfinite(target.z()) ? 3 : 2),
+        weight_(weight),
         jc_(3, c.chain->num_params()) {
     set_num_residuals(rows_);
     *mutable_parameter_block_sizes() = {kBaseSize, n_};
@@ -349,8 +359,8 @@ std::unique_ptr<ceres::CostFunction> analytic_or_numeric(const SolveContext& ctx
   const int m = cost->num_residuals();
   std::vector<int> sizes = cost->parameter_block_sizes();
   return std::make_unique<FiniteDiffCost<ResidualsOf>>(
-      std::make_unique<ResidualsOf>(ResidualsOf{std::move(cost)}), m, std::move(sizes),
-      kSmoothStep, central, false);
+      std::make_unique<ResidualsOf>(ResidualsOf{std::move(cost)}), m, std::move(sizes), kSmoothStep,
+      central, false);
 }
 
 }  // namespace
@@ -391,9 +401,7 @@ std::unique_ptr<ceres::CostFunction> linear_cost(double scale, Eigen::VectorXd o
   return std::make_unique<LinearCost>(scale, std::move(offset));
 }
 
-
-std::vector<ContactData> resolve_contacts(const robot::RobotModel& model,
-                                          const robot::Scene& scene,
+std::vector<ContactData> resolve_contacts(const robot::RobotModel& model, const robot::Scene& scene,
                                           const robot::KinematicTree& tree,
                                           const std::vector<Contact>& contacts,
                                           double support_margin) {

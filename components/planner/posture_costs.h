@@ -49,8 +49,7 @@ struct ContactData {
 
 /// Resolves `contacts` against the robot and scene. Throws std::invalid_argument on no contact,
 /// a repeated robot surface or an unknown robot or scene surface.
-std::vector<ContactData> resolve_contacts(const robot::RobotModel& model,
-                                          const robot::Scene& scene,
+std::vector<ContactData> resolve_contacts(const robot::RobotModel& model, const robot::Scene& scene,
                                           const robot::KinematicTree& tree,
                                           const std::vector<Contact>& contacts,
                                           double support_margin);

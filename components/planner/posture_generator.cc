@@ -147,8 +147,13 @@ void PostureGeneratorConfig::validate() const {
 
 PostureGenerator::PostureGenerator(const robot::RobotModel& model, const robot::Scene& scene,
                                    PostureGeneratorConfig config)
-    : model_(model), scene_(scene), config_(config), tree_(model), torques_(model, tree_),
-      collisions_(model, scene, tree_), chain_(model, tree_) {
+    : model_(model),
+      scene_(scene),
+      config_(config),
+      tree_(model),
+      torques_(model, tree_),
+      collisions_(model, scene, tree_),
+      chain_(model, tree_) {
   config_.validate();
   const std::size_t n = model.actuated_joints.size();
   lower_.resize(static_cast<Eigen::Index>(n));
@@ -160,9 +165,8 @@ PostureGenerator::PostureGenerator(const robot::RobotModel& model, const robot::
     lower_[idx] = info.lower;
     upper_[idx] = info.upper;
     if (!(info.effort > 0.0)) {
-      throw std::invalid_argument("PostureGenerator: joint '" + info.name +
-                                  "' has effort limit " + std::to_string(info.effort) +
-                                  ", expected > 0");
+      throw std::invalid_argument("PostureGenerator: joint '" + info.name + "' has effort limit " +
+                                  std::to_string(info.effort) + ", expected > 0");
     }
     effort_[idx] = info.effort;
   }
@@ -175,8 +179,7 @@ std::vector<std::size_t> PostureGenerator::active_pairs(
     const std::vector<Contact>& contacts) const {
   std::set<std::pair<std::string, std::string>> touching;  // (link, scene body)
   for (const Contact& c : contacts) {
-    touching.insert({model_.surface(c.robot_surface).frame,
-                     scene_.surface(c.scene_surface).frame});
+    touching.insert({model_.surface(c.robot_surface).frame, scene_.surface(c.scene_surface).frame});
   }
   std::vector<std::size_t> active;
   const auto& pairs = collisions_.pairs();
@@ -250,14 +253,13 @@ void PostureGenerator::assemble(const std::vector<Contact>& contacts, const Solv
                     r.contact_orientation <= config_.tolerance_orientation &&
                     r.equilibrium_force <= config_.tolerance_force &&
                     r.equilibrium_moment <= config_.tolerance_moment &&
-                    r.friction_violation <= config_.tolerance_force &&
-                    r.joint_limit <= 1e-9 && r.torque_limit <= config_.tolerance_torque &&
+                    r.friction_violation <= config_.tolerance_force && r.joint_limit <= 1e-9 &&
+                    r.torque_limit <= config_.tolerance_torque &&
                     r.min_distance >= -config_.tolerance_penetration;
 }
 
-PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
-                                      const Posture& initial, const std::vector<bool>& loaded,
-                                      bool shift_weight_first,
+PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts, const Posture& initial,
+                                      const std::vector<bool>& loaded, bool shift_weight_first,
                                       const std::optional<Eigen::Vector3d>& com_target) const {
   if (loaded.size() != contacts.size()) {
     throw std::invalid_argument("PostureGenerator::solve: 'loaded' has " +
@@ -292,8 +294,7 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
   // Edge weights are squares of the parameters: nonnegative by construction. (Ceres' projection
   // of LM steps onto bounds stalls when most of the 16 weights per contact sit at zero.) Start
   // with the weight shared evenly over all edges.
-  const auto num_loaded =
-      static_cast<double>(std::count(loaded.begin(), loaded.end(), true));
+  const auto num_loaded = static_cast<double>(std::count(loaded.begin(), loaded.end(), true));
   std::vector<Eigen::VectorXd> w(
       k, Eigen::VectorXd::Constant(kWeightsPerContact,
                                    std::sqrt(1.0 / (kWeightsPerContact * num_loaded))));
@@ -323,8 +324,7 @@ PostureResult PostureGenerator::solve(const std::vector<Contact>& contacts,
     ceres::Problem problem;
     costs::build_posture_problem(ctx, terms, {base.data(), &q, &w}, problem);
     run_stage(options, problem,
-              stage == 0 ? "stage 1: " : "; stage " + std::to_string(stage + 1) + ": ", "",
-              result);
+              stage == 0 ? "stage 1: " : "; stage " + std::to_string(stage + 1) + ": ", "", result);
     if (config_.stop_when_feasible) {
       // Done once feasible with no collision hinge active: the later stages would only trade
       // the reference-posture term against hinges that are all zero.
@@ -409,11 +409,11 @@ PostureResiduals PostureGenerator::evaluate(const std::vector<Contact>& contacts
   PostureResiduals r;
   for (const ContactData& c : data) {
     const Eigen::Isometry3d actual = poses[c.link] * c.surface_in_link;
-    r.contact_position = std::max(r.contact_position,
-                                  (actual.translation() - c.target.translation()).norm());
-    r.contact_orientation = std::max(
-        r.contact_orientation,
-        costs::rotation_vector(c.target.linear().transpose() * actual.linear()).norm());
+    r.contact_position =
+        std::max(r.contact_position, (actual.translation() - c.target.translation()).norm());
+    r.contact_orientation =
+        std::max(r.contact_orientation,
+                 costs::rotation_vector(c.target.linear().transpose() * actual.linear()).norm());
   }
   const Eigen::Vector3d com = tree_.center_of_mass(poses);
   Eigen::Vector3d f_sum = tree_.total_mass() * Eigen::Vector3d(0.0, 0.0, -9.81);
@@ -435,8 +435,8 @@ PostureResiduals PostureGenerator::evaluate(const std::vector<Contact>& contacts
   r.equilibrium_force = f_sum.norm();
   r.equilibrium_moment = m_sum.norm();
   for (Eigen::Index j = 0; j < posture.joints.size(); ++j) {
-    r.joint_limit = std::max({r.joint_limit, lower_[j] - posture.joints[j],
-                              posture.joints[j] - upper_[j]});
+    r.joint_limit =
+        std::max({r.joint_limit, lower_[j] - posture.joints[j], posture.joints[j] - upper_[j]});
   }
   Eigen::VectorXd tau(posture.joints.size());
   torques_.compute(poses, pf, tau);

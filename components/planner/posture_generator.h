@@ -80,12 +80,12 @@ struct PostureGeneratorConfig {
   /// and all of them without analytic_jacobians); false: forward, half the evaluations.
   bool central_differences = true;
   /// Feasibility tolerances applied to the reported residuals.
-  double tolerance_position = 1e-3;      ///< m
-  double tolerance_orientation = 1e-2;   ///< rad
-  double tolerance_force = 1.0;          ///< N
-  double tolerance_moment = 0.5;         ///< N·m
-  double tolerance_torque = 1.0;         ///< N·m above the effort limit
-  double tolerance_penetration = 1e-3;   ///< m: min distance must be >= -this
+  double tolerance_position = 1e-3;     ///< m
+  double tolerance_orientation = 1e-2;  ///< rad
+  double tolerance_force = 1.0;         ///< N
+  double tolerance_moment = 0.5;        ///< N·m
+  double tolerance_torque = 1.0;        ///< N·m above the effort limit
+  double tolerance_penetration = 1e-3;  ///< m: min distance must be >= -this
   /// Throws std::invalid_argument naming the field and value when a value is out of range.
   void validate() const;
 };
@@ -105,8 +105,8 @@ struct PostureResiduals {
 
 /// Force the scene exerts on the robot at one corner of a contact surface.
 struct CornerForce {
-  std::size_t contact = 0;  ///< index in the contact state
-  std::size_t link = 0;     ///< KinematicTree link index
+  std::size_t contact = 0;                          ///< index in the contact state
+  std::size_t link = 0;                             ///< KinematicTree link index
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< world, m
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< world, N
 };

@@ -65,16 +65,14 @@ void build_posture_problem(const SolveContext& ctx, const PostureProblemTerms& t
   if (terms.regularization_first) {
     add_regularization(ctx, x, problem);
   }
-  const SolveContext& contact_ctx =
-      terms.contact_context != nullptr ? *terms.contact_context : ctx;
+  const SolveContext& contact_ctx = terms.contact_context != nullptr ? *terms.contact_context : ctx;
   problem.AddResidualBlock(
       contact_cost(contact_ctx, config.analytic_jacobians, config.central_differences).release(),
       nullptr, {x.base, q});
   problem.AddResidualBlock(
       equilibrium_cost(ctx, config.analytic_jacobians, config.central_differences).release(),
       nullptr, blocks);
-  problem.AddResidualBlock(torque_cost(ctx, config.central_differences).release(), nullptr,
-                           blocks);
+  problem.AddResidualBlock(torque_cost(ctx, config.central_differences).release(), nullptr, blocks);
   if (terms.collisions && !ctx.active_pairs.empty()) {
     problem.AddResidualBlock(collision_cost(ctx, config.central_differences).release(), nullptr,
                              {x.base, q});

@@ -15,8 +15,8 @@ namespace mindstep::planner::costs {
 
 /// The parameters Ceres moves, owned by the caller (they hold the solution after the solve).
 struct PostureParameters {
-  double* base = nullptr;                        ///< kBaseSize: position m, rotation vector rad
-  Eigen::VectorXd* joints = nullptr;             ///< rad / m, actuated order
+  double* base = nullptr;                           ///< kBaseSize: position m, rotation vector rad
+  Eigen::VectorXd* joints = nullptr;                ///< rad / m, actuated order
   std::vector<Eigen::VectorXd>* weights = nullptr;  ///< per contact, kWeightsPerContact each
 };
 
@@ -29,7 +29,7 @@ struct ComPull {
 /// Which terms one stage holds. Weights, reference terms and the choice of analytic or numeric
 /// Jacobians come from the context's PostureGeneratorConfig.
 struct PostureProblemTerms {
-  const Eigen::VectorXd* lower = nullptr;      ///< joint bounds, rad / m
+  const Eigen::VectorXd* lower = nullptr;  ///< joint bounds, rad / m
   const Eigen::VectorXd* upper = nullptr;
   const Eigen::VectorXd* reference = nullptr;  ///< reference posture (joints), rad / m
   double reference_yaw = 0.0;                  ///< rad, of the base yaw pull

@@ -77,9 +77,9 @@ TEST_F(ContactCandidatesTest, PlacementsOnTheStair) {
     }
     goal_found |= same(c, goal.contacts[1]);
     // The short stride: the point of the goal tolerance nearest the last touch.
-    stride_found |= c.robot_surface == "RightSole" && c.scene_surface == "floor_top" &&
-                    (c.position - Eigen::Vector2d(0.25 - 0.999 * config.goal_tolerance, -0.095))
-                            .norm() < 1e-12;
+    stride_found |=
+        c.robot_surface == "RightSole" && c.scene_surface == "floor_top" &&
+        (c.position - Eigen::Vector2d(0.25 - 0.999 * config.goal_tolerance, -0.095)).norm() < 1e-12;
   }
   EXPECT_TRUE(goal_found);
   EXPECT_TRUE(stride_found);

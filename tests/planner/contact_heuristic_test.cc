@@ -19,8 +19,8 @@ class ContactHeuristicTest : public ::testing::Test {
       robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
   robot::Scene scene =
       robot::load_scene(mindstep::test::source_dir() / "models/scenes/stair.yaml", model);
-  ContactState goal{{{"LeftSole", "step_top", {0.0, 0.095}, 0.0},
-                     {"RightSole", "step_top", {0.0, -0.095}, 0.0}}};
+  ContactState goal{
+      {{"LeftSole", "step_top", {0.0, 0.095}, 0.0}, {"RightSole", "step_top", {0.0, -0.095}, 0.0}}};
   ContactHeuristic heuristic{scene, goal, 0.15, 0.2, 0.4};
   ContactState initial{{{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
                         {"RightSole", "floor_top", {0.0195, -0.095}, 0.0}}};
@@ -31,8 +31,8 @@ class ContactHeuristicTest : public ::testing::Test {
 TEST_F(ContactHeuristicTest, PlacementGeometry) {
   EXPECT_NEAR((contact_point(scene, goal.contacts[0]) - Eigen::Vector3d(0.65, 0.095, 0.15)).norm(),
               0.0, 1e-12);
-  EXPECT_NEAR(goal_distance(scene, contact_point(scene, initial.contacts[0]), goal.contacts[0]),
-              d, 1e-12);
+  EXPECT_NEAR(goal_distance(scene, contact_point(scene, initial.contacts[0]), goal.contacts[0]), d,
+              1e-12);
   // A goal anywhere on the step top: the distance to its rectangle (0.25 m half depth).
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Contact anywhere{"LeftSole", "step_top", {nan, nan}, nan};

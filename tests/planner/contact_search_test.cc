@@ -25,8 +25,8 @@ class ContactSearchTest : public ::testing::Test {
     Posture start;
     start.base = scene.base_pose;
     start.joints = generator.tree().joint_vector(scene.posture);
-    SearchOutcome out = s.run(initial_state(model, scene, generator.tree(), start), start,
-                              heuristic);
+    SearchOutcome out =
+        s.run(initial_state(model, scene, generator.tree(), start), start, heuristic);
     if (lead) s.lead_com(out);
     return out;
   }

@@ -81,8 +81,7 @@ Eigen::MatrixXd central_differences(const ceres::CostFunction& cost,
 
 /// Max-abs error relative to the reference's max-abs entry.
 double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& reference) {
-  return (a - reference).cwiseAbs().maxCoeff() /
-         std::max(1e-12, reference.cwiseAbs().maxCoeff());
+  return (a - reference).cwiseAbs().maxCoeff() / std::max(1e-12, reference.cwiseAbs().maxCoeff());
 }
 
 class PostureCostsTest : public ::testing::Test {
@@ -150,8 +149,8 @@ class PostureCostsTest : public ::testing::Test {
 
   robot::RobotModel model =
       robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
-  robot::Scene scene = robot::load_scene(
-      mindstep::test::source_dir() / "models/scenes/handrail_step.yaml", model);
+  robot::Scene scene =
+      robot::load_scene(mindstep::test::source_dir() / "models/scenes/handrail_step.yaml", model);
   robot::KinematicTree tree{model};
   StaticTorques torques{model, tree};
   CollisionChecker collisions{model, scene, tree};
@@ -176,11 +175,12 @@ TEST_F(PostureCostsTest, ContactCostJacobianAndResiduals) {
       const Eigen::Isometry3d error = c.target.inverse() * (poses[c.link] * c.surface_in_link);
       const Eigen::AngleAxisd angle(error.linear());
       const auto row = static_cast<Eigen::Index>(6 * i);
-      EXPECT_NEAR((e.r.segment<3>(row) / config.weight_position - error.translation()).norm(),
-                  0.0, 1e-9);
-      EXPECT_NEAR((e.r.segment<3>(row + 3) / config.weight_orientation -
-                   angle.angle() * angle.axis()).norm(),
-                  0.0, 1e-7);
+      EXPECT_NEAR((e.r.segment<3>(row) / config.weight_position - error.translation()).norm(), 0.0,
+                  1e-9);
+      EXPECT_NEAR(
+          (e.r.segment<3>(row + 3) / config.weight_orientation - angle.angle() * angle.axis())
+              .norm(),
+          0.0, 1e-7);
     }
   }
   std::cout << "contact cost: worst relative Jacobian error " << worst << "\n";
@@ -217,8 +217,8 @@ TEST_F(PostureCostsTest, EquilibriumCostJacobianAndResiduals) {
 
 TEST_F(PostureCostsTest, ComPullJacobianAndResiduals) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const Eigen::Vector3d& target : {Eigen::Vector3d(0.1, -0.05, nan),
-                                        Eigen::Vector3d(0.1, -0.05, 0.7)}) {
+  for (const Eigen::Vector3d& target :
+       {Eigen::Vector3d(0.1, -0.05, nan), Eigen::Vector3d(0.1, -0.05, 0.7)}) {
     const auto cost = com_pull_cost(ctx, target, 30.0);
     const int rows = std::isfinite(target.z()) ? 3 : 2;
     ASSERT_EQ(cost->num_residuals(), rows);
@@ -354,8 +354,8 @@ TEST_F(PostureCostsTest, ProblemHoldsTheSelectedTermsInOrder) {
   terms.reference = &reference;
   terms.loaded = {true, true, false};
   terms.collisions = true;
-  terms.com_pull = ComPull{Eigen::Vector3d(0.0, 0.0, std::numeric_limits<double>::quiet_NaN()),
-                           30.0};
+  terms.com_pull =
+      ComPull{Eigen::Vector3d(0.0, 0.0, std::numeric_limits<double>::quiet_NaN()), 30.0};
   const int n = static_cast<int>(x[1].size());
   const int k = static_cast<int>(ctx.contacts.size());
   // Residual counts of: contacts, equilibrium, torques, collisions, CoM, yaw, posture, then k
