@@ -10,8 +10,21 @@ mindstep_add_test(planner_collision_checker_test SOURCES collision_checker_test.
   LIBS mindstep_planner)
 # Analytic Jacobians (chain walk, contact and equilibrium residuals) against central differences.
 mindstep_add_test(planner_chain_jacobian_test SOURCES chain_jacobian_test.cc LIBS mindstep_planner)
+# Each posture cost's analytic Jacobian against central differences and its residual against an
+# independent computation; the problem builder's terms and their order.
+mindstep_add_test(planner_posture_costs_test SOURCES posture_costs_test.cc
+  LIBS mindstep_planner Ceres::ceres)
 mindstep_add_test(planner_posture_generator_test SOURCES posture_generator_test.cc
   LIBS mindstep_planner fcl TIMEOUT 300)
+# The search's goal test and heuristic against hand-worked values, and its candidate generator
+# (placements on their surfaces, the goal and short-stride candidates, seeding, hand starts).
+mindstep_add_test(planner_contact_heuristic_test SOURCES contact_heuristic_test.cc
+  LIBS mindstep_planner)
+mindstep_add_test(planner_contact_candidates_test SOURCES contact_candidates_test.cc
+  LIBS mindstep_planner)
+# The search as a tree (path, counters, budgets, CoM lead) on the stair.
+mindstep_add_test(planner_contact_search_test SOURCES contact_search_test.cc
+  LIBS mindstep_planner TIMEOUT 120)
 # The contact-transition search on the stair, three stairs and handrail scenes, and the high step
 # searched twice (soles only, then with the palms) (~20-30 s in Release), every plan re-checked
 # by plan_check.h.
