@@ -13,6 +13,13 @@ target_link_libraries(mindstep_controller
 # Whole-body QP (paper §3): needs the controller's own Simbody model and the dense QP solver.
 if(TARGET mindstep_plant AND TARGET mindstep_qp)
   target_sources(mindstep_controller PRIVATE whole_body_qp.cc damper_parameters.cc self_collision_dampers.cc
-    reference_shaper.cc whole_body_controller.cc scene_collision_dampers.cc)
+    reference_shaper.cc whole_body_controller.cc scene_collision_dampers.cc
+    # The QP's terms (TSID-style): shared layout and storage, tasks, constraint assemblers.
+    whole_body_qp_problem.cc surface_frame.cc
+    tasks/regularization_task.cc tasks/posture_task.cc tasks/orientation_error.cc
+    tasks/base_orientation_task.cc tasks/com_task.cc tasks/moving_link_task.cc
+    constraints/contact_constraints.cc constraints/equations_of_motion.cc
+    constraints/torque_limits.cc constraints/collision_constraints.cc
+    constraints/joint_limit_dampers.cc constraints/contact_force_bounds.cc)
   target_link_libraries(mindstep_controller PUBLIC mindstep_plant mindstep_qp PRIVATE fcl)
 endif()

@@ -3,6 +3,13 @@
 // and the FSM's targets, one strictly convex QP in the accelerations and the contact forces, whose
 // solution gives the joint torques.
 //
+// Assembly, TSID / mc_rtc style: update() reads the state's dynamics once (RobotDynamics), then
+// each term writes its part of the preallocated QpStorage (whole_body_qp_problem.h): the
+// constraint assemblers of constraints/ (contacts, equations of motion, torque limits, collision
+// dampers, joint-limit dampers, contact-force bounds), then the tasks of tasks/ (regularisation,
+// posture, base orientation, CoM, moving link). The order is fixed: the objective is summed in it,
+// and lockstep runs are bit-identical only as long as it stays.
+//
 // Decision variables x = [nudot (6+n), w (16 per active contact)]. nudot is the generalized
 // acceleration in the wire order of plant::FloatingBaseState. Each active contact carries a force
 // at each of the robot surface's 4 corners, and each corner force is a non-negative combination of
@@ -63,9 +70,21 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "controller/constraints/collision_constraints.h"
+#include "controller/constraints/contact_constraints.h"
+#include "controller/constraints/contact_force_bounds.h"
+#include "controller/constraints/equations_of_motion.h"
+#include "controller/constraints/joint_limit_dampers.h"
+#include "controller/constraints/torque_limits.h"
 #include "controller/fsm.h"
 #include "controller/scene_collision_dampers.h"
 #include "controller/self_collision_dampers.h"
+#include "controller/tasks/base_orientation_task.h"
+#include "controller/tasks/com_task.h"
+#include "controller/tasks/moving_link_task.h"
+#include "controller/tasks/posture_task.h"
+#include "controller/tasks/regularization_task.h"
+#include "controller/whole_body_qp_problem.h"
 #include "plant/floating_base_state.h"
 #include "plant/simbody_robot.h"
 #include "qp/dense_qp_solver.h"
@@ -225,7 +244,7 @@ class WholeBodyQp {
   const plant::SimbodyRobot& model() const { return *robot_; }
   const WholeBodyQpConfig& config() const { return config_; }
   /// Torque limits used, N·m, actuated order.
-  const Eigen::VectorXd& torque_limits() const { return tau_max_; }
+  const Eigen::VectorXd& torque_limits() const { return torque_limits_.limits(); }
 
   /// True when `state` is sized for the robot, finite and has a normalisable orientation (what
   /// update() requires before it touches the model).
@@ -235,14 +254,16 @@ class WholeBodyQp {
   void hold(WbcStatus status, WholeBodyQpOutput& out) const;
 
  private:
-  struct SurfaceInfo {
-    int link = -1;
-    Eigen::Vector3d origin_in_link = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d rotation_in_link = Eigen::Matrix3d::Identity();
-    std::array<Eigen::Vector3d, 4> corners_in_link;
-  };
-
   bool targets_valid(const FsmOutput& targets) const;
+  // The equalities, general inequalities and simple bounds of this tick; returns the number of
+  // general inequality rows.
+  int assemble_constraints(const QpLayout& layout, const FsmOutput& targets,
+                           WholeBodyQpOutput& out);
+  // The objective: regularisation, then the tasks (the order fixes the floating-point sums).
+  void assemble_objective(const QpLayout& layout, const FsmOutput& targets, WholeBodyQpOutput& out);
+  // Solves with `num_inequalities` general rows, dropping the collision-damper rows and then the
+  // torque limits while the QP is infeasible.
+  const qp::QpResult& solve(const QpLayout& layout, int num_inequalities, WholeBodyQpOutput& out);
 
   WholeBodyQpConfig config_;
   robot::Scene scene_;
@@ -250,31 +271,27 @@ class WholeBodyQp {
   int n_ = 0;   // actuated joints
   int nv_ = 0;  // 6 + n
   double mass_ = 0.0;
-  double force_scale_ = 1.0;
   Eigen::Vector3d gravity_;
-  std::vector<SurfaceInfo> surfaces_;  // per robot surface
-  std::vector<Eigen::Vector3d> scene_normal_;  // per scene surface: outward normal, world
-  std::vector<double> scene_friction_;         // per scene surface: μ
-  Eigen::VectorXd q_lower_, q_upper_, tau_max_;
+  double force_scale_ = 1.0;
+  int num_robot_surfaces_ = 0;
+  int num_scene_surfaces_ = 0;
+
+  // The terms of the QP, in the order update() assembles them.
+  RobotDynamics dynamics_;
+  ContactConstraints contacts_;
+  TorqueLimits torque_limits_;
+  CollisionConstraints collisions_;
+  JointLimitDampers joint_limits_;
+  ContactForceBounds force_bounds_;
+  RegularizationTask regularization_;
+  PostureTask posture_;
+  BaseOrientationTask base_orientation_;
+  ComTask com_;
+  MovingLinkTask moving_link_;
+  QpStorage qp_;  // sized for max_contacts and every damper row
 
   // One solver per number of active contacts (the solver's variable count is fixed).
   std::vector<std::unique_ptr<qp::DenseQpSolver>> solvers_;
-  std::unique_ptr<SelfCollisionDampers> dampers_;  // null when avoidance is off
-  std::unique_ptr<SceneCollisionDampers> scene_dampers_;  // null when avoidance is off
-  SceneCollisionDampers::Exclusions scene_exclusions_;
-  int max_damper_rows_ = 0;
-
-  // Workspaces sized for max_contacts.
-  Eigen::MatrixXd M_;
-  Eigen::VectorXd h_, nu_;
-  Eigen::MatrixXd J_;       // 6 x nv scratch
-  Eigen::MatrixXd Gamma_;   // 6 x 16 scratch
-  Eigen::MatrixXd JtG_;     // nv x 16 max_contacts, Σ J_cᵀ Γ_c s
-  Eigen::MatrixXd H_, A_eq_, C_;
-  Eigen::VectorXd g_, b_eq_, c_lower_, c_upper_, x_lower_, x_upper_;
-  std::vector<std::array<Eigen::Vector3d, 4>> generators_;  // per active contact: pyramid edges
-  Eigen::MatrixXd A_com_;   // 3 x 16 max_contacts, total contact force / m per unit w
-  Eigen::VectorXd b_task_;  // 6 scratch
   Eigen::VectorXd last_torque_;
 };
 
