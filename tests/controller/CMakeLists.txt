@@ -28,6 +28,17 @@ if(TARGET mindstep_plant AND TARGET mindstep_qp)
     LIBS mindstep_controller mindstep_plant GTest::gmock TIMEOUT 240)
 endif()
 if(TARGET mindstep_plant AND TARGET mindstep_qp)
+  # The whole-body QP's tasks and constraint assemblers, one test file per term, in one binary
+  # (one link against Simbody instead of fourteen).
+  mindstep_add_test(controller_whole_body_qp_terms_test
+    SOURCES qp_term_fixture.cc whole_body_qp_problem_test.cc surface_frame_test.cc
+      regularization_task_test.cc posture_task_test.cc orientation_error_test.cc
+      base_orientation_task_test.cc com_task_test.cc moving_link_task_test.cc
+      contact_constraints_test.cc equations_of_motion_test.cc torque_limits_test.cc
+      collision_constraints_test.cc joint_limit_dampers_test.cc contact_force_bounds_test.cc
+    LIBS mindstep_controller mindstep_plant GTest::gmock)
+endif()
+if(TARGET mindstep_plant AND TARGET mindstep_qp)
   # Own binary: it replaces malloc and friends with counting wrappers.
   mindstep_add_test(controller_whole_body_qp_allocation_test SOURCES whole_body_qp_allocation_test.cc
     LIBS mindstep_controller mindstep_allocation_counter)
