@@ -1,9 +1,11 @@
 # Robot model and world: URDF + contact surfaces + scenes, and Simbody-free forward kinematics.
-find_package(tinyxml2 REQUIRED)  # urdfdom's own XML parser; used for URDF document order
+find_package(tinyxml2 REQUIRED)  # urdfdom's own XML parser; URDF document order, raw-value checks
 
 add_library(mindstep_robot STATIC
   yaml_reader.cc
   contact_surface.cc
+  resource_path.cc
+  urdf_validation.cc
   robot_model.cc
   kinematics.cc
   collision_geometry.cc
@@ -13,5 +15,5 @@ target_include_directories(mindstep_robot PUBLIC ${PROJECT_SOURCE_DIR}/component
 target_include_directories(mindstep_robot SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mindstep_robot
   PUBLIC Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} fcl
-  PRIVATE tinyxml2::tinyxml2 mindstep_options)
+  PRIVATE tinyxml2::tinyxml2 spdlog::spdlog mindstep_options)
 set_target_properties(mindstep_robot PROPERTIES POSITION_INDEPENDENT_CODE ON)

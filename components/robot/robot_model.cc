@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "robot/urdf_validation.h"
 #include "robot/yaml_reader.h"
 
 namespace mindstep::robot {
@@ -165,9 +166,9 @@ Eigen::VectorXd RobotModel::half_sitting_vector() const {
 }
 
 RobotModel load_robot_urdf(const std::filesystem::path& urdf_file,
-                           std::vector<ContactSurface> surfaces) {
+                           std::vector<ContactSurface> surfaces, const UrdfOptions& options) {
   const std::string file = urdf_file.string();
-  const std::string text = read_text(urdf_file, "URDF");
+  const std::string text = validate_urdf(read_text(urdf_file, "URDF"), urdf_file, options);
   const std::vector<std::string> order = check_xml_and_joint_order(text, file);
 
   urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(text);
@@ -256,7 +257,8 @@ RobotModel load_robot_urdf(const std::filesystem::path& urdf_file,
 
 RobotModel load_robot(const std::filesystem::path& manifest_yaml) {
   const YamlNode root = YamlNode::load_file(manifest_yaml);
-  root.expect_map({"name", "urdf", "surfaces", "half_sitting", "self_collision_pairs"});
+  root.expect_map(
+      {"name", "urdf", "surfaces", "half_sitting", "self_collision_pairs", "repair_inertia"});
   const std::filesystem::path dir = manifest_yaml.parent_path();
   const YamlNode urdf_node = root.at("urdf");
   const std::filesystem::path urdf_file = dir / urdf_node.as_string();
@@ -273,7 +275,11 @@ RobotModel load_robot(const std::filesystem::path& manifest_yaml) {
     }
     surfaces = load_robot_surfaces(surfaces_file);
   }
-  RobotModel model = load_robot_urdf(urdf_file);
+  UrdfOptions urdf_options;
+  if (root.has("repair_inertia")) {
+    urdf_options.repair_inertia = root.at("repair_inertia").as_bool();
+  }
+  RobotModel model = load_robot_urdf(urdf_file, {}, urdf_options);
   model.surfaces = std::move(surfaces);
   check_surfaces(model, surfaces_file.string());
   model.name = root.at("name").as_string();

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "robot/contact_surface.h"
+#include "robot/urdf_validation.h"
 
 namespace mindstep::robot {
 
@@ -78,17 +79,21 @@ struct RobotModel {
 /// A urdfdom pose as an Eigen isometry (child frame -> parent frame).
 Eigen::Isometry3d pose_from_urdf(const urdf::Pose& pose);
 
-/// Loads a robot manifest (YAML: name, urdf, surfaces, half_sitting {base_height, joints},
-/// self_collision_pairs; file names relative to the manifest). Throws std::runtime_error naming
+/// Loads a robot manifest (YAML: name, urdf, repair_inertia (bool, default false: see
+/// UrdfOptions), surfaces, half_sitting {base_height, joints}, self_collision_pairs; file names
+/// relative to the manifest). Throws std::runtime_error naming
 /// the file and element on any problem (missing file, unknown key, unknown joint or link, joint
 /// value outside its limits, ...).
 RobotModel load_robot(const std::filesystem::path& manifest_yaml);
 
 /// Loads a bare URDF (e.g. a third-party robot without a manifest) with optional surfaces.
-/// Strict: revolute/prismatic joints without <limit> (or with lower >= upper), floating/planar
-/// joints, mimic joints naming an unknown or a mimic joint, surfaces on unknown links or with
-/// non-positive half sizes are errors naming the file and the element.
+/// Strict: everything validate_urdf rejects (bad masses and inertias, joint cycles, unreachable
+/// links, missing meshes, non-positive primitive sizes, ...), revolute/prismatic joints without
+/// <limit> (or with lower >= upper), floating/planar joints, mimic joints naming an unknown or a
+/// mimic joint, surfaces on unknown links or with non-positive half sizes are errors naming the
+/// file and the element.
 RobotModel load_robot_urdf(const std::filesystem::path& urdf,
-                           std::vector<ContactSurface> surfaces = {});
+                           std::vector<ContactSurface> surfaces = {},
+                           const UrdfOptions& options = {});
 
 }  // namespace mindstep::robot

@@ -284,8 +284,12 @@ TEST(SimbodyRobotTest, BadInertiaAndEffortAndOptionsAreErrorsNamingThem) {
   const std::string bad_inertia =
       "<robot name='bi'><link name='base'><inertial><mass value='1'/><inertia ixx='0.01' "
       "ixy='0' ixz='0' iyy='0.01' iyz='0' izz='0.05'/></inertial></link></robot>";
-  const std::string msg =
-      expect_error([&] { SimbodyRobot r(robot::load_robot_urdf(write_file("bi.urdf", bad_inertia))); });
+  // Built by hand: the strict robot loader already rejects this inertia, the builder must too.
+  robot::RobotModel bi;
+  bi.name = "bi";
+  bi.urdf = urdf::parseURDF(bad_inertia);
+  ASSERT_TRUE(bi.urdf);
+  const std::string msg = expect_error([&] { SimbodyRobot r(bi); });
   EXPECT_NE(msg.find("'base'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("triangle"), std::string::npos) << msg;
 

@@ -3,6 +3,9 @@ find_package(tinyxml2 REQUIRED)
 
 mindstep_add_test(robot_yaml_reader_test SOURCES yaml_reader_test.cc LIBS mindstep_robot GTest::gmock)
 mindstep_add_test(robot_model_test SOURCES robot_model_test.cc LIBS mindstep_robot GTest::gmock)
+mindstep_add_test(robot_resource_path_test SOURCES resource_path_test.cc LIBS mindstep_robot GTest::gmock)
+mindstep_add_test(robot_urdf_validation_test SOURCES urdf_validation_test.cc
+  LIBS mindstep_robot spdlog::spdlog GTest::gmock)
 mindstep_add_test(robot_kinematics_test SOURCES kinematics_test.cc LIBS mindstep_robot GTest::gmock)
 mindstep_add_test(robot_collision_geometry_test SOURCES collision_geometry_test.cc
   LIBS mindstep_robot fcl GTest::gmock)

@@ -295,7 +295,7 @@ TEST(RobotLoader, ManifestTyposAndBadPostureAreErrors) {
   auto m = dir.write("robot.yaml", "name: tiny\nurdf: tiny.urdf\nhalf_siting: {}\n");
   EXPECT_THAT(error_of([&] { load_robot(m); }),
               HasSubstr("robot.yaml: half_siting (line 3): unknown key (expected one of: name, "
-                        "urdf, surfaces, half_sitting, self_collision_pairs)"));
+                        "urdf, surfaces, half_sitting, self_collision_pairs, repair_inertia)"));
   m = dir.write("robot.yaml",
                 "name: tiny\nurdf: tiny.urdf\nhalf_sitting: {base_height: 0.5, joints: {j1: 3}}\n");
   EXPECT_THAT(error_of([&] { load_robot(m); }), HasSubstr("half_sitting.joints.j1"));
