@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "render/robot_state_io.h"
@@ -175,6 +178,56 @@ TEST(SceneRenderer, WrongJointVectorSizeNamesBothSizes) {
     EXPECT_NE(what.find("3"), std::string::npos) << what;
     EXPECT_NE(what.find(std::to_string(renderer.tree().num_actuated())), std::string::npos) << what;
   }
+}
+
+// JVRC-1 draws nothing (every shape is a COLLADA mesh, which the renderer skips), so the default
+// camera has no drawn bounds to frame; it frames the link frames, which span the robot.
+TEST(SceneRenderer, DefaultCameraFramesAMeshOnlyRobot) {
+  MINDSTEP_REQUIRE_SHARED(urdf, "models/jvrc1/urdf/jvrc1.urdf");
+  const robot::RobotModel jvrc = robot::load_robot_urdf(urdf);
+  const SceneRenderer renderer(jvrc, robot::Scene{});
+  EXPECT_EQ(renderer.skipped_mesh_shapes(), 35u);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(0.4, -0.2, 0.854);  // PROVENANCE.md: pelvis above the sole
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(jvrc.actuated_joints.size()));
+  const CameraConfig config = renderer.default_camera(base, q, 400, 300, 40.0);
+  const Camera camera(config);
+  std::vector<Eigen::Isometry3d> poses(renderer.tree().num_links());
+  renderer.tree().forward(base, q, poses);
+  double top = 1e9, bottom = -1e9;
+  for (const Eigen::Isometry3d& p : poses) {
+    const Eigen::Vector3d c = camera.to_camera(p.translation());
+    ASSERT_GT(c.z(), config.near);
+    const Eigen::Vector2d px = camera.project_camera(c);
+    EXPECT_GT(px.x(), 0.0);
+    EXPECT_LT(px.x(), config.width);
+    EXPECT_GT(px.y(), 0.0);
+    EXPECT_LT(px.y(), config.height);
+    top = std::min(top, px.y());
+    bottom = std::max(bottom, px.y());
+  }
+  // Framed, not a speck: the ~1.5-m skeleton spans over a third of the image height.
+  EXPECT_GT(bottom - top, config.height / 3.0);
+}
+
+TEST(SceneRenderer, DefaultCameraFramesASingleBareLink) {
+  const std::filesystem::path urdf = std::filesystem::path(::testing::TempDir()) / "dot.urdf";
+  std::ofstream(urdf) << "<robot name='dot'><link name='base'/></robot>";
+  const SceneRenderer renderer(robot::load_robot_urdf(urdf), robot::Scene{});
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(1.0, 2.0, 3.0);
+  const CameraConfig config = renderer.default_camera(base, Eigen::VectorXd(), 320, 240, 40.0);
+  EXPECT_TRUE(config.target.isApprox(base.translation(), 1e-12));
+  EXPECT_TRUE(config.eye.allFinite());
+  EXPECT_GT((config.eye - config.target).norm(), 0.1);
+  EXPECT_NO_THROW(Camera{config});
+}
+
+TEST(SceneRenderer, FrameBoxRejectsAPointAndNonFiniteBoxes) {
+  const Eigen::Vector3d p(1.0, 2.0, 3.0);
+  EXPECT_THROW(frame_box(Eigen::AlignedBox3d(p, p), 320, 240, 40.0, -60.0, 15.0), std::invalid_argument);
+  const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
+  EXPECT_THROW(frame_box(Eigen::AlignedBox3d(p, nan), 320, 240, 40.0, -60.0, 15.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -42,6 +42,12 @@ Camera::Camera(const CameraConfig& config) : config_(config) {
 CameraConfig frame_box(const Eigen::AlignedBox3d& box, int width, int height, double fov_y_deg,
                        double azimuth_deg, double elevation_deg, double margin) {
   if (box.isEmpty()) throw std::invalid_argument("frame_box: empty box");
+  if (!box.min().allFinite() || !box.max().allFinite()) {
+    throw std::invalid_argument("frame_box: the box must have finite corners");
+  }
+  if (!(box.diagonal().norm() > 0.0)) {
+    throw std::invalid_argument("frame_box: the box is a single point (nothing to frame)");
+  }
   if (width <= 0 || height <= 0) throw std::invalid_argument("frame_box: width and height must be > 0");
   if (!(margin >= 1.0)) throw std::invalid_argument("frame_box: margin must be >= 1");
   CameraConfig config;

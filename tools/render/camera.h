@@ -47,7 +47,8 @@ class Camera {
 
 /// A camera looking at the centre of `box` from the direction given by azimuth (deg, about world
 /// z from +x) and elevation (deg above the horizontal), far enough that the box's bounding sphere
-/// fits in both the vertical and horizontal field of view with `margin` (>= 1) to spare.
+/// fits in both the vertical and horizontal field of view with `margin` (>= 1) to spare. Throws
+/// std::invalid_argument on an empty, non-finite or single-point box.
 CameraConfig frame_box(const Eigen::AlignedBox3d& box, int width, int height, double fov_y_deg,
                        double azimuth_deg, double elevation_deg, double margin = 1.05);
 

@@ -25,6 +25,8 @@ Eigen::Vector3d link_colour(const robot::RobotModel& robot, const std::string& l
 
 // Floor-sized bodies would dominate the framing; furniture is what the robot interacts with.
 constexpr double kFurnitureMaxHalfExtent = 2.0;
+// The default camera frames at least a sphere of this radius around what it frames, m.
+constexpr double kMinFramedRadius = 0.1;
 
 }  // namespace
 
@@ -81,8 +83,20 @@ CameraConfig SceneRenderer::default_camera(const Eigen::Isometry3d& base_pose, c
   TriangleMesh robot;
   robot_mesh(base_pose, q, robot);
   Eigen::AlignedBox3d box = robot.bounds();
+  if (box.isEmpty()) {
+    // Meshes are not drawn, so a mesh-only robot has no drawn bounds; its link frames still span
+    // where it stands.
+    std::vector<Eigen::Isometry3d> poses(tree_.num_links());
+    tree_.forward(base_pose, q, poses);
+    for (const Eigen::Isometry3d& p : poses) box.extend(p.translation());
+  }
   if (!furniture_bounds_.isEmpty()) box.extend(furniture_bounds_);
-  if (box.isEmpty()) box.extend(base_pose.translation());
+  // A single point (one bare link, nothing else) would put the eye on the target.
+  if (0.5 * box.diagonal().norm() < kMinFramedRadius) {
+    const Eigen::Vector3d c = box.center();
+    box.extend(c + Eigen::Vector3d::Constant(kMinFramedRadius));
+    box.extend(c - Eigen::Vector3d::Constant(kMinFramedRadius));
+  }
   // Front-right, a little above: the robot faces +x, so this shows its front and what lies ahead.
   return frame_box(box, width, height, fov_y_deg, -60.0, 15.0, 1.05);
 }

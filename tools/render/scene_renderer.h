@@ -75,7 +75,9 @@ class SceneRenderer {
   void robot_mesh(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q, TriangleMesh& out) const;
 
   /// A camera framing the robot at this state together with the scene bodies that are not
-  /// floor-sized (largest half extent <= 2 m), seen from the front-right and slightly above.
+  /// floor-sized (largest half extent <= 2 m), seen from the front-right and slightly above. A
+  /// robot drawn by no primitive (meshes only) is framed by its link frames; at least a 0.1-m
+  /// sphere about the centre is framed.
   CameraConfig default_camera(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q, int width,
                               int height, double fov_y_deg) const;
 
