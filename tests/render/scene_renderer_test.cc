@@ -189,7 +189,8 @@ TEST(SceneRenderer, DefaultCameraFramesAMeshOnlyRobot) {
   EXPECT_EQ(renderer.skipped_mesh_shapes(), 35u);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation() = Eigen::Vector3d(0.4, -0.2, 0.854);  // PROVENANCE.md: pelvis above the sole
-  const Eigen::VectorXd q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(jvrc.actuated_joints.size()));
+  const auto n = static_cast<Eigen::Index>(jvrc.actuated_joints.size());
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
   const CameraConfig config = renderer.default_camera(base, q, 400, 300, 40.0);
   const Camera camera(config);
   std::vector<Eigen::Isometry3d> poses(renderer.tree().num_links());
@@ -225,9 +226,11 @@ TEST(SceneRenderer, DefaultCameraFramesASingleBareLink) {
 
 TEST(SceneRenderer, FrameBoxRejectsAPointAndNonFiniteBoxes) {
   const Eigen::Vector3d p(1.0, 2.0, 3.0);
-  EXPECT_THROW(frame_box(Eigen::AlignedBox3d(p, p), 320, 240, 40.0, -60.0, 15.0), std::invalid_argument);
+  EXPECT_THROW(frame_box(Eigen::AlignedBox3d(p, p), 320, 240, 40.0, -60.0, 15.0),
+               std::invalid_argument);
   const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::nan(""));
-  EXPECT_THROW(frame_box(Eigen::AlignedBox3d(p, nan), 320, 240, 40.0, -60.0, 15.0), std::invalid_argument);
+  EXPECT_THROW(frame_box(Eigen::AlignedBox3d(p, nan), 320, 240, 40.0, -60.0, 15.0),
+               std::invalid_argument);
 }
 
 }  // namespace
