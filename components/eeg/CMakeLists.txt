@@ -2,6 +2,7 @@
 # Free of DDS; the signal source node publishes what this library produces.
 add_library(mindstep_eeg
   montage.cc
+  eeg_limits.cc
   eeg_file_reader.cc
   intent.cc
   synthetic_eeg.cc

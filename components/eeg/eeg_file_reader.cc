@@ -19,6 +19,8 @@
 #include <optional>
 #include <string_view>
 #include <system_error>
+
+#include "eeg/eeg_limits.h"
 // biosig-dev.h defines isfinite() as a macro, which would break std::isfinite.
 #undef isfinite
 // libbiosig always defines its verbosity variable, but its header hides it behind a macro under
@@ -105,6 +107,12 @@ double ascii_double(const std::filesystem::path& file, const std::vector<char>& 
   return v;
 }
 
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 void check_data_size(const std::filesystem::path& file, HeaderFacts& f, std::uint64_t file_size,
                      std::uint64_t record_bytes, bool exact) {
   if (record_bytes == 0) fail(file, "data records hold no samples (all signals have 0 samples)");
@@ -125,6 +133,17 @@ void check_data_size(const std::filesystem::path& file, HeaderFacts& f, std::uin
   }
   if (f.records < 0)
     fail(file, "record count " + std::to_string(f.records) + " (expected >= 0 or -1)");
+  // records x record_bytes may not fit in 64 bits (an EDF may declare 99999999 records of
+  // terabytes each): compare by division first.
+  if (static_cast<std::uint64_t>(f.records) > data_bytes / record_bytes) {
+    fail(file, "file size mismatch: header says " + std::to_string(f.header_bytes) +
+                   " header bytes + " + std::to_string(f.records) + " records x " +
+                   std::to_string(record_bytes) + " bytes = " +
+                   number(static_cast<double>(f.header_bytes) +
+                          static_cast<double>(f.records) * static_cast<double>(record_bytes)) +
+                   " bytes, but the file has " + std::to_string(file_size) +
+                   " bytes (truncated, or a damaged number of data records?)");
+  }
   const std::uint64_t expected =
       f.header_bytes + static_cast<std::uint64_t>(f.records) * record_bytes;
   if (exact ? file_size != expected : file_size < expected) {
@@ -135,6 +154,52 @@ void check_data_size(const std::filesystem::path& file, HeaderFacts& f, std::uin
                    std::to_string(file_size) +
                    " bytes (truncated, or damaged by a text-mode "
                    "CR-LF transfer?)");
+  }
+}
+
+bool is_annotation_signal(const std::string& label);
+
+// Longest data record accepted, s: EDF writers use 1 s (up to a minute); a day is a damaged field.
+constexpr double kMaxRecordDurationS = 86400.0;
+
+void check_signal_count(const std::filesystem::path& file, std::uint64_t ns,
+                        const std::string& field_name) {
+  if (ns < 1 || ns > kMaxChannels) {
+    fail(file, "header field '" + field_name + "' is " + std::to_string(ns) + " (expected 1 .. " +
+                   std::to_string(kMaxChannels) + " signals)");
+  }
+}
+
+void check_record_duration(const std::filesystem::path& file, double duration_s,
+                           const std::string& field_name) {
+  if (!(duration_s > 0 && duration_s <= kMaxRecordDurationS)) {
+    fail(file, "header field '" + field_name + "' is " + number(duration_s) +
+                   " s (expected 0 < duration <= " + number(kMaxRecordDurationS) + " s)");
+  }
+}
+
+// The rate of a data signal is its samples per record over the record duration; annotation
+// signals carry text, not samples, and have no rate.
+void check_signal_rate(const std::filesystem::path& file, const std::string& signal,
+                       std::uint64_t samples_per_record, double record_duration_s) {
+  const double rate = static_cast<double>(samples_per_record) / record_duration_s;
+  if (!(rate >= kMinSampleRateHz && rate <= kMaxSampleRateHz)) {
+    fail(file, signal + "samples per record " + std::to_string(samples_per_record) +
+                   " / duration of a data record " + number(record_duration_s) + " s = " +
+                   number(rate) + " Hz is not an EEG sample rate (expected " +
+                   number(kMinSampleRateHz) + " .. " + number(kMaxSampleRateHz) + " Hz)");
+  }
+}
+
+// The samples the Recording will hold (and libbiosig allocates once more), bounded before any
+// allocation so that a header declaring terabytes gives this message and not std::bad_alloc.
+void check_recording_values(const std::filesystem::path& file, std::uint64_t records,
+                            std::uint64_t values_per_record) {
+  if (values_per_record != 0 && records > kMaxRecordingValues / values_per_record) {
+    fail(file, std::to_string(records) + " records x " + std::to_string(values_per_record) +
+                   " samples per record are more than the " +
+                   std::to_string(kMaxRecordingValues) +
+                   " values a recording may hold in memory (split the file)");
   }
 }
 
@@ -157,9 +222,8 @@ HeaderFacts validate_edf_bdf(const std::filesystem::path& file, Format format,
   f.record_duration_s = ascii_double(file, h, 244, 8, "duration of a data record");
   const std::int64_t ns = ascii_int(file, h, 252, 4, "number of signals");
   if (ns <= 0) fail(file, "number of signals is " + std::to_string(ns) + " (expected > 0)");
-  if (!(f.record_duration_s > 0)) {
-    fail(file, "duration of a data record is " + field(h, 244, 8) + " s (expected > 0)");
-  }
+  check_signal_count(file, static_cast<std::uint64_t>(ns), "number of signals");
+  check_record_duration(file, f.record_duration_s, "duration of a data record");
   if (header_bytes != 256 * (ns + 1)) {
     fail(file, "header bytes field says " + std::to_string(header_bytes) + ", but " +
                    std::to_string(ns) + " signals need 256 x (1 + " + std::to_string(ns) +
@@ -189,12 +253,23 @@ HeaderFacts validate_edf_bdf(const std::filesystem::path& file, Format format,
                      std::to_string(dmin));
     }
     if (pmax == pmin) fail(file, sig + "physical minimum == physical maximum (no scale)");
+    const double digital_limit = format == Format::Bdf ? 8388608.0 : 32768.0;
+    if (dmin < -digital_limit || dmax > digital_limit - 1) {
+      fail(file, sig + "digital range " + number(dmin) + " .. " + number(dmax) + " exceeds the " +
+                     (format == Format::Bdf ? "24" : "16") + "-bit samples of " +
+                     format_name(format) + " (" + number(-digital_limit) + " .. " +
+                     number(digital_limit - 1) + ")");
+    }
+    if (!is_annotation_signal(label)) {
+      check_signal_rate(file, sig, static_cast<std::uint64_t>(spr), f.record_duration_s);
+    }
     f.labels.push_back(label);
     f.samples_per_record.push_back(static_cast<std::uint64_t>(spr));
     samples_per_record_total += static_cast<std::uint64_t>(spr);
   }
   const std::uint64_t bytes_per_sample = format == Format::Bdf ? 3 : 2;
   check_data_size(file, f, file_size, samples_per_record_total * bytes_per_sample, true);
+  check_recording_values(file, static_cast<std::uint64_t>(f.records), samples_per_record_total);
   return f;
 }
 
@@ -259,7 +334,7 @@ HeaderFacts validate_gdf(const std::filesystem::path& file, std::uint64_t file_s
     ns = little_endian<std::uint16_t>(h, 252);
   }
   f.records = little_endian<std::int64_t>(h, 236);
-  if (ns == 0) fail(file, "GDF number of signals is 0 (expected > 0)");
+  check_signal_count(file, ns, "GDF number of signals");
   // Record duration: a fraction of two uint32 before GDF 2.21, a float64 from 2.21 on.
   if (version < 2.21 - 1e-9) {
     const auto num = little_endian<std::uint32_t>(h, 244);
@@ -271,11 +346,8 @@ HeaderFacts validate_gdf(const std::filesystem::path& file, std::uint64_t file_s
     f.record_duration_s = static_cast<double>(num) / den;
   } else {
     f.record_duration_s = little_endian<double>(h, 244);
-    if (!(f.record_duration_s > 0) || !std::isfinite(f.record_duration_s)) {
-      fail(file,
-           "GDF record duration " + std::to_string(f.record_duration_s) + " s (expected > 0)");
-    }
   }
+  check_record_duration(file, f.record_duration_s, "GDF duration of a data record");
   if (f.header_bytes < 256 * (ns + 1)) {
     fail(file, "GDF header length " + std::to_string(f.header_bytes) + " bytes is too short for " +
                    std::to_string(ns) + " signals (needs at least " +
@@ -287,6 +359,7 @@ HeaderFacts validate_gdf(const std::filesystem::path& file, std::uint64_t file_s
   }
   h = read_prefix(file, 256 * (ns + 1));
   std::uint64_t record_bytes = 0;
+  std::uint64_t samples_per_record_total = 0;
   for (std::uint64_t i = 0; i < ns; ++i) {
     const std::string label = trim(std::string_view(h.data() + 256 + 16 * i, 16));
     const auto spr = little_endian<std::uint32_t>(h, 256 + 216 * ns + 4 * i);
@@ -296,12 +369,19 @@ HeaderFacts validate_gdf(const std::filesystem::path& file, std::uint64_t file_s
       fail(file, "GDF signal " + std::to_string(i) + " ('" + label +
                      "') has unsupported data type " + std::to_string(type));
     }
+    const std::string sig = "GDF signal " + std::to_string(i) + " ('" + label + "') ";
+    if (spr > 0 && !is_annotation_signal(label)) {
+      check_signal_rate(file, sig, spr, f.record_duration_s);
+    }
     f.labels.push_back(label);
     f.samples_per_record.push_back(spr);
+    // spr < 2^32, bytes <= 8 and ns <= kMaxChannels: the sum cannot overflow 64 bits.
     record_bytes += static_cast<std::uint64_t>(spr) * bytes;
+    samples_per_record_total += spr;
   }
   // An event table may follow the data, so the file may be longer than header + data.
   check_data_size(file, f, file_size, record_bytes, false);
+  check_recording_values(file, static_cast<std::uint64_t>(f.records), samples_per_record_total);
   return f;
 }
 
@@ -384,9 +464,7 @@ std::string event_text(HDRTYPE* hdr, std::size_t i) {
   return buf;
 }
 
-}  // namespace
-
-Recording read_recording(const std::filesystem::path& file) {
+Recording read_checked_recording(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) fail(file, "does not exist");
   if (!std::filesystem::is_regular_file(file, ec)) fail(file, "is not a regular file");
@@ -552,6 +630,19 @@ Recording read_recording(const std::filesystem::path& file) {
   std::stable_sort(rec.annotations.begin(), rec.annotations.end(),
                    [](const Annotation& a, const Annotation& b) { return a.onset_s < b.onset_s; });
   return rec;
+}
+
+}  // namespace
+
+Recording read_recording(const std::filesystem::path& file) {
+  try {
+    return read_checked_recording(file);
+  } catch (const std::bad_alloc&) {
+    // The header bounds keep a recording under kMaxRecordingValues, but that may still exceed
+    // the memory of a small machine.
+    fail(file, "out of memory while reading it (the header bounds it to " +
+                   std::to_string(kMaxRecordingValues) + " values)");
+  }
 }
 
 }  // namespace mindstep::eeg

@@ -10,8 +10,9 @@
 namespace mindstep::eeg {
 
 /// A file that cannot be read as EEG: missing, not a regular file, empty, unknown format, damaged
-/// (size does not match the header), inconsistent header fields, or non-finite samples. The message
-/// names the file and what is wrong.
+/// (size does not match the header), inconsistent header fields, header values outside the bounds
+/// of eeg/eeg_limits.h (signals, sample rate, record duration, values held in memory), or
+/// non-finite samples. The message names the file, the header field and the expected range.
 class EegFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "eeg/montage.h"
+#include "support/edf_writer.h"
 #include "support/shared_data.h"
 
 namespace mindstep::eeg {
@@ -422,6 +423,132 @@ TEST(EegFileReader, RejectsDiscontinuousEdf) {
   std::ofstream(d, std::ios::binary)
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   EXPECT_NE(error_of(d).find("EDF+D"), std::string::npos) << error_of(d);
+}
+
+}  // namespace
+}  // namespace mindstep::eeg
+
+namespace mindstep::eeg {
+namespace {
+
+// Header values outside the physical bounds (eeg/eeg_limits.h), each found by fuzzing: before
+// these checks they became filters of 1e8 taps, terabyte allocations or overflowed size checks.
+class EegFileReaderBounds : public ::testing::Test {
+ protected:
+  std::string error_with(const test::EdfSpec& spec) {
+    test::write_file(path_, test::edf_bytes(spec));
+    return error_of(path_);
+  }
+  std::filesystem::path path_ = fs::temp_directory_path() / "mindstep_eeg_reader_bounds.edf";
+  void TearDown() override { fs::remove(path_); }
+};
+
+TEST_F(EegFileReaderBounds, SelfWrittenEdfReadsBack) {
+  test::EdfSpec spec;
+  spec.signals = {{"C3", 16}, {"C4", 16}};
+  test::write_file(path_, test::edf_bytes(spec));
+  const Recording rec = read_recording(path_);
+  EXPECT_DOUBLE_EQ(rec.sample_rate_hz, 128.0);  // 16 samples per 0.125-s record
+  ASSERT_EQ(rec.samples.rows(), 64);
+  ASSERT_EQ(rec.samples.cols(), 2);
+  // Digital (100 s + i) % 2000 - 1000 at 0.1 uV per unit (+-3276.8 uV over the int16 range).
+  for (Eigen::Index i = 0; i < 64; ++i) {
+    EXPECT_NEAR(rec.samples(i, 0), 0.1 * static_cast<double>(i - 1000), 1e-9) << i;
+    EXPECT_NEAR(rec.samples(i, 1), 0.1 * static_cast<double>(100 + i - 1000), 1e-9) << i;
+  }
+}
+
+TEST_F(EegFileReaderBounds, OneSampleAtOneGigahertzIsRejected) {
+  // The 514-byte file of the fuzzing report: 1 record of 1 sample lasting 1 ns.
+  test::EdfSpec spec;
+  spec.signals = {{"C3", 1}};
+  spec.records = 1;
+  spec.record_duration = "1e-9";
+  test::write_file(path_, test::edf_bytes(spec));
+  ASSERT_EQ(fs::file_size(path_), 514u);
+  const std::string msg = error_of(path_);
+  EXPECT_NE(msg.find("signal 0 ('C3') samples per record 1 / duration of a data record 1e-09 s = "
+                     "1e+09 Hz is not an EEG sample rate (expected 1 .. 100000 Hz)"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find(path_.string()), std::string::npos) << msg;
+}
+
+TEST_F(EegFileReaderBounds, RatesAndDurationsOutsideTheBoundsAreRejected) {
+  test::EdfSpec spec;
+  spec.signals = {{"C3", 160}};
+  spec.record_duration = "1e-9";  // 1.6e11 Hz
+  EXPECT_NE(error_with(spec).find("= 1.6e+11 Hz is not an EEG sample rate"), std::string::npos)
+      << error_with(spec);
+  spec.signals = {{"C3", 1}};
+  spec.record_duration = "10";  // 0.1 Hz
+  EXPECT_NE(error_with(spec).find("= 0.1 Hz is not an EEG sample rate (expected 1 .. 100000 Hz)"),
+            std::string::npos)
+      << error_with(spec);
+  spec.signals = {{"C3", 160}};
+  spec.record_duration = "1e8";  // 1.6e-6 Hz, and a record of three years
+  EXPECT_NE(error_with(spec).find("header field 'duration of a data record' is 1e+08 s (expected "
+                                  "0 < duration <= 86400 s)"),
+            std::string::npos)
+      << error_with(spec);
+  spec.record_duration = "nan";
+  EXPECT_NE(error_with(spec).find("'duration of a data record' (bytes 244-251) is 'nan', expected "
+                                  "a number"),
+            std::string::npos)
+      << error_with(spec);
+}
+
+TEST_F(EegFileReaderBounds, SignalCountAndDigitalRangeAreBounded) {
+  test::EdfSpec spec;
+  std::vector<char> bytes = test::edf_bytes(spec);
+  test::set_edf_field(bytes, test::kEdfSignalsField, 4, "5000");
+  test::set_edf_field(bytes, test::kEdfHeaderBytesField, 8, std::to_string(256 * 5001));
+  test::write_file(path_, bytes);
+  EXPECT_NE(error_of(path_).find("header field 'number of signals' is 5000 (expected 1 .. 4096 "
+                                 "signals)"),
+            std::string::npos)
+      << error_of(path_);
+
+  spec.signals[0].digital_max = 40000;
+  EXPECT_NE(error_with(spec).find("signal 0 ('C3') digital range -32768 .. 40000 exceeds the "
+                                  "16-bit samples of EDF (-32768 .. 32767)"),
+            std::string::npos)
+      << error_with(spec);
+}
+
+TEST_F(EegFileReaderBounds, SizeCheckDoesNotOverflow) {
+  // 1000 signals x 99999999 samples x 2 bytes x 99999999 records = 2e19 bytes: more than 2^64,
+  // so the product wrapped around in the old check. The file is only the 256256-byte header.
+  test::EdfSpec spec;
+  spec.signals.assign(1000, test::EdfSignal{"C3", 99999999});
+  spec.records = 0;
+  spec.record_duration = "86400";
+  std::vector<char> bytes = test::edf_bytes(spec);
+  test::set_edf_field(bytes, test::kEdfRecordsField, 8, "99999999");
+  test::write_file(path_, bytes);
+  const std::string msg = error_of(path_);
+  EXPECT_NE(msg.find("file size mismatch: header says 256256 header bytes + 99999999 records x "
+                     "199999998000 bytes = 2e+19 bytes, but the file has 256256 bytes"),
+            std::string::npos)
+      << msg;
+}
+
+TEST_F(EegFileReaderBounds, RecordingTooLargeForMemoryIsRejectedBeforeAllocating) {
+  // 5369 one-second records of 100000 samples: 536900000 values, just over the 2^29 bound. The
+  // file is sparse (1 GB of holes), so the test costs no disk space.
+  test::EdfSpec spec;
+  spec.signals = {{"C3", 100000}};
+  spec.records = 0;
+  spec.record_duration = "1";
+  std::vector<char> bytes = test::edf_bytes(spec);
+  test::set_edf_field(bytes, test::kEdfRecordsField, 8, "5369");
+  test::write_file(path_, bytes);
+  fs::resize_file(path_, 512 + 5369ull * 200000);
+  const std::string msg = error_of(path_);
+  EXPECT_NE(msg.find("5369 records x 100000 samples per record are more than the 536870912 values "
+                     "a recording may hold in memory"),
+            std::string::npos)
+      << msg;
 }
 
 }  // namespace
