@@ -7,6 +7,7 @@ if(NOT TARGET mindstep_eeg)
 endif()
 
 add_library(mindstep_decoder
+  stop_check.cc
   bandpass_filter.cc
   resampler.cc
   spatial_filter.cc

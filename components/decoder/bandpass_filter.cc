@@ -7,16 +7,17 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eeg/eeg_limits.h"
+
 namespace mindstep::decoder {
 namespace {
 
 using Complex = std::complex<double>;
 
 void validate(const BandpassConfig& c, double fs) {
+  eeg::check_sample_rate(fs, "band-pass: sample rate");
   std::ostringstream err;
-  if (!(fs > 0) || !std::isfinite(fs)) {
-    err << "band-pass: sample rate must be positive and finite, got " << fs << " Hz";
-  } else if (!(c.low_hz > 0) || !(c.high_hz > c.low_hz) || !(c.high_hz < fs / 2)) {
+  if (!(c.low_hz > 0) || !(c.high_hz > c.low_hz) || !(c.high_hz < fs / 2)) {
     err << "band-pass: band must satisfy 0 < low_hz < high_hz < rate/2 = " << fs / 2
         << " Hz, got low_hz=" << c.low_hz << " high_hz=" << c.high_hz;
   } else if (c.order < 1 || c.order > 10) {
@@ -105,7 +106,7 @@ double cascade_magnitude(const std::vector<Biquad>& sections, double fs, double 
 
 BandpassFilter::BandpassFilter(const BandpassConfig& config, double fs, std::size_t n_channels)
     : sections_(design_butterworth_bandpass(config, fs)), n_channels_(n_channels) {
-  if (n_channels == 0) throw std::invalid_argument("band-pass: n_channels must be > 0");
+  eeg::check_channel_count(n_channels, "band-pass: n_channels");
   state_.assign(sections_.size() * 2 * n_channels, 0.0);
 }
 

@@ -22,8 +22,8 @@ struct Biquad {
 };
 
 /// The sections of the band-pass for a sampling rate (Hz), unit gain at the geometric centre of
-/// the prewarped band. Throws std::invalid_argument if the band is not 0 < low < high < rate/2 or
-/// the order is out of range.
+/// the prewarped band. Throws std::invalid_argument if the rate is outside eeg::kMinSampleRateHz ..
+/// kMaxSampleRateHz, the band is not 0 < low < high < rate/2 or the order is out of range.
 std::vector<Biquad> design_butterworth_bandpass(const BandpassConfig& config, double sample_rate_hz);
 
 /// |H(f)| of the designed filter predicted by the analytic Butterworth formula through the bilinear
@@ -39,7 +39,8 @@ double cascade_magnitude(const std::vector<Biquad>& sections, double sample_rate
 /// Streaming multichannel band-pass (transposed direct form II per section and channel).
 class BandpassFilter {
  public:
-  /// Throws std::invalid_argument as design_butterworth_bandpass, or if n_channels == 0.
+  /// Throws std::invalid_argument as design_butterworth_bandpass, or if n_channels is outside
+  /// 1 .. eeg::kMaxChannels.
   BandpassFilter(const BandpassConfig& config, double sample_rate_hz, std::size_t n_channels);
 
   /// Filters one multichannel sample in place (x has n_channels() values). Called at the input

@@ -12,7 +12,7 @@ namespace mindstep::decoder {
 CovarianceDataset build_dataset(const std::vector<PreprocessedSignal>& signals,
                                 const std::vector<CalibrationTrial>& trials,
                                 const std::vector<std::string>& channels,
-                                const DatasetConfig& config) {
+                                const DatasetConfig& config, const StopCheck& stop) {
   if (config.sample_stride == 0) throw std::invalid_argument("dataset: sample_stride must be > 0");
   if (!(config.epoch_length_s >= 0)) {
     throw std::invalid_argument("dataset: epoch_length_s must be >= 0, got " +
@@ -92,6 +92,7 @@ CovarianceDataset build_dataset(const std::vector<PreprocessedSignal>& signals,
     Eigen::Index step = 0;
     for (; oi < order.size() && ds.trials[order[oi]].trial.recording == rec; ++oi) {
       const std::size_t ti = order[oi];
+      stop.poll("building the covariance dataset");
       const TrialSpan& span = ds.trials[ti];
       // Trials of a recording may overlap in principle; the recursion never rewinds, so an
       // overlapping trial restarts it from the beginning of the recording.

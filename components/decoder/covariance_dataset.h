@@ -10,6 +10,7 @@
 
 #include "decoder/calibration_trials.h"
 #include "decoder/preprocessor.h"
+#include "decoder/stop_check.h"
 
 namespace mindstep::decoder {
 
@@ -55,6 +56,6 @@ struct CovarianceDataset {
 CovarianceDataset build_dataset(const std::vector<PreprocessedSignal>& signals,
                                 const std::vector<CalibrationTrial>& trials,
                                 const std::vector<std::string>& channels,
-                                const DatasetConfig& config);
+                                const DatasetConfig& config, const StopCheck& stop = {});
 
 }  // namespace mindstep::decoder

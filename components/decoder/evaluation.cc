@@ -115,6 +115,7 @@ EvaluationReport cross_validate(const CovarianceDataset& ds,
 
   for (std::size_t f = 0; f < config.folds; ++f) {
     std::vector<std::size_t> train_trials, test_trials;
+    trainer.stop.poll("cross-validating");
     for (std::size_t i = 0; i < nt; ++i) (fold[i] == f ? test_trials : train_trials).push_back(i);
     const DecoderModel model = train_on_dataset(ds, train_trials, trainer);
     const Eigen::VectorXd wv = svec(model.w) / model.feature_scale;

@@ -3,13 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "eeg/eeg_limits.h"
+
 namespace mindstep::decoder {
 
 void validate(const PreprocessingConfig& c) {
-  if (!(c.output_rate_hz > 0) || !std::isfinite(c.output_rate_hz)) {
-    throw std::invalid_argument("preprocessing.output_rate_hz must be positive, got " +
-                                std::to_string(c.output_rate_hz));
-  }
+  eeg::check_sample_rate(c.output_rate_hz, "preprocessing.output_rate_hz");
   if (!(c.band.high_hz < 0.5 * c.output_rate_hz)) {
     throw std::invalid_argument("preprocessing.band.high_hz (" + std::to_string(c.band.high_hz) +
                                 ") must lie below the output Nyquist rate " +
@@ -39,10 +38,14 @@ void validate(const PreprocessingConfig& c) {
 }
 
 namespace {
+// Checks everything before the filters are designed: their size follows the stream rate.
 std::vector<std::size_t> checked_columns(const PreprocessingConfig& config,
                                          const std::vector<std::string>& channels,
-                                         const std::vector<std::string>& stream_labels) {
+                                         const std::vector<std::string>& stream_labels,
+                                         double stream_rate_hz) {
   validate(config);
+  eeg::check_sample_rate(stream_rate_hz, "preprocessor: stream rate");
+  eeg::check_channel_count(stream_labels.size(), "preprocessor: stream channels");
   if (channels.empty()) throw std::invalid_argument("preprocessor: no channels requested");
   return match_channels(channels, stream_labels);
 }
@@ -54,7 +57,7 @@ Preprocessor::Preprocessor(const PreprocessingConfig& config,
     : n_stream_channels_(stream_labels.size()),
       input_rate_hz_(stream_rate_hz),
       output_rate_hz_(config.output_rate_hz),
-      channel_columns_(checked_columns(config, channels, stream_labels)),
+      channel_columns_(checked_columns(config, channels, stream_labels, stream_rate_hz)),
       bandpass_(config.band, stream_rate_hz, channels.size()),
       resampler_(config.resampler, stream_rate_hz, config.output_rate_hz, channels.size()),
       spatial_(config.spatial, channels),
@@ -83,7 +86,8 @@ void Preprocessor::reset() {
 
 PreprocessedSignal preprocess_recording(const PreprocessingConfig& config,
                                         const std::vector<std::string>& channels,
-                                        const eeg::Recording& recording) {
+                                        const eeg::Recording& recording,
+                                        const StopCheck& stop) {
   if (static_cast<std::size_t>(recording.samples.cols()) != recording.labels.size()) {
     throw std::invalid_argument("recording '" + recording.source + "': " +
                                 std::to_string(recording.samples.cols()) + " sample columns but " +
@@ -105,6 +109,9 @@ PreprocessedSignal preprocess_recording(const PreprocessingConfig& config,
   std::vector<double> out(static_cast<std::size_t>(n * pre.max_outputs_per_input()));
   Eigen::Index steps = 0;
   for (Eigen::Index i = 0; i < recording.samples.rows(); ++i) {
+    if (i % 4096 == 0 && stop.requested != nullptr && stop.requested()) {
+      StopCheck::throw_stopped("preprocessing recording '" + recording.source + "'");
+    }
     const int k = pre.push(recording.samples, i, out.data());
     for (int j = 0; j < k; ++j) {
       if (steps == staged.cols()) staged.conservativeResize(n, staged.cols() * 2);

@@ -13,6 +13,7 @@
 #include "decoder/bandpass_filter.h"
 #include "decoder/resampler.h"
 #include "decoder/spatial_filter.h"
+#include "decoder/stop_check.h"
 #include "eeg/recording.h"
 
 namespace mindstep::decoder {
@@ -31,7 +32,9 @@ class Preprocessor {
  public:
   /// channels: canonical labels the decoder uses, in model order; stream_labels: the stream's raw
   /// labels (any order or spelling). Throws std::invalid_argument listing channels the stream
-  /// lacks, and for invalid settings or rates (the band must lie below the input Nyquist rate).
+  /// lacks, and for invalid settings or rates (stream rate within eeg::kMinSampleRateHz ..
+  /// kMaxSampleRateHz, the band below the input Nyquist rate, at most eeg::kMaxChannels stream
+  /// channels), before any filter is designed.
   Preprocessor(const PreprocessingConfig& config, const std::vector<std::string>& channels,
                const std::vector<std::string>& stream_labels, double stream_rate_hz);
 
@@ -75,8 +78,10 @@ struct PreprocessedSignal {
   std::vector<double> time_s;
   double rate_hz = 0.0;
 };
+/// Polls `stop` every 4096 input samples (throws StopRequested).
 PreprocessedSignal preprocess_recording(const PreprocessingConfig& config,
                                         const std::vector<std::string>& channels,
-                                        const eeg::Recording& recording);
+                                        const eeg::Recording& recording,
+                                        const StopCheck& stop = {});
 
 }  // namespace mindstep::decoder

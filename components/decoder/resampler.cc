@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eeg/eeg_limits.h"
+
 namespace mindstep::decoder {
 namespace {
 
@@ -31,6 +33,12 @@ std::int64_t integer_rate(double rate, const char* what) {
   return static_cast<std::int64_t>(r);
 }
 
+RationalRatio checked_ratio(double in_rate_hz, double out_rate_hz) {
+  eeg::check_sample_rate(in_rate_hz, "resampler: input rate");
+  eeg::check_sample_rate(out_rate_hz, "resampler: output rate");
+  return reduced_ratio(in_rate_hz, out_rate_hz);
+}
+
 }  // namespace
 
 RationalRatio reduced_ratio(double in_rate_hz, double out_rate_hz) {
@@ -42,8 +50,8 @@ RationalRatio reduced_ratio(double in_rate_hz, double out_rate_hz) {
 
 Resampler::Resampler(const ResamplerConfig& config, double in_rate_hz, double out_rate_hz,
                      std::size_t n_channels)
-    : ratio_(reduced_ratio(in_rate_hz, out_rate_hz)), n_channels_(n_channels) {
-  if (n_channels == 0) throw std::invalid_argument("resampler: n_channels must be > 0");
+    : ratio_(checked_ratio(in_rate_hz, out_rate_hz)), n_channels_(n_channels) {
+  eeg::check_channel_count(n_channels, "resampler: n_channels");
   if (!(config.passband_fraction > 0 && config.passband_fraction < 1)) {
     throw std::invalid_argument("resampler: passband_fraction must be in (0, 1), got " +
                                 std::to_string(config.passband_fraction));
@@ -64,7 +72,17 @@ Resampler::Resampler(const ResamplerConfig& config, double in_rate_hz, double ou
   const double beta = a > 50 ? 0.1102 * (a - 8.7)
                              : (a >= 21 ? 0.5842 * std::pow(a - 21, 0.4) + 0.07886 * (a - 21) : 0.0);
   const double dw = 2.0 * pi * (f_stop - f_pass) / f_up;
-  std::size_t n_taps = static_cast<std::size_t>(std::ceil((a - 8.0) / (2.285 * dw))) + 1;
+  const double wanted_taps = std::ceil((a - 8.0) / (2.285 * dw)) + 1;
+  if (!(wanted_taps <= static_cast<double>(kMaxTaps))) {
+    std::ostringstream err;
+    err << "resampler: " << in_rate_hz << " Hz -> " << out_rate_hz << " Hz (ratio " << L << "/"
+        << M << ") with passband_fraction " << config.passband_fraction << " and attenuation_db "
+        << a << " needs a " << wanted_taps << "-tap anti-alias filter, more than the " << kMaxTaps
+        << " allowed (use a rate with a simpler ratio to the output rate, or a lower "
+           "passband_fraction or attenuation_db)";
+    throw std::invalid_argument(err.str());
+  }
+  std::size_t n_taps = static_cast<std::size_t>(wanted_taps);
   if (n_taps % 2 == 0) ++n_taps;  // odd length: integer delay at the up-sampled rate
   const double centre = 0.5 * static_cast<double>(n_taps - 1);
   const double fc = 0.5 * (f_pass + f_stop) / f_up;  // cycles per up-sampled sample

@@ -31,8 +31,13 @@ RationalRatio reduced_ratio(double in_rate_hz, double out_rate_hz);
 /// by delay_s(). Output m is produced when input sample floor(m * down / up) arrives.
 class Resampler {
  public:
-  /// Throws std::invalid_argument for invalid rates, n_channels == 0, passband_fraction outside
-  /// (0, 1) or attenuation_db outside [20, 200].
+  /// Most taps of the anti-alias prototype (32 MiB of coefficients): the length grows with the
+  /// up-sampling factor and as 1 / (1 - passband_fraction), and unbounded it reached 1e8 taps.
+  static constexpr std::size_t kMaxTaps = std::size_t{1} << 22;
+
+  /// Throws std::invalid_argument for rates outside eeg::kMinSampleRateHz .. kMaxSampleRateHz or
+  /// not an integer number of Hz, n_channels outside 1 .. eeg::kMaxChannels, passband_fraction
+  /// outside (0, 1), attenuation_db outside [20, 200], or a filter longer than kMaxTaps.
   Resampler(const ResamplerConfig& config, double in_rate_hz, double out_rate_hz,
             std::size_t n_channels);
 

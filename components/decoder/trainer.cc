@@ -55,7 +55,7 @@ std::string utc_now() {
 SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& features,
                                      const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
                                      std::size_t n, double lambda, double feature_scale,
-                                     const SolverConfig& config) {
+                                     const SolverConfig& config, const StopCheck& stop) {
   const Eigen::Index m = features.rows();
   const auto d = static_cast<Eigen::Index>(svec_size(n));
   if (features.cols() != d) {
@@ -87,6 +87,7 @@ SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& fe
     Eigen::VectorXd v = Eigen::VectorXd::Constant(d + 1, 1.0 / std::sqrt(static_cast<double>(d + 1)));
     Eigen::VectorXd av(m), u(d + 1);
     for (int it = 0; it < 30; ++it) {
+      stop.poll("estimating the step size of eq. 4");
       av.noalias() = features * v.head(d) * inv_s;
       av.array() += v(d);
       av.array() *= weights.array();
@@ -128,6 +129,7 @@ SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& fe
   const double residual0 = std::max(stationarity(ax, xw), 1e-300);
   std::size_t it = 0;
   for (; it < config.max_iterations; ++it) {
+    stop.poll("solving eq. 4");
     // Gradient of the smooth part at y.
     double fy = 0;
     for (Eigen::Index i = 0; i < m; ++i) {
@@ -261,7 +263,7 @@ DecoderModel train_on_dataset(const CovarianceDataset& ds, const std::vector<std
   const Eigen::VectorXd weights = Eigen::VectorXd::Constant(
       x.rows(), static_cast<double>(ds.config.sample_stride) / ds.config.covariance_window);
   const SolverResult sol =
-      solve_spectral_logistic(x, k, weights, n, config.lambda, scale, config.solver);
+      solve_spectral_logistic(x, k, weights, n, config.lambda, scale, config.solver, config.stop);
 
   DecoderModel model;
   model.channels = ds.channels;
@@ -316,11 +318,12 @@ CalibrationData prepare_calibration(const std::vector<eeg::Recording>& calibrati
   std::vector<PreprocessedSignal> signals;
   std::vector<CalibrationTrial> trials;
   for (std::size_t i = 0; i < calibration.size(); ++i) {
-    signals.push_back(preprocess_recording(config.preprocessing, channels, calibration[i]));
+    signals.push_back(
+        preprocess_recording(config.preprocessing, channels, calibration[i], config.stop));
     auto t = calibration_trials(calibration[i], config.labels, i);
     trials.insert(trials.end(), t.begin(), t.end());
   }
-  CovarianceDataset ds = build_dataset(signals, trials, channels, config.dataset);
+  CovarianceDataset ds = build_dataset(signals, trials, channels, config.dataset, config.stop);
   return {std::move(signals), std::move(ds)};
 }
 

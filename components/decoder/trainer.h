@@ -43,7 +43,8 @@ struct SolverResult {
 SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& features,
                                      const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
                                      std::size_t n, double lambda, double feature_scale,
-                                     const SolverConfig& config = {});
+                                     const SolverConfig& config = {},
+                                     const StopCheck& stop = {});
 
 struct TrainerConfig {
   /// Canonical labels to decode from; empty: every channel of the first calibration recording
@@ -60,6 +61,8 @@ struct TrainerConfig {
   /// paper's value.
   double lambda = 14.0;
   SolverConfig solver;
+  /// Not a configuration key: polled by preprocessing, dataset and solver (throws StopRequested).
+  StopCheck stop;
 };
 
 /// Throws std::invalid_argument naming the field.

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eeg/eeg_limits.h"
+
 namespace mindstep::eeg {
 namespace {
 
@@ -58,9 +60,20 @@ void design_butterworth(Biquad& q, double cutoff_hz, double fs, bool highpass) {
 }  // namespace
 
 void SyntheticEegConfig::validate() const {
-  require_positive("sample_rate_hz", sample_rate_hz);
+  // The generator's set-up loops over ~13 s of samples: at 1e12 Hz that never ended.
+  if (!(sample_rate_hz >= kMinSampleRateHz && sample_rate_hz <= kMaxSampleRateHz)) {
+    bad("sample_rate_hz", num(sample_rate_hz) + " Hz",
+        "an EEG sample rate in " + num(kMinSampleRateHz) + " .. " + num(kMaxSampleRateHz) + " Hz");
+  }
   if (labels.empty()) bad("labels", "[]", "at least one 10-10 electrode label");
-  if (background_sources < 1) bad("background_sources", std::to_string(background_sources), ">= 1");
+  if (labels.size() > kMaxChannels) {
+    bad("labels", std::to_string(labels.size()) + " labels", "at most " + std::to_string(kMaxChannels));
+  }
+  // Each source is a column of the electrode mixing matrix, updated every sample.
+  if (background_sources < 1 || background_sources > kMaxBackgroundSources) {
+    bad("background_sources", std::to_string(background_sources),
+        "1 .. " + std::to_string(kMaxBackgroundSources));
+  }
   require_finite_nonnegative("background_uV", background_uV);
   require_positive("background_spread_rad", background_spread_rad);
   require_below_nyquist("alpha_hz", alpha_hz, sample_rate_hz);

@@ -71,7 +71,11 @@ struct SyntheticEegConfig {
   double popping_uV = 150.0;     ///< size of a jump
   double popping_decay_s = 1.0;  ///< time constant of the jump's decay
 
-  /// Throws std::invalid_argument naming the field, its value and what was expected.
+  /// Most background sources (each costs a mixing column per sample).
+  static constexpr int kMaxBackgroundSources = 4096;
+
+  /// Throws std::invalid_argument naming the field, its value and what was expected; the sample
+  /// rate must lie in eeg::kMinSampleRateHz .. kMaxSampleRateHz, labels at most eeg::kMaxChannels.
   void validate() const;
 };
 

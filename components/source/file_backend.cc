@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "eeg/eeg_file_reader.h"
+#include "eeg/eeg_limits.h"
 #include "eeg/montage.h"
 
 namespace mindstep::source {
@@ -28,6 +29,15 @@ FileBackend::FileBackend(eeg::Recording recording, const FileBackendConfig& conf
 void FileBackend::init() {
   if (recording_.sample_rate_hz <= 0 || recording_.samples.rows() == 0 || recording_.samples.cols() == 0) {
     throw std::invalid_argument(recording_.source + ": recording has no samples");
+  }
+  // A recording built in memory has not been through the file reader's bounds.
+  eeg::check_sample_rate(recording_.sample_rate_hz, recording_.source + ": sample_rate_hz");
+  eeg::check_channel_count(static_cast<std::size_t>(recording_.samples.cols()),
+                           recording_.source + ": channels");
+  if (recording_.labels.size() != static_cast<std::size_t>(recording_.samples.cols())) {
+    throw std::invalid_argument(recording_.source + ": " + std::to_string(recording_.labels.size()) +
+                                " labels for " + std::to_string(recording_.samples.cols()) +
+                                " sample columns");
   }
   description_.kind = "file";
   description_.description = config_.path.filename().string();

@@ -144,7 +144,12 @@ int run(runtime::ComponentContext& ctx) {
     for (; !runtime::Shutdown::requested(); ++k) {
       if (cfg.realtime_from_s >= 0 && static_cast<double>(sample_index) / fs >= cfg.realtime_from_s) break;
       if (!publish_chunk(k)) break;
-      if (k % 16 == 15) chunk_writer.wait_for_acknowledgments(5.0);
+      // In slices, so that a stop request is seen within 0.1 s even when no reader acknowledges.
+      if (k % 16 == 15) {
+        for (int slice = 0; slice < 50 && !runtime::Shutdown::requested(); ++slice) {
+          if (chunk_writer.wait_for_acknowledgments(0.1)) break;
+        }
+      }
     }
     if (cfg.realtime_from_s >= 0 && !ended) spdlog::info("real time from stream time {:.2f} s", sample_index / fs);
   }
@@ -154,8 +159,11 @@ int run(runtime::ComponentContext& ctx) {
                                &ctx.health);
     loop.run([&](std::uint64_t i) { return publish_chunk(k + i); });
   }
-  chunk_writer.wait_for_acknowledgments(2.0);
-  marker_writer.wait_for_acknowledgments(2.0);
+  // Delivery of the last chunks is worth 2 s at the end of a stream, not after a stop request,
+  // when the process has a second to exit.
+  const double ack_wait_s = runtime::Shutdown::requested() ? 0.3 : 2.0;
+  chunk_writer.wait_for_acknowledgments(ack_wait_s);
+  marker_writer.wait_for_acknowledgments(ack_wait_s);
   spdlog::info("published {} samples ({:.1f} s) in {} chunks", sample_index, sample_index / fs,
                chunk_writer.written());
   if (ended && !cfg.exit_at_end) {

@@ -7,6 +7,8 @@ mindstep_add_test(decoder_unit_tests
   SOURCES
     bandpass_filter_test.cc
     resampler_test.cc
+    preprocessor_test.cc
+    stop_check_test.cc
     spatial_filter_test.cc
     covariance_recursion_test.cc
     logistic_output_test.cc

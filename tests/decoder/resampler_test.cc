@@ -1,6 +1,8 @@
 #include "decoder/resampler.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -89,6 +91,50 @@ TEST(Resampler, NoAliasingOfSeventyHertzTone) {
     rms = std::sqrt(rms / static_cast<double>(y.size() - start));
     EXPECT_LT(rms, std::sqrt(0.5) * 1e-3 * 1.5) << "fs=" << fs;
   }
+}
+
+// Kaiser's length formula (Oppenheim & Schafer 7.6), written out for the checks below.
+double kaiser_taps(double in_hz, double out_hz, const ResamplerConfig& c) {
+  const RationalRatio r = reduced_ratio(in_hz, out_hz);
+  const double f_stop = 0.5 * std::min(in_hz, out_hz);
+  const double dw = 2 * kPi * (f_stop - c.passband_fraction * f_stop) / (r.up * in_hz);
+  double n = std::ceil((c.attenuation_db - 8) / (2.285 * dw)) + 1;
+  if (std::fmod(n, 2.0) == 0) n += 1;
+  return n;
+}
+
+TEST(Resampler, FilterLengthIsBounded) {
+  // A prime rate just under the 100 kHz bound: up 128, down 99991, ~2.9e6 taps, still allowed.
+  const Resampler prime({}, 99991, 128, 1);
+  EXPECT_EQ(static_cast<double>(prime.n_taps()), kaiser_taps(99991, 128, {}));
+  EXPECT_LT(prime.n_taps(), Resampler::kMaxTaps);
+  // A passband edge a millionth below Nyquist asks ~1.2e8 taps: refused with the reason.
+  try {
+    Resampler({0.999999, 60}, 2048, 128, 1);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("2048 Hz -> 128 Hz (ratio 1/16) with passband_fraction 0.999999 and "
+                       "attenuation_db 60 needs a 1.15"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("-tap anti-alias filter, more than the 4194304 allowed"), std::string::npos)
+        << msg;
+    EXPECT_NEAR(kaiser_taps(2048, 128, {0.999999, 60}), 1.159e8, 0.001e8);
+  }
+}
+
+TEST(Resampler, RefusesRatesOutsideTheEegBounds) {
+  try {
+    Resampler({}, 1e9, 128, 1);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "resampler: input rate = 1e+09 Hz is not an EEG sample rate (expected 1 .. "
+                 "100000 Hz)");
+  }
+  EXPECT_THROW(Resampler({}, 2048, 0.5, 1), std::invalid_argument);
+  EXPECT_THROW(Resampler({}, 2048, 128, 5000), std::invalid_argument);  // > 4096 channels
 }
 
 TEST(Resampler, RejectsInvalidSettings) {

@@ -5,3 +5,4 @@ mindstep_add_test(eeg_cue_paradigm_test SOURCES cue_paradigm_test.cc LIBS mindst
 mindstep_add_test(eeg_intent_script_test SOURCES intent_script_test.cc LIBS mindstep_eeg)
 mindstep_add_test(eeg_synthetic_recording_test SOURCES synthetic_recording_test.cc LIBS mindstep_eeg)
 mindstep_add_test(eeg_random_test SOURCES random_test.cc LIBS mindstep_eeg)
+mindstep_add_test(eeg_limits_test SOURCES eeg_limits_test.cc LIBS mindstep_eeg)

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <sstream>
+#include <string>
+
 #include "common/config.h"
 #include "eeg/eeg_file_reader.h"
 #include "source/file_backend.h"
@@ -134,4 +138,56 @@ source:
   EXPECT_NEAR(*cfg.duration_s, script_start + 4.0, 1e-9);
   EXPECT_EQ(cfg.schedule.back().label, "intent:left");
   EXPECT_NEAR(cfg.schedule.back().start_s, script_start + 2.0, 1e-9);
+}
+
+// Found by fuzzing: at 1e12 Hz the synthetic subject's set-up loop ran ~1e13 iterations and the
+// process hung until SIGKILL. The bound is checked where the value enters the generator, so the
+// configuration reader and every other caller get the same message.
+TEST(SyntheticBackend, SampleRateOutsideTheEegBoundsIsRefused) {
+  for (const double fs : {1e12, 0.5, std::nan("")}) {
+    eeg::SyntheticEegConfig subject;
+    subject.sample_rate_hz = fs;
+    try {
+      source::SyntheticBackend backend(subject, {}, 1.0);
+      FAIL() << fs << " Hz accepted";
+    } catch (const std::invalid_argument& e) {
+      std::ostringstream expected;
+      expected << "SyntheticEegConfig.sample_rate_hz = " << fs
+               << " Hz (expected an EEG sample rate in 1 .. 100000 Hz)";
+      EXPECT_EQ(e.what(), expected.str());
+    }
+  }
+  auto root = common::ConfigNode::load_string("source:\n  synthetic:\n    subject:\n      sample_rate_hz: 1e12\n", "fuzz.yaml");
+  try {
+    (void)source::read_source_config(root);
+    FAIL() << "1e12 Hz accepted by the configuration";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("sample_rate_hz = 1e+12 Hz (expected an EEG sample rate in 1 "
+                                         ".. 100000 Hz)"),
+              std::string::npos)
+        << e.what();
+  }
+  eeg::SyntheticEegConfig subject;
+  subject.background_sources = 1000000000;
+  EXPECT_THROW(source::SyntheticBackend(subject, {}, 1.0), std::invalid_argument);
+}
+
+TEST(FileBackend, InMemoryRecordingOutsideTheBoundsIsRefused) {
+  eeg::Recording rec;
+  rec.source = "memory";
+  rec.sample_rate_hz = 1e9;
+  rec.labels = {"C3"};
+  rec.units = {"uV"};
+  rec.samples = Eigen::MatrixXd::Zero(4, 1);
+  try {
+    source::FileBackend backend(rec, {});
+    FAIL() << "1e9 Hz accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "memory: sample_rate_hz = 1e+09 Hz is not an EEG sample rate (expected 1 .. "
+                 "100000 Hz)");
+  }
+  rec.sample_rate_hz = 160;
+  rec.labels = {"C3", "C4"};
+  EXPECT_THROW(source::FileBackend(rec, {}), std::invalid_argument);
 }

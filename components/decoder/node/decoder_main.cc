@@ -256,7 +256,13 @@ class DecoderNode {
     spdlog::info("calibration: {:.1f} s of EEG, {} markers; training (lambda {})", rec.duration_s(),
                  rec.annotations.size(), cfg_.trainer.lambda);
     const auto t0 = common::monotonic_ns();
-    auto model = decoder::train({rec}, cfg_.trainer);
+    decoder::DecoderModel model;
+    try {
+      model = decoder::train({rec}, cfg_.trainer);
+    } catch (const decoder::StopRequested& e) {
+      spdlog::info("{}; no model", e.what());
+      return;
+    }
     model.training.source_files = {rec.source};
     spdlog::info("trained in {:.2f} s: {} + / {} - trials, training accuracy {:.3f}, rank {}",
                  (common::monotonic_ns() - t0) * 1e-9, model.training.n_plus_trials,
@@ -348,7 +354,10 @@ class DecoderNode {
 // "decoder.training" settings as the online process.
 std::vector<eeg::Recording> read_all(const std::vector<std::string>& files) {
   std::vector<eeg::Recording> out;
-  for (const auto& f : files) out.push_back(eeg::read_recording(f));
+  for (const auto& f : files) {
+    if (runtime::Shutdown::requested()) decoder::StopCheck::throw_stopped("reading " + f);
+    out.push_back(eeg::read_recording(f));
+  }
   return out;
 }
 
@@ -417,6 +426,7 @@ int main(int argc, char** argv) {
       [off](runtime::ComponentContext& ctx) {
         auto cfg = decoder::read_decoder_config(ctx.config, /*model_required=*/!(*off->train || *off->evaluate));
         ctx.config.finish();
+        cfg.trainer.stop.requested = &runtime::Shutdown::requested;
         if (*off->train) return train_files(cfg, off->inputs, off->output);
         if (*off->evaluate) return evaluate_files(cfg, off->inputs, off->folds, off->seed);
         DecoderNode node(ctx, std::move(cfg));
