@@ -17,6 +17,12 @@ if(TARGET mindstep-plant AND TARGET mindstep-hold)
   add_dependencies(plant_loopback_test mindstep-plant mindstep-hold)
 endif()
 
+if(TARGET mindstep-source)
+  mindstep_add_test(source_cli_test SOURCES source_cli_test.cc TIMEOUT 60)
+  target_compile_definitions(source_cli_test PRIVATE MINDSTEP_SOURCE_EXE="$<TARGET_FILE:mindstep-source>")
+  add_dependencies(source_cli_test mindstep-source)
+endif()
+
 if(TARGET mindstep-decoder)
   mindstep_add_test(decoder_cli_test SOURCES decoder_cli_test.cc LIBS mindstep_decoder TIMEOUT 120)
   target_compile_definitions(decoder_cli_test PRIVATE MINDSTEP_DECODER_EXE="$<TARGET_FILE:mindstep-decoder>")
