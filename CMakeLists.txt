@@ -8,6 +8,8 @@ endif()
 
 option(MINDSTEP_BUILD_TESTS "Build the test suite" ON)
 option(MINDSTEP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Adds input_fuzz_sanitized (tests/fuzz): the input readers rebuilt with ASan + UBSan and fuzzed.
+option(MINDSTEP_SANITIZE_INPUTS "Build the input fuzz test under AddressSanitizer + UBSan" OFF)
 # Developers working on a few components can restrict the build to them, e.g.
 # -DMINDSTEP_ONLY="common;runtime;idl" (empty: everything).
 set(MINDSTEP_ONLY "" CACHE STRING "Build only these components (and their tests); empty = all")

@@ -16,22 +16,31 @@ namespace {
   throw std::invalid_argument(s.str());
 }
 
+[[noreturn]] void bad_count(const std::string& field, int value, int max) {
+  throw std::invalid_argument("CueParadigmConfig." + field + " = " + std::to_string(value) +
+                              " (expected 1 .. " + std::to_string(max) + ")");
+}
+
 }  // namespace
 
 void CueParadigmConfig::validate() const {
-  if (sessions < 1) bad("sessions", sessions, ">= 1");
-  if (trials_per_class < 1) bad("trials_per_class", trials_per_class, ">= 1");
-  if (!std::isfinite(initial_rest_s) || initial_rest_s < 0)
-    bad("initial_rest_s", initial_rest_s, ">= 0");
-  if (!std::isfinite(cue_duration_s) || cue_duration_s <= 0)
-    bad("cue_duration_s", cue_duration_s, "> 0");
-  if (!std::isfinite(rest_duration_s) || rest_duration_s < 0)
-    bad("rest_duration_s", rest_duration_s, ">= 0");
-  if (!std::isfinite(rest_jitter_s) || rest_jitter_s < 0)
-    bad("rest_jitter_s", rest_jitter_s, ">= 0");
-  if (!std::isfinite(inter_session_rest_s) || inter_session_rest_s < 0) {
-    bad("inter_session_rest_s", inter_session_rest_s, ">= 0");
+  // The schedule holds every cue in memory: 99999999 sessions (found by fuzzing) never finished.
+  if (sessions < 1 || sessions > kMaxSessions) {
+    bad_count("sessions", sessions, kMaxSessions);
   }
+  if (trials_per_class < 1 || trials_per_class > kMaxTrialsPerClass) {
+    bad_count("trials_per_class", trials_per_class, kMaxTrialsPerClass);
+  }
+  const auto duration = [](const char* field, double v, bool zero_allowed) {
+    if (!(v >= 0 && v <= kMaxDurationS) || (!zero_allowed && v == 0)) {
+      bad(field, v, zero_allowed ? "0 .. 86400 s" : "> 0 and <= 86400 s");
+    }
+  };
+  duration("initial_rest_s", initial_rest_s, true);
+  duration("cue_duration_s", cue_duration_s, false);
+  duration("rest_duration_s", rest_duration_s, true);
+  duration("rest_jitter_s", rest_jitter_s, true);
+  duration("inter_session_rest_s", inter_session_rest_s, true);
 }
 
 CueParadigm::CueParadigm(const CueParadigmConfig& config) : config_(config) {

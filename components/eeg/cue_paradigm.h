@@ -21,7 +21,12 @@ struct CueParadigmConfig {
   double inter_session_rest_s = 30.0;  ///< pause between sessions
   std::uint64_t seed = 1;              ///< trial order and rest jitter
 
-  /// Throws std::invalid_argument naming the field, its value and what was expected.
+  static constexpr int kMaxSessions = 100;
+  static constexpr int kMaxTrialsPerClass = 1000;
+  static constexpr double kMaxDurationS = 86400.0;  ///< bound of every duration field, s
+
+  /// Throws std::invalid_argument naming the field, its value and what was expected (counts
+  /// within 1 .. kMax*, durations within 0 .. kMaxDurationS, cue_duration_s > 0; NaN fails).
   void validate() const;
 };
 

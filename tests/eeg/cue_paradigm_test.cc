@@ -105,3 +105,41 @@ TEST(CueParadigm, RejectsBadConfiguration) {
 
 }  // namespace
 }  // namespace mindstep::eeg
+
+namespace mindstep::eeg {
+namespace {
+
+// Found by fuzzing deploy/config/bmi_source.yaml: 99999999 sessions made the source's
+// configuration never finish loading. Counts and durations are bounded, NaN included.
+TEST(CueParadigm, CountsAndDurationsAreBounded) {
+  const auto error_of = [](const CueParadigmConfig& c) -> std::string {
+    try {
+      CueParadigm p(c);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  CueParadigmConfig c;
+  c.sessions = 99999999;
+  EXPECT_EQ(error_of(c), "CueParadigmConfig.sessions = 99999999 (expected 1 .. 100)");
+  c = {};
+  c.trials_per_class = 1001;
+  EXPECT_EQ(error_of(c), "CueParadigmConfig.trials_per_class = 1001 (expected 1 .. 1000)");
+  c = {};
+  c.inter_session_rest_s = 1e9;
+  EXPECT_EQ(error_of(c), "CueParadigmConfig.inter_session_rest_s = 1e+09 (expected 0 .. 86400 s)");
+  c = {};
+  c.rest_jitter_s = std::nan("");
+  EXPECT_EQ(error_of(c), "CueParadigmConfig.rest_jitter_s = nan (expected 0 .. 86400 s)");
+  c = {};
+  c.cue_duration_s = 0;
+  EXPECT_EQ(error_of(c), "CueParadigmConfig.cue_duration_s = 0 (expected > 0 and <= 86400 s)");
+  c = {};
+  c.sessions = 100;
+  c.trials_per_class = 1000;
+  EXPECT_EQ(error_of(c), "");  // the bounds themselves: 200000 trials
+}
+
+}  // namespace
+}  // namespace mindstep::eeg
