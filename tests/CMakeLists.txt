@@ -1,6 +1,6 @@
 # Helpers shared by all tests (locating ../shared, skipping with a message when it is absent).
 add_library(mindstep_test_support STATIC support/shared_data.cc support/shared_data.h
-  support/child_process.cc support/child_process.h)
+  support/child_process.cc support/child_process.h support/edf_writer.cc support/edf_writer.h)
 target_include_directories(mindstep_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(mindstep_test_support PRIVATE MINDSTEP_DEFAULT_SHARED_DIR="${MINDSTEP_SHARED_DIR}")
 target_link_libraries(mindstep_test_support PUBLIC GTest::gtest mindstep_options)
@@ -11,7 +11,7 @@ target_include_directories(mindstep_allocation_counter PUBLIC "${CMAKE_CURRENT_S
 target_link_libraries(mindstep_allocation_counter PRIVATE mindstep_options)
 
 foreach(component idl common runtime eeg decoder source qp robot plan dynamics plant controller planner launcher
-                  scripted_decoder integration)
+                  scripted_decoder integration fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt" AND
      (NOT MINDSTEP_ONLY OR component IN_LIST MINDSTEP_ONLY))
     add_subdirectory(${component})
