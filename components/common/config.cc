@@ -22,6 +22,37 @@ ConfigNode ConfigNode::load_file(const std::filesystem::path& file) {
 }
 
 ConfigNode ConfigNode::load_string(const std::string& text, const std::string& origin) {
+  return ConfigNode(parse_yaml(text, origin), origin, "");
+}
+
+namespace {
+
+// yaml-cpp keeps both entries of a key given twice and answers lookups with the first: a
+// deployment file's later correction would be silently ignored.
+void check_duplicate_keys(const YAML::Node& node, const std::string& origin, const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> lines;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<complex key>");
+      const std::string child = path.empty() ? key : path + "." + key;
+      const int line = kv.first.Mark().line + 1;
+      const auto [it, fresh] = lines.emplace(key, line);
+      if (!fresh) {
+        throw ConfigError(origin + ": " + child + ": duplicate key (lines " + std::to_string(it->second) +
+                          " and " + std::to_string(line) + ")");
+      }
+      check_duplicate_keys(kv.second, origin, child);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      check_duplicate_keys(node[i], origin, path + "[" + std::to_string(i) + "]");
+    }
+  }
+}
+
+}  // namespace
+
+YAML::Node parse_yaml(const std::string& text, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -29,11 +60,24 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::string& o
     throw ConfigError(origin + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
                       ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
-  return ConfigNode(root, origin, "");
+  check_duplicate_keys(root, origin, "");
+  return root;
 }
 
 bool ConfigNode::has(const std::string& key) const {
-  return node_ && node_.IsMap() && static_cast<bool>(node_[key]);
+  if (!node_ || !node_.IsMap()) return false;
+  const YAML::Node n = node_[key];
+  return n.IsDefined() && !n.IsNull();
+}
+
+bool ConfigNode::take(const std::string& key) {
+  known_.insert(key);
+  return has(key);
+}
+
+std::filesystem::path ConfigNode::resolve_input(const std::filesystem::path& p) const {
+  if (p.empty() || !p.is_relative() || file_.empty() || file_.front() == '<' || file_ == "cli") return p;
+  return std::filesystem::path(file_).parent_path() / p;
 }
 
 ConfigNode ConfigNode::child(const std::string& key) {
@@ -108,10 +152,16 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     chain.push_back(next);
   }
   YAML::Node v;
-  try {
-    v = YAML::Load(value);
-  } catch (const YAML::Exception&) {
-    v = YAML::Node(value);
+  if (value.empty()) {
+    // "key=" means "not set": yaml-cpp would read the empty text as null, which its string
+    // conversion turns into the word "null" (a plan file named "null").
+    v = YAML::Node(YAML::NodeType::Null);
+  } else {
+    try {
+      v = YAML::Load(value);
+    } catch (const YAML::Exception&) {
+      v = YAML::Node(value);
+    }
   }
   chain.back()[parts.back()] = v;
 }

@@ -33,7 +33,13 @@ class ConfigNode {
   /// Parses YAML text (for tests and for settings passed on the command line).
   static ConfigNode load_string(const std::string& text, const std::string& origin = "<string>");
 
+  /// The key is present with a value (a YAML null counts as absent: "not set, keep the default").
   bool has(const std::string& key) const;
+  /// Marks `key` as known (so finish() accepts it) and returns has(key).
+  bool take(const std::string& key);
+  /// An input path as written in this node's file: relative paths are taken from the file's
+  /// folder; as written when the node came from a string or the command line ("<...>", "cli").
+  std::filesystem::path resolve_input(const std::filesystem::path& p) const;
   bool empty() const { return !node_ || node_.IsNull(); }
 
   /// Reads an optional field: leaves `value` (its default) unchanged when the key is absent.
@@ -68,7 +74,12 @@ class ConfigNode {
   mutable std::set<std::string> known_;
 };
 
-/// Applies "a.b.c=value" overrides (from --set on the command line) onto a YAML tree.
+/// Parses YAML text strictly: a syntax error names the line and column, a key given twice in one
+/// mapping is an error naming its path and both lines. Throws ConfigError starting "<origin>: ".
+YAML::Node parse_yaml(const std::string& text, const std::string& origin);
+
+/// Applies "a.b.c=value" overrides (from --set on the command line) onto a YAML tree. An empty
+/// value ("a.b.c=") unsets the key: the configuration's default applies again.
 void apply_override(YAML::Node& root, const std::string& assignment);
 
 // ---- implementation of the templates ----
@@ -85,17 +96,13 @@ T ConfigNode::convert(const YAML::Node& n, const std::string& key) const {
 
 template <typename T>
 void ConfigNode::get(const std::string& key, T& value) {
-  known_.insert(key);
-  if (!node_ || !node_.IsMap()) return;
-  YAML::Node n = node_[key];
-  if (!n) return;
-  value = convert<T>(n, key);
+  if (!take(key)) return;
+  value = convert<T>(node_[key], key);
 }
 
 template <typename T>
 void ConfigNode::require(const std::string& key, T& value) {
-  known_.insert(key);
-  if (!node_ || !node_.IsMap() || !node_[key]) {
+  if (!take(key)) {
     throw ConfigError(where(key) + "missing required key");
   }
   value = convert<T>(node_[key], key);
