@@ -23,6 +23,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <charconv>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
@@ -237,13 +238,19 @@ T decode_scalar(const YAML::Node& n, const std::string& where, const Options<T>&
 template <class T>
 YAML::Node encode_scalar(const T& v, const Options<T>& o) {
   if constexpr (std::is_enum_v<T>) {
-    const auto* c = static_cast<const Choices<T>*>(o.choices);
-    for (const auto& [name, value] : c->names) {
-      if (value == v) return YAML::Node(name);
+    if (const auto* c = static_cast<const Choices<T>*>(o.choices)) {
+      for (const auto& [name, value] : c->names) {
+        if (value == v) return YAML::Node(name);
+      }
     }
     return YAML::Node(static_cast<long long>(v));
   } else if constexpr (std::is_same_v<T, std::filesystem::path>) {
     return YAML::Node(v.string());
+  } else if constexpr (std::is_floating_point_v<T>) {
+    // The shortest text that reads back to the same double ("0.7", not "0.69999999999999996").
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return YAML::Node(std::string(buf, r.ptr));
   } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
     // yaml-cpp writes (unsigned) char-sized integers as characters; widen everything.
     if constexpr (std::is_unsigned_v<T>) return YAML::Node(static_cast<unsigned long long>(v));
@@ -433,7 +440,7 @@ class DumpArchive {
       return map;
     } else if constexpr (IsFixedVector<T>::value) {
       YAML::Node seq(YAML::NodeType::Sequence);
-      for (int i = 0; i < T::RowsAtCompileTime; ++i) seq.push_back(value[i]);
+      for (int i = 0; i < T::RowsAtCompileTime; ++i) seq.push_back(encode_scalar<double>(value[i], {}));
       seq.SetStyle(YAML::EmitterStyle::Flow);
       return seq;
     } else {
@@ -489,10 +496,8 @@ class ListArchive {
       serialize_fields(&a, element);
       text_ += a.text_;
     } else {
-      DumpArchive d(YAML::Node(YAML::NodeType::Map));
-      d.Visit("v", &value);
       if constexpr (std::is_enum_v<T> || (IsOptional<T>::value && std::is_enum_v<typename IsOptional<T>::Element>)) {
-        // Enum names come from the Choices, which the plain dump above did not see.
+        // Enum names come from the Choices.
         using E = std::conditional_t<IsOptional<T>::value, typename IsOptional<T>::Element, T>;
         const auto* c = static_cast<const Choices<E>*>(o.choices);
         std::string doc = o.doc + " (" + (c ? c->describe() : std::string("?")) + ")";
@@ -507,6 +512,8 @@ class ListArchive {
         add_line(k, def, doc);
         return;
       }
+      DumpArchive d(YAML::Node(YAML::NodeType::Map));
+      d.Visit("v", &value);
       std::string def = "(unset)";
       if (d.node()["v"]) {
         YAML::Emitter e;

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "robot/yaml_reader.h"
+#include "common/config.h"
 
 namespace mindstep::controller {
 
@@ -51,7 +51,7 @@ Eigen::Isometry3d placement_pose(const robot::Scene& scene, const ContactPlaceme
 
 namespace {
 
-using robot::YamlNode;
+using common::YamlNode;
 
 TransitionType read_transition(const YamlNode& n) {
   const std::string word = n.as_string();

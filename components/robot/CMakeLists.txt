@@ -2,7 +2,6 @@
 find_package(tinyxml2 REQUIRED)  # urdfdom's own XML parser; used for URDF document order
 
 add_library(mindstep_robot STATIC
-  yaml_reader.cc
   contact_surface.cc
   robot_model.cc
   kinematics.cc
@@ -12,6 +11,6 @@ add_library(mindstep_robot STATIC
 target_include_directories(mindstep_robot PUBLIC ${PROJECT_SOURCE_DIR}/components)
 target_include_directories(mindstep_robot SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mindstep_robot
-  PUBLIC Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} fcl
+  PUBLIC mindstep_common Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} fcl
   PRIVATE tinyxml2::tinyxml2 mindstep_options)
 set_target_properties(mindstep_robot PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,9 +3,11 @@
 #include <set>
 #include <stdexcept>
 
-#include "robot/yaml_reader.h"
+#include "common/config.h"
 
 namespace mindstep::robot {
+
+using common::YamlNode;
 
 std::array<Eigen::Vector3d, 4> ContactSurface::corners_in_frame() const {
   return {pose * Eigen::Vector3d(-half_x, -half_y, 0.0),

@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
-namespace mindstep::robot {
-
+namespace mindstep::common {
 class YamlNode;
+}
+
+namespace mindstep::robot {
 
 /// A rectangle attached to a frame (robot link or scene body). The surface frame has its origin at
 /// the rectangle centre and its z axis along the outward normal (pointing out of the link/body);
@@ -32,7 +34,7 @@ struct ContactSurface {
 /// Reads one surface map {name, <frame_key>, pose, half_x, half_y[, friction]}. `frame_key` is
 /// "link" for robot surfaces and "body" for scene surfaces; friction is accepted (and required)
 /// only when `with_friction`. Throws naming the file and the element.
-ContactSurface read_surface(const YamlNode& node, const char* frame_key, bool with_friction);
+ContactSurface read_surface(const common::YamlNode& node, const char* frame_key, bool with_friction);
 
 /// Reads a robot surface file: a map with the single key `surfaces`, a list of robot surfaces
 /// (frame key `link`). Link names are checked by the robot loader, not here.

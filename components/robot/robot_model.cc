@@ -11,9 +11,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "robot/yaml_reader.h"
+#include "common/config.h"
 
 namespace mindstep::robot {
+
+using common::YamlNode;
 namespace {
 
 std::string read_text(const std::filesystem::path& file, const std::string& what) {

@@ -6,9 +6,11 @@
 #include <set>
 #include <stdexcept>
 
-#include "robot/yaml_reader.h"
+#include "common/config.h"
 
 namespace mindstep::robot {
+
+using common::YamlNode;
 
 const SceneBody& Scene::body(const std::string& body_name) const {
   for (const SceneBody& b : bodies) {

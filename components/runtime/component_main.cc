@@ -2,29 +2,50 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <exception>
 
+#include "common/config_archive.h"
 #include "common/logging.h"
 #include "runtime/shutdown.h"
 
 namespace mindstep::runtime {
 
+namespace {
+
+// DdsSettings lives in the participant header, which knows nothing of files.
+template <class Archive>
+void Serialize(Archive* a, DdsSettings& s) {
+  a->Visit("domain_id", &s.domain_id, "DDS domain (--domain overrides)", common::Range::between(0, 232));
+  // Relative paths in a file are relative to that file, so deployments can move as a folder.
+  a->Visit("qos_file", &s.qos_file, "QoS profiles XML; empty: the installed default (--qos overrides)",
+           common::InputPath{});
+}
+
+}  // namespace
+
 DdsSettings read_dds_settings(common::ConfigNode& root) {
   DdsSettings s;
-  common::ConfigNode dds = root.child("dds");
-  dds.get("domain_id", s.domain_id);
-  std::string qos;
-  dds.get("qos_file", qos);
-  if (!qos.empty()) {
-    std::filesystem::path p(qos);
-    // Relative paths in a file are relative to that file, so deployments can move as a folder.
-    if (p.is_relative() && dds.file() != "<string>" && dds.file() != "cli") {
-      p = std::filesystem::path(dds.file()).parent_path() / p;
-    }
-    s.qos_file = p;
-  }
-  dds.finish();
+  common::load_fields(root.child("dds"), [&](auto* a) { Serialize(a, s); });
   return s;
+}
+
+std::string dds_settings_keys() {
+  return common::list_fields("dds", [](auto* a) {
+    DdsSettings s;
+    Serialize(a, s);
+  });
+}
+
+YAML::Node dump_dds_settings(const DdsSettings& settings) {
+  DdsSettings s = settings;
+  return common::dump_fields([&](auto* a) { Serialize(a, s); });
+}
+
+std::string config_summary_line(const YAML::Node& effective) {
+  YAML::Emitter e;
+  e << YAML::Flow << effective;
+  return std::string("config: ") + e.c_str();
 }
 
 int run_component(const ComponentMain& component, int argc, char** argv) {
@@ -39,6 +60,15 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
   app.add_option("--domain", domain, "DDS domain id (overrides dds.domain_id)");
   app.add_option("--qos", qos_file, "QoS profiles XML (overrides dds.qos_file)");
+  bool print_config = false;
+  if (component.effective_config) {
+    app.add_flag("--print-config", print_config,
+                 "print the effective configuration (file, then --set) as YAML and exit");
+  }
+  if (component.config_keys) {
+    app.footer("Configuration keys (section.key = default; --set section.key= restores the default):\n" +
+               component.config_keys() + dds_settings_keys());
+  }
   if (component.add_options) component.add_options(app);
   try {
     app.parse(argc, argv);
@@ -67,6 +97,18 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
     ComponentContext ctx{component.name, config, read_dds_settings(config), health};
     if (domain >= 0) ctx.dds.domain_id = domain;
     if (!qos_file.empty()) ctx.dds.qos_file = qos_file;
+    if (component.effective_config) {
+      // A fresh view of the same tree: the body's own reading must still see every key unread.
+      common::ConfigNode fresh(root, origin, "");
+      YAML::Node effective = component.effective_config(fresh);
+      effective["dds"] = dump_dds_settings(ctx.dds);
+      const std::string text = common::to_yaml_text(effective);
+      if (print_config) {
+        std::fputs(text.c_str(), stdout);
+        return 0;
+      }
+      spdlog::debug("effective configuration:\n{}", text);
+    }
     Shutdown::install_signal_handlers();
     const int rc = component.body(ctx);
     spdlog::info("stopped (exit code {})", rc);

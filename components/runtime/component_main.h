@@ -1,6 +1,6 @@
 #pragma once
 // The one skeleton every component process uses: parse the command line (--config, --set,
-// --log-level, --domain, --qos), load the configuration strictly, install the signal handlers,
+// --log-level, --domain, --qos, --print-config), load the configuration strictly, install the signal handlers,
 // call the component's body, and map failures to exit codes:
 //   0  stopped cleanly      2  configuration error (bad file, key, value; message names it)
 //   1  runtime failure      3  bad command line
@@ -32,11 +32,28 @@ struct ComponentMain {
   std::function<void(CLI::App&)> add_options;
   /// Configures and runs until Shutdown::requested(); returns the exit code.
   std::function<int(ComponentContext&)> body;
+  /// Every key of the component's section with its default and doc string, listed by --help
+  /// (optional; common::list_fields over the section's Serialize).
+  std::function<std::string()> config_keys = nullptr;
+  /// Reads the component's section and returns it as YAML, `{<section>: {...}}` (optional): the
+  /// effective configuration, logged at debug level before the body runs and printed by
+  /// --print-config (which then exits 0 without running the body).
+  std::function<YAML::Node(common::ConfigNode&)> effective_config = nullptr;
 };
 
 int run_component(const ComponentMain& component, int argc, char** argv);
 
 /// Reads the "dds" section (domain_id, qos_file) of a configuration.
 DdsSettings read_dds_settings(common::ConfigNode& root);
+
+/// Every key of the "dds" section with its default and doc string.
+std::string dds_settings_keys();
+
+/// The "dds" section's fields as YAML.
+YAML::Node dump_dds_settings(const DdsSettings& settings);
+
+/// The effective configuration of a run as one line of flow-style YAML, for run summaries of
+/// "key: value" lines: `config: {controller: {...}, dds: {...}}`.
+std::string config_summary_line(const YAML::Node& effective);
 
 }  // namespace mindstep::runtime

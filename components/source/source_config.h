@@ -1,5 +1,7 @@
 #pragma once
-// Configuration of the signal source process (YAML section "source"), read strictly.
+// Configuration of the signal source process (YAML section "source"), read strictly; its fields
+// are declared once, in the Serialize functions below (loading, --help and the dump come from
+// them).
 
 #include <filesystem>
 #include <memory>
@@ -7,14 +9,88 @@
 #include <string>
 
 #include "common/config.h"
+#include "common/config_archive.h"
+#include "eeg/cue_paradigm.h"
 #include "eeg/synthetic_eeg.h"
 #include "source/eeg_backend.h"
 #include "source/file_backend.h"
 #include "source/intent_schedule.h"
 
+namespace mindstep::eeg {
+
+/// `source.synthetic.subject`: the synthetic user's EEG.
+template <class Archive>
+void Serialize(Archive* a, SyntheticEegConfig& c) {
+  a->Visit("sample_rate_hz", &c.sample_rate_hz, "sample rate, Hz");
+  a->Visit("labels", &c.labels, "10-10 labels, output column order");
+  a->Visit("seed", &c.seed, "random seed of the subject");
+  a->Visit("background_sources", &c.background_sources, "pink-noise cortical patches");
+  a->Visit("background_uV", &c.background_uV, "background RMS per electrode, uV");
+  a->Visit("background_spread_rad", &c.background_spread_rad, "spatial kernel width of a patch, rad");
+  a->Visit("alpha_hz", &c.alpha_hz, "alpha rhythm frequency, Hz");
+  a->Visit("alpha_uV", &c.alpha_uV, "alpha amplitude, uV");
+  a->Visit("mu_hz", &c.mu_hz, "mu rhythm frequency, Hz");
+  a->Visit("mu_uV", &c.mu_uV, "mu amplitude, uV");
+  a->Visit("beta_hz", &c.beta_hz, "beta rhythm frequency, Hz");
+  a->Visit("beta_uV", &c.beta_uV, "beta amplitude, uV");
+  a->Visit("rhythm_bandwidth_hz", &c.rhythm_bandwidth_hz, "-3 dB width of each rhythm generator, Hz");
+  a->Visit("rhythm_spread_rad", &c.rhythm_spread_rad, "spatial kernel width of the rhythm generators, rad");
+  a->Visit("erd_depth", &c.erd_depth, "contralateral mu/beta amplitude removed by imagery, 0..1");
+  a->Visit("ers_fraction", &c.ers_fraction, "ipsilateral amplitude increase");
+  a->Visit("erd_time_constant_s", &c.erd_time_constant_s, "onset/offset time constant of ERD/ERS, s");
+  a->Visit("sensor_noise_uV", &c.sensor_noise_uV, "white noise per electrode, RMS uV");
+  a->Visit("blink_rate_per_min", &c.blink_rate_per_min, "eye blinks per minute");
+  a->Visit("blink_uV", &c.blink_uV, "blink peak at Fpz, uV");
+  a->Visit("blink_duration_s", &c.blink_duration_s, "blink duration, s");
+  a->Visit("emg_burst_rate_per_min", &c.emg_burst_rate_per_min, "EMG bursts per minute");
+  a->Visit("emg_uV", &c.emg_uV, "EMG RMS at T7/T8 during a burst, uV");
+  a->Visit("emg_burst_duration_s", &c.emg_burst_duration_s, "EMG burst duration, s");
+  a->Visit("line_noise_uV", &c.line_noise_uV, "line noise amplitude (peak), uV");
+  a->Visit("line_hz", &c.line_hz, "line frequency, Hz");
+  a->Visit("flat_channel", &c.flat_channel, "label of a channel that outputs 0, or empty");
+  a->Visit("popping_channel", &c.popping_channel, "label of an electrode with random DC jumps, or empty");
+  a->Visit("popping_rate_per_min", &c.popping_rate_per_min, "DC jumps per minute");
+  a->Visit("popping_uV", &c.popping_uV, "size of a DC jump, uV");
+  a->Visit("popping_decay_s", &c.popping_decay_s, "time constant of a jump's decay, s");
+}
+
+/// `source.synthetic.calibration`: the cued paradigm streamed first.
+template <class Archive>
+void Serialize(Archive* a, CueParadigmConfig& c) {
+  a->Visit("sessions", &c.sessions, "sessions");
+  a->Visit("trials_per_class", &c.trials_per_class, "trials per session of each of left and right");
+  a->Visit("initial_rest_s", &c.initial_rest_s, "rest before the first cue of a session, s");
+  a->Visit("cue_duration_s", &c.cue_duration_s, "imagery period of a trial, s");
+  a->Visit("rest_duration_s", &c.rest_duration_s, "minimum rest after a trial, s");
+  a->Visit("rest_jitter_s", &c.rest_jitter_s, "plus a uniform random rest in [0, jitter), s");
+  a->Visit("inter_session_rest_s", &c.inter_session_rest_s, "pause between sessions, s");
+  a->Visit("seed", &c.seed, "seed of the trial order and the rest jitter");
+}
+
+}  // namespace mindstep::eeg
+
 namespace mindstep::source {
 
 enum class Pace { RealTime, Fast };
+
+inline const common::Choices<Pace> kPaces{{{"realtime", Pace::RealTime}, {"fast", Pace::Fast}}};
+
+/// `source.file`: replay of a recording.
+template <class Archive>
+void Serialize(Archive* a, FileBackendConfig& f) {
+  a->Visit("path", &f.path, "EDF/BDF/GDF recording (the file backend needs it)", common::InputPath{});
+  a->Visit("loop", &f.loop, "start again at the end");
+  a->Visit("class_labels", &f.class_labels, "annotation text -> rest, left or right");
+}
+
+/// The synthetic stream's schedule as written: calibration, then the intent script, then rest.
+struct SyntheticSchedule {
+  std::optional<eeg::CueParadigmConfig> calibration;  ///< absent: no calibration
+  bool realtime_after_calibration = false;            ///< pace fast: real time after it
+  std::string script;                                 ///< intent script text
+  std::filesystem::path script_file;                  ///< or the script in a file
+  double duration_s = 0.0;                            ///< 0: end of the schedule, or endless
+};
 
 struct SourceConfig {
   std::string stream_id = "eeg";
@@ -30,11 +106,36 @@ struct SourceConfig {
 
   // synthetic backend
   eeg::SyntheticEegConfig subject;
+  SyntheticSchedule synthetic;          ///< as written; schedule and duration_s are made from it
   std::vector<IntentSegment> schedule;  ///< calibration cues then script segments
   std::optional<double> duration_s;     ///< end of the synthetic stream (nullopt: endless)
 
   // file backend
   FileBackendConfig file;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using common::Range;
+    a->Visit(MINDSTEP_NVP(stream_id), "name of the EEG stream");
+    a->Visit(MINDSTEP_NVP(backend), "synthetic or file");
+    a->Visit(MINDSTEP_NVP(chunk_duration_s), "chunk length, s", Range::above_at_most(0, 1));
+    a->Visit(MINDSTEP_NVP(pace), "real time, or as fast as the readers take it", kPaces);
+    a->Visit(MINDSTEP_NVP(realtime_from_s), "pace fast: real time from this stream time on, s; negative: never");
+    a->Visit(MINDSTEP_NVP(wait_for_readers), "chunk readers to wait for before streaming", Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(wait_timeout_s), "give up waiting for readers after this long, s");
+    a->Visit(MINDSTEP_NVP(exit_at_end), "exit when a finite source ends (else idle until stopped)");
+    a->Section("synthetic", "synthetic backend", [&](auto* s) {
+      s->Visit("subject", &subject, "the synthetic subject");
+      s->Visit("calibration", &synthetic.calibration, "cued calibration streamed first");
+      s->Visit("realtime_after_calibration", &synthetic.realtime_after_calibration,
+               "pace fast: real time after the calibration");
+      s->Visit("script", &synthetic.script, "intent script after the calibration (or script_file)");
+      s->Visit("script_file", &synthetic.script_file, "intent script file (or script)", common::InputPath{});
+      s->Visit("duration_s", &synthetic.duration_s, "end of the stream, s; 0: end of the schedule, or endless",
+               Range::at_least(0).expect(">= 0 (0: end of the schedule, or endless)"));
+    });
+    a->Visit(MINDSTEP_NVP(file), "file backend");
+  }
 };
 
 /// Reads section "source" (and calls finish() on it). Relative paths are resolved against the
@@ -43,6 +144,12 @@ SourceConfig read_source_config(common::ConfigNode& root);
 
 /// Reads a synthetic subject mapping (keys = SyntheticEegConfig fields).
 eeg::SyntheticEegConfig read_subject(common::ConfigNode node);
+
+/// Every key of the `source:` section with its default and doc string (for --help).
+std::string source_config_keys();
+
+/// The effective `source:` section as YAML, `{source: {...}}`.
+YAML::Node dump_source_config(const SourceConfig& config);
 
 /// The backend the configuration asks for.
 std::unique_ptr<EegBackend> make_backend(const SourceConfig& config);

@@ -170,5 +170,9 @@ int run(runtime::ComponentContext& ctx) {
 
 int main(int argc, char** argv) {
   runtime::ComponentMain main{"source", "EEG signal source: synthetic motor imagery or file replay", {}, run};
+  main.config_keys = source::source_config_keys;
+  main.effective_config = [](common::ConfigNode& root) {
+    return source::dump_source_config(source::read_source_config(root));
+  };
   return runtime::run_component(main, argc, argv);
 }

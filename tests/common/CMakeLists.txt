@@ -1,3 +1,4 @@
 mindstep_add_test(config_test SOURCES config_test.cc LIBS mindstep_common)
 mindstep_add_test(running_stats_test SOURCES running_stats_test.cc LIBS mindstep_common)
 mindstep_add_test(config_archive_test SOURCES config_archive_test.cc LIBS mindstep_common)
+mindstep_add_test(yaml_node_test SOURCES yaml_node_test.cc LIBS mindstep_common GTest::gmock)

@@ -64,3 +64,7 @@ if(TARGET mindstep_plant AND TARGET mindstep_qp)
     SOURCES scene_collision_dampers_allocation_test.cc
     LIBS mindstep_controller mindstep_allocation_counter fcl)
 endif()
+if(TARGET mindstep_controller_node)
+  mindstep_add_test(controller_node_config_test SOURCES controller_node_config_test.cc
+    LIBS mindstep_controller_node)
+endif()

@@ -36,3 +36,6 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/components/eeg/synthetic_eeg.cc")
     LIBS mindstep_decoder
     TIMEOUT 120)
 endif()
+if(TARGET mindstep_decoder_node)
+  mindstep_add_test(decoder_config_test SOURCES decoder_config_test.cc LIBS mindstep_decoder_node)
+endif()

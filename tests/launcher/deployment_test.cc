@@ -59,6 +59,29 @@ TEST(Deployment, ErrorsNameFileAndKey) {
                 .find("nothere.yaml does not exist"),
             std::string::npos);
   EXPECT_NE(error_of("deployment: {name: t, domain_id: 300, components: [{name: a, executable: x}]}")
-                .find("deployment.domain_id: expected 0..232"),
+                .find("deployment.domain_id: '300': expected 0..232"),
+            std::string::npos);
+}
+
+TEST(Deployment, EveryShippedDeploymentLoadsAndMisspeltKeysNameTheirPath) {
+  for (const char* name : {"bmi_demo.yaml", "figure9.yaml", "stair_climb.yaml"}) {
+    const auto d = launcher::load_deployment(test::source_dir() / "deploy" / name);
+    EXPECT_FALSE(d.components.empty()) << name;
+    for (const auto& c : d.components) {
+      if (!c.config.empty()) EXPECT_TRUE(std::filesystem::exists(c.config)) << name << ": " << c.config;
+    }
+  }
+  const auto fig9 = launcher::load_deployment(test::source_dir() / "deploy/figure9.yaml");
+  EXPECT_EQ(fig9.domain_id, 29);
+  EXPECT_EQ(fig9.max_duration_s, 600.0);
+  ASSERT_EQ(fig9.components.size(), 3u);
+  EXPECT_EQ(fig9.components[2].executable, "mindstep-controller");
+  EXPECT_EQ(fig9.components[2].start_delay_s, 0.5);
+  EXPECT_TRUE(fig9.components[2].ends_run);
+  EXPECT_NE(error_of("deployment: {name: t, stop_timeout: 3, components: [{name: a, executable: x}]}")
+                .find("d.yaml: deployment.stop_timeout: unknown key (expected one of: "),
+            std::string::npos);
+  EXPECT_NE(error_of("deployment: {name: t, stop_timeout_s: .nan, components: [{name: a, executable: x}]}")
+                .find("d.yaml: deployment.stop_timeout_s: '.nan': expected > 0"),
             std::string::npos);
 }

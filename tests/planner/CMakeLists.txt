@@ -26,3 +26,7 @@ if(TARGET mindstep-planner)
     MINDSTEP_PLANNER_EXE="$<TARGET_FILE:mindstep-planner>")
   add_dependencies(planner_process_test mindstep-planner)
 endif()
+
+if(TARGET mindstep_planner_node)
+  mindstep_add_test(planner_node_config_test SOURCES planner_node_config_test.cc LIBS mindstep_planner_node)
+endif()

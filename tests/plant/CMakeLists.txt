@@ -16,3 +16,6 @@ mindstep_add_test(plant_contact_model_test SOURCES contact_model_test.cc
                   LIBS mindstep_plant_test_support TIMEOUT 120)
 mindstep_add_test(plant_external_push_test SOURCES external_push_test.cc
                   LIBS mindstep_plant_test_support GTest::gmock TIMEOUT 120)
+if(TARGET mindstep_plant_node)
+  mindstep_add_test(plant_node_config_test SOURCES plant_node_config_test.cc LIBS mindstep_plant_node)
+endif()

@@ -1,7 +1,6 @@
 # Tests of the robot model, its generator, kinematics, scenes and the third-party JVRC-1 URDF.
 find_package(tinyxml2 REQUIRED)
 
-mindstep_add_test(robot_yaml_reader_test SOURCES yaml_reader_test.cc LIBS mindstep_robot GTest::gmock)
 mindstep_add_test(robot_model_test SOURCES robot_model_test.cc LIBS mindstep_robot GTest::gmock)
 mindstep_add_test(robot_kinematics_test SOURCES kinematics_test.cc LIBS mindstep_robot GTest::gmock)
 mindstep_add_test(robot_collision_geometry_test SOURCES collision_geometry_test.cc

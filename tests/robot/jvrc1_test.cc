@@ -9,7 +9,7 @@
 #include "robot/collision_geometry.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
-#include "robot/yaml_reader.h"
+#include "common/config.h"
 #include "support/shared_data.h"
 
 namespace mindstep::robot {
@@ -32,7 +32,7 @@ ContactSurface sole_from_rsdf(const std::filesystem::path& rsdf, const std::stri
   out.pose.setIdentity();
   out.pose.translation() = xyz;
   out.pose.linear() =
-      rotation_from_rpy(rpy) *
+      common::rotation_from_rpy(rpy) *
       Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = Eigen::Vector2d::Constant(-1e9);
   for (const tinyxml2::XMLElement* p = s->FirstChildElement("points")->FirstChildElement("point");

@@ -89,9 +89,9 @@ TEST(ScriptedDecoderConfig, ErrorsNameFileRuleFieldAndValue) {
   EXPECT_EQ(error_of("scripted_decoder: {rules: [{on: stall, command: 1}]}"),
             "sd.yaml: scripted_decoder.rules[0].count: missing required key");
   EXPECT_EQ(error_of("scripted_decoder: {rules: [{on: stall, command: up, count: 2}]}"),
-            "sd.yaml: scripted_decoder.rules[0].command: cannot convert 'up' to the expected type");
+            "sd.yaml: scripted_decoder.rules[0].command: cannot convert 'up' to an integer");
   EXPECT_EQ(error_of("scripted_decoder: {rules: [{on: stall, command: 1, count: 2.5}]}"),
-            "sd.yaml: scripted_decoder.rules[0].count: cannot convert '2.5' to the expected type");
+            "sd.yaml: scripted_decoder.rules[0].count: cannot convert '2.5' to an integer");
   EXPECT_NE(error_of("scripted_decoder: {rules: [{on: stall, command: 1, count: 2, cout: 3}]}")
                 .find("sd.yaml: scripted_decoder.rules[0].cout: unknown key"),
             std::string::npos);
@@ -120,6 +120,35 @@ TEST(ScriptedDecoderConfig, TheFigureNineDeploymentConfigReads) {
   EXPECT_EQ(c.rules[0].command, +1);
   EXPECT_EQ(c.rules[0].count, 32);
   EXPECT_GT(c.max_duration_s, 0.0);  // a deployment must not be able to run forever
+}
+
+TEST(ScriptedDecoderConfig, TheDumpReadsBackToTheSameRules) {
+  const auto c = read(R"(
+scripted_decoder:
+  rules:
+    - {on: stall, command: +1, count: 32}
+    - {at_s: 5.25, command: -1, count: 4}
+  max_duration_s: 300
+)");
+  const std::string text = common::to_yaml_text(dump_scripted_decoder_config(c));
+  const auto r = read(text);
+  ASSERT_EQ(r.rules.size(), 2u) << text;
+  EXPECT_EQ(r.rules[0].trigger, Trigger::kOnStall);
+  EXPECT_EQ(r.rules[1].trigger, Trigger::kAtTime);
+  EXPECT_EQ(r.rules[1].at_s, 5.25);
+  EXPECT_EQ(r.rules[1].command, -1);
+  EXPECT_EQ(r.max_duration_s, 300.0);
+  EXPECT_EQ(common::to_yaml_text(dump_scripted_decoder_config(r)), text);
+  // A required key has no default to show.
+  EXPECT_NE(scripted_decoder_config_keys().find("  scripted_decoder.rules[].count    "), std::string::npos)
+      << scripted_decoder_config_keys();
+  EXPECT_NE(scripted_decoder_config_keys().find("commands queued, one per tick (required) (>= 1)"), std::string::npos)
+      << scripted_decoder_config_keys();
+}
+
+TEST(ScriptedDecoderConfig, ADuplicateRuleKeyIsAnError) {
+  EXPECT_EQ(error_of("scripted_decoder: {rules: [{on: stall, command: 1, count: 2, count: 3}]}"),
+            "sd.yaml: scripted_decoder.rules[0].count: duplicate key (lines 1 and 1)");
 }
 
 }  // namespace

@@ -1,1 +1,2 @@
 mindstep_add_test(source_backend_test SOURCES source_backend_test.cc LIBS mindstep_source)
+mindstep_add_test(source_config_test SOURCES source_config_test.cc LIBS mindstep_source)

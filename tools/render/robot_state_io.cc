@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "robot/yaml_reader.h"
+#include "common/config.h"
 
 namespace mindstep::render {
 
@@ -18,12 +18,12 @@ bool has_limits(const robot::JointInfo& joint) {
 }
 
 // Sets q[joint] from a YAML map {joint: value}, checking names and limits.
-void apply_joint_map(const robot::YamlNode& map, const robot::RobotModel& robot, Eigen::VectorXd& q,
+void apply_joint_map(const common::YamlNode& map, const robot::RobotModel& robot, Eigen::VectorXd& q,
                      std::vector<bool>* seen) {
   if (!map.is_map()) map.fail("expected a map {joint: rad}");
   for (auto it = map.node().begin(); it != map.node().end(); ++it) {
     const std::string name = it->first.as<std::string>();
-    const robot::YamlNode value(it->second, map.file(), map.path() + "." + name);
+    const common::YamlNode value(it->second, map.file(), map.path() + "." + name);
     std::size_t index = 0;
     try {
       index = robot.actuated_index(name);
@@ -89,12 +89,12 @@ Eigen::VectorXd named_posture(const std::string& name, const robot::RobotModel& 
 
 RobotState load_state_yaml(const std::filesystem::path& file, const robot::RobotModel& robot,
                            const robot::KinematicTree& tree, const RobotState& fallback) {
-  const robot::YamlNode root = robot::YamlNode::load_file(file);
+  const common::YamlNode root = common::YamlNode::load_file(file);
   root.expect_map({"base_pose", "posture", "joints"});
   RobotState state = fallback;
   if (root.has("base_pose")) state.base_pose = root.at("base_pose").as_pose();
   if (root.has("posture")) {
-    const robot::YamlNode posture = root.at("posture");
+    const common::YamlNode posture = root.at("posture");
     if (posture.is_scalar()) {
       try {
         state.q = named_posture(posture.as_string(), robot, tree);

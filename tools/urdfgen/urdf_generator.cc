@@ -9,12 +9,12 @@
 #include <stdexcept>
 #include <vector>
 
-#include "robot/yaml_reader.h"
+#include "common/config.h"
 
 namespace mindstep::urdfgen {
 namespace {
 
-using robot::YamlNode;
+using common::YamlNode;
 
 // Shortest decimal text that reads back to the same double; "-0" is written as "0".
 std::string num(double v) {

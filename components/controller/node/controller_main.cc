@@ -78,7 +78,7 @@ struct Summary {
 void write_summary(const std::filesystem::path& file, const Summary& s,
                    const controller::WholeBodyControllerOutput& out, const Eigen::Vector3d& com,
                    const std::vector<std::string>& surfaces,
-                   const std::vector<Eigen::Vector3d>& surface_positions) {
+                   const std::vector<Eigen::Vector3d>& surface_positions, const std::string& config_line) {
   FILE* f = std::fopen(file.c_str(), "w");
   if (f == nullptr) throw std::runtime_error(file.string() + ": cannot write the run summary");
   std::fprintf(f, "outcome: %s\ndone_time: %.6f\nend_time: %.6f\nplan_state: %d\n", s.outcome.c_str(),
@@ -97,6 +97,7 @@ void write_summary(const std::filesystem::path& file, const Summary& s,
     std::fprintf(f, "surface_%s: [%.9g, %.9g, %.9g]\n", surfaces[i].c_str(), p.x(), p.y(), p.z());
   }
   if (!s.stall_report.empty()) std::fprintf(f, "stall: \"%s\"\n", s.stall_report.c_str());
+  std::fprintf(f, "%s\n", config_line.c_str());
   std::fclose(f);
 }
 
@@ -439,7 +440,11 @@ int run(runtime::ComponentContext& ctx) {
         com.x(), com.y(), com.z());
   }
   if (!summary.stall_report.empty()) spdlog::info("stall: {}", summary.stall_report);
-  if (!cfg.summary_file.empty()) write_summary(cfg.summary_file, summary, out, com, names, positions);
+  if (!cfg.summary_file.empty()) {
+    YAML::Node effective = controller::dump_controller_node_config(cfg);
+    effective["dds"] = runtime::dump_dds_settings(ctx.dds);
+    write_summary(cfg.summary_file, summary, out, com, names, positions, runtime::config_summary_line(effective));
+  }
   torque_writer.wait_for_acknowledgments(0.5);
   return exit_code;
 }
@@ -448,5 +453,9 @@ int run(runtime::ComponentContext& ctx) {
 
 int main(int argc, char** argv) {
   runtime::ComponentMain main{"controller", "Whole-body QP controller executing a contact plan", {}, run};
+  main.config_keys = controller::controller_node_config_keys;
+  main.effective_config = [](common::ConfigNode& root) {
+    return controller::dump_controller_node_config(controller::read_controller_node_config(root));
+  };
   return runtime::run_component(main, argc, argv);
 }

@@ -422,5 +422,9 @@ int main(int argc, char** argv) {
         DecoderNode node(ctx, std::move(cfg));
         return node.run();
       }};
+  main.config_keys = decoder::decoder_config_keys;
+  main.effective_config = [off](common::ConfigNode& root) {
+    return decoder::dump_decoder_config(decoder::read_decoder_config(root, !(*off->train || *off->evaluate)));
+  };
   return runtime::run_component(main, argc, argv);
 }

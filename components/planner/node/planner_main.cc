@@ -186,5 +186,9 @@ int main(int argc, char** argv) {
         if (*off->plan) return plan_offline(cfg, off->scene, off->output, off->plan_id);
         return run_online(ctx, cfg);
       }};
+  main.config_keys = planner::planner_node_config_keys;
+  main.effective_config = [](common::ConfigNode& root) {
+    return planner::dump_planner_node_config(planner::read_planner_node_config(root));
+  };
   return runtime::run_component(main, argc, argv);
 }

@@ -82,5 +82,9 @@ int run(runtime::ComponentContext& ctx) {
 
 int main(int argc, char** argv) {
   runtime::ComponentMain main{"hold", "Test torque publisher: holds the half-sitting posture", {}, run};
+  main.config_keys = [] { return plant::plant_node_config_keys("hold"); };
+  main.effective_config = [](common::ConfigNode& root) {
+    return plant::dump_plant_node_config(plant::read_plant_node_config(root, "hold"), "hold");
+  };
   return runtime::run_component(main, argc, argv);
 }

@@ -263,5 +263,9 @@ int run(runtime::ComponentContext& ctx) {
 
 int main(int argc, char** argv) {
   runtime::ComponentMain main{"plant", "Simbody plant of the humanoid at 1 kHz", {}, run};
+  main.config_keys = [] { return plant::plant_node_config_keys("plant"); };
+  main.effective_config = [](common::ConfigNode& root) {
+    return plant::dump_plant_node_config(plant::read_plant_node_config(root, "plant"), "plant");
+  };
   return runtime::run_component(main, argc, argv);
 }

@@ -1,16 +1,31 @@
 #pragma once
-// Configuration shared by the plant process and the hold (test torque) process.
+// Configuration shared by the plant process (section `plant`) and the hold (test torque) process
+// (section `hold`); each section's fields are declared once, in SerializePlant / SerializeHold.
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "common/config.h"
+#include "common/config_archive.h"
 #include "plant/external_push.h"
 
 namespace mindstep::plant {
 
 enum class TimeMode { RealTime, Lockstep };
+
+inline const common::Choices<TimeMode> kTimeModes{
+    {{"realtime", TimeMode::RealTime}, {"lockstep", TimeMode::Lockstep}}};
+
+/// One entry of `plant.pushes`.
+template <class Archive>
+void Serialize(Archive* a, ExternalPush& p) {
+  a->Visit("link", &p.link, "URDF link name", common::Required{});
+  a->Visit("start_s", &p.start_s, "start, s of simulated time", common::Required{});
+  a->Visit("duration_s", &p.duration_s, "length of the window, s (rounded to whole steps)", common::Required{});
+  a->Visit("force_n", &p.force_n, "[fx, fy, fz], N, world frame", common::Required{});
+  a->Visit("point", &p.point_m, "[x, y, z], m, link frame (default: the link origin)");
+}
 
 struct PlantNodeConfig {
   std::filesystem::path robot;  ///< robot manifest (models/<robot>/robot.yaml)
@@ -37,10 +52,45 @@ struct PlantNodeConfig {
   // hold process only
   std::vector<std::string> hold_surfaces{"LeftSole", "RightSole"};
   double hold_kp_max = 2000.0;
+
+  /// The `plant` section.
+  template <class Archive>
+  void SerializePlant(Archive* a) {
+    using common::Range;
+    a->Visit(MINDSTEP_NVP(robot), "robot manifest", common::Required{}, common::InputPath{});
+    a->Visit(MINDSTEP_NVP(scene), "scene file", common::Required{}, common::InputPath{});
+    a->Visit(MINDSTEP_NVP(robot_id), "key of the robot-state and torque samples");
+    a->Visit(MINDSTEP_NVP(mode), "time mode", kTimeModes);
+    a->Visit(MINDSTEP_NVP(start_timeout_s), "wait this long for a torque publisher, then for its first torque, s");
+    a->Visit(MINDSTEP_NVP(duration_s), "simulated time to run, s; 0: until stopped", Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(torque_timeout_s), "lockstep: give up when no torque answers a state this long, s",
+             Range::above(0));
+    a->Visit(MINDSTEP_NVP(final_state_file), "final state written at the end (working directory); empty: none");
+    a->Visit(MINDSTEP_NVP(record_file), "run recording CSV (working directory); empty: none");
+    a->Visit(MINDSTEP_NVP(record_every), "one recorded row every this many steps", Range::at_least(1));
+    a->Visit(MINDSTEP_NVP(pushes), "external pushes");
+  }
+
+  /// The `hold` section.
+  template <class Archive>
+  void SerializeHold(Archive* a) {
+    a->Visit(MINDSTEP_NVP(robot), "robot manifest", common::Required{}, common::InputPath{});
+    a->Visit(MINDSTEP_NVP(robot_id), "key of the robot-state and torque samples");
+    a->Visit(MINDSTEP_NVP(mode), "time mode", kTimeModes);
+    a->Visit(MINDSTEP_NVP(start_timeout_s), "wait this long for the first robot state, s");
+    a->Visit("surfaces", &hold_surfaces, "robot surfaces that hold the posture");
+    a->Visit("kp_max", &hold_kp_max, "largest joint stiffness, N·m/rad", common::Range::above(0));
+  }
 };
 
 /// Reads section `section` ("plant" or "hold"); paths are relative to the configuration file.
 PlantNodeConfig read_plant_node_config(common::ConfigNode& root, const std::string& section);
+
+/// Every key of section `section` ("plant" or "hold") with its default and doc string.
+std::string plant_node_config_keys(const std::string& section);
+
+/// The effective section `section` as YAML, `{<section>: {...}}`.
+YAML::Node dump_plant_node_config(const PlantNodeConfig& config, const std::string& section);
 
 /// "realtime" / "lockstep".
 TimeMode parse_time_mode(const std::string& text, const common::ConfigNode& where);

@@ -171,6 +171,9 @@ class ScriptedDecoderNode {
     std::fprintf(f, "statuses: %llu\npending: %zu\nwrite_failures: %llu\ndone_reported: %s\n",
                  (unsigned long long)n_.statuses, script_.pending(),
                  (unsigned long long)n_.write_failures, script_.done_reported() ? "true" : "false");
+    YAML::Node effective = scripted_decoder::dump_scripted_decoder_config(cfg_);
+    effective["dds"] = runtime::dump_dds_settings(ctx_.dds);
+    std::fprintf(f, "%s\n", runtime::config_summary_line(effective).c_str());
     std::fclose(f);
   }
 
@@ -203,5 +206,9 @@ int main(int argc, char** argv) {
         ScriptedDecoderNode node(ctx, std::move(cfg));
         return node.run();
       }};
+  main.config_keys = scripted_decoder::scripted_decoder_config_keys;
+  main.effective_config = [](common::ConfigNode& root) {
+    return scripted_decoder::dump_scripted_decoder_config(scripted_decoder::read_scripted_decoder_config(root));
+  };
   return runtime::run_component(main, argc, argv);
 }

@@ -1,21 +1,57 @@
-#include "robot/yaml_reader.h"
+// YamlNode, the reader of free-form documents (manifests, scenes, plans): errors name the file,
+// the element's path and its line; poses follow URDF's roll-pitch-yaw.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
-#include "test_files.h"
+#include "common/config.h"
 
-namespace mindstep::robot {
+namespace mindstep::common {
 namespace {
 
-using test::error_of;
-using test::ScratchDir;
 using ::testing::HasSubstr;
 
-TEST(YamlReader, UnknownKeyNamesFilePathAndAllowedKeys) {
+/// A fresh folder per test under the system temp dir, removed at the end.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("mindstep_yaml_node_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(path_ / name, std::ios::binary) << text;
+    return path_ / name;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// The message of the ConfigError `fn` throws ("" when it does not).
+template <typename F>
+std::string error_of(F&& fn) {
+  try {
+    fn();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(YamlNode, UnknownKeyNamesFilePathAndAllowedKeys) {
   ScratchDir dir;
   const auto file =
       dir.write("stair.yaml", "bodies:\n  - {name: a}\n  - {name: b, halfextents: 1}\n");
@@ -28,7 +64,7 @@ TEST(YamlReader, UnknownKeyNamesFilePathAndAllowedKeys) {
   EXPECT_THAT(msg, HasSubstr("unknown key (expected one of: name, half_extents, pose, rgb)"));
 }
 
-TEST(YamlReader, MissingKeyAndBadValuesAreNamed) {
+TEST(YamlNode, MissingKeyAndBadValuesAreNamed) {
   ScratchDir dir;
   const auto file = dir.write("f.yaml", "a: {x: abc, v: [1, 2], n: -1}\n");
   const YamlNode a = YamlNode::load_file(file).at("a");
@@ -40,15 +76,15 @@ TEST(YamlReader, MissingKeyAndBadValuesAreNamed) {
   EXPECT_THAT(error_of([&] { a.at("n").as_positive(); }), HasSubstr("expected a positive number"));
 }
 
-TEST(YamlReader, MissingAndMalformedFilesAreErrors) {
+TEST(YamlNode, MissingAndMalformedFilesAreErrors) {
   ScratchDir dir;
   EXPECT_THAT(error_of([&] { YamlNode::load_file(dir.path() / "nope.yaml"); }),
               HasSubstr("nope.yaml: cannot open file"));
   const auto bad = dir.write("bad.yaml", "a: [1, 2\n");
-  EXPECT_THAT(error_of([&] { YamlNode::load_file(bad); }), HasSubstr("bad.yaml: invalid YAML"));
+  EXPECT_THAT(error_of([&] { YamlNode::load_file(bad); }), HasSubstr("bad.yaml: YAML syntax error at line 2"));
 }
 
-TEST(YamlReader, PoseUsesUrdfRollPitchYaw) {
+TEST(YamlNode, PoseUsesUrdfRollPitchYaw) {
   ScratchDir dir;
   const auto file = dir.write("p.yaml", "p: {xyz: [1, 2, 3], rpy: [0.3, -0.4, 1.1]}\nq: {}\n");
   const YamlNode root = YamlNode::load_file(file);
@@ -68,5 +104,12 @@ TEST(YamlReader, PoseUsesUrdfRollPitchYaw) {
   EXPECT_TRUE((flip * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitX()));
 }
 
+TEST(YamlNode, ADuplicateKeyInAModelFileIsAnError) {
+  ScratchDir dir;
+  const auto file = dir.write("scene.yaml", "bodies:\n  - name: a\n    pose: {}\n    name: b\n");
+  EXPECT_EQ(error_of([&] { YamlNode::load_file(file); }),
+            file.string() + ": bodies[0].name: duplicate key (lines 2 and 4)");
+}
+
 }  // namespace
-}  // namespace mindstep::robot
+}  // namespace mindstep::common
