@@ -13,7 +13,7 @@
 #include "robot/scene.h"
 
 namespace mindstep::dynamics {
-class SimbodyRobot;
+class dynamics::SimbodyRobot;
 }  // namespace mindstep::dynamics
 
 namespace mindstep::plant {

@@ -11,10 +11,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/config.h"
 #include "robot/urdf_validation.h"
-#include "robot/yaml_reader.h"
 
 namespace mindstep::robot {
+
+using common::YamlNode;
 namespace {
 
 std::string read_text(const std::filesystem::path& file, const std::string& what) {

@@ -40,3 +40,6 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/components/eeg/synthetic_eeg.cc")
     TIMEOUT 120
     LABELS acceptance)
 endif()
+if(TARGET mindstep_decoder_node)
+  mindstep_add_test(decoder_config_test SOURCES decoder_config_test.cc LIBS mindstep_decoder_node)
+endif()
