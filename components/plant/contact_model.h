@@ -13,7 +13,7 @@
 #include "robot/scene.h"
 
 namespace mindstep::dynamics {
-class dynamics::SimbodyRobot;
+class SimbodyRobot;
 }  // namespace mindstep::dynamics
 
 namespace mindstep::plant {
