@@ -23,7 +23,7 @@ struct ComponentSpec {
   void Serialize(Archive* a) {
     a->Visit(MINDSTEP_NVP(name), "unique name within the deployment, used in logs", common::Required{});
     a->Visit(MINDSTEP_NVP(executable), "bare name (next to the launcher, then PATH) or path", common::Required{});
-    a->Visit(MINDSTEP_NVP(config), "passed as --config (relative to the deployment file)", common::InputPath{});
+    a->Visit(MINDSTEP_NVP(config), "passed as --config", common::InputPath{});
     a->Visit(MINDSTEP_NVP(args), "extra arguments");
     a->Visit(MINDSTEP_NVP(start_delay_s), "wait after the previous component started, s", common::Range::at_least(0));
     a->Visit(MINDSTEP_NVP(required), "its failure (non-zero exit) stops the run");

@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
         app.add_option("deployment", *deployment, "deployment YAML (deploy/*.yaml)")
             ->required()
             ->check(CLI::ExistingFile);
+        app.footer("Deployment file keys (key = default):\n" + launcher::deployment_keys());
       },
       [deployment](runtime::ComponentContext& ctx) { return run(*deployment, ctx); }};
   return runtime::run_component(main, argc, argv);

@@ -68,7 +68,9 @@ TEST(Deployment, EveryShippedDeploymentLoadsAndMisspeltKeysNameTheirPath) {
     const auto d = launcher::load_deployment(test::source_dir() / "deploy" / name);
     EXPECT_FALSE(d.components.empty()) << name;
     for (const auto& c : d.components) {
-      if (!c.config.empty()) EXPECT_TRUE(std::filesystem::exists(c.config)) << name << ": " << c.config;
+      if (!c.config.empty()) {
+        EXPECT_TRUE(std::filesystem::exists(c.config)) << name << ": " << c.config;
+      }
     }
   }
   const auto fig9 = launcher::load_deployment(test::source_dir() / "deploy/figure9.yaml");

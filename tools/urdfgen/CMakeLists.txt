@@ -1,6 +1,6 @@
 # URDF generator for the project's HRP-2-class robot (models/hrp2/hrp2_params.yaml -> hrp2.urdf).
-# It reuses the robot library's strict YAML reader; skipped when that library is not configured
-# (MINDSTEP_ONLY without "robot").
+# It reuses the strict YAML reader (common/config.h, through the robot library); skipped when that
+# library is not configured (MINDSTEP_ONLY without "robot").
 if(NOT TARGET mindstep_robot)
   return()
 endif()
