@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <exception>
+#include <new>
 
 #include "common/logging.h"
 #include "runtime/shutdown.h"
@@ -77,6 +78,11 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     spdlog::error("configuration error: {}", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    // The readers bound what inputs may ask for; what still does not fit is this machine's limit.
+    spdlog::error("out of memory: an input or configuration value asks for more memory than this "
+                  "machine has (std::bad_alloc)");
+    return 1;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;
