@@ -275,13 +275,6 @@ std::map<std::string, Loader> config_loaders() {
   return l;
 }
 
-// Keys whose NaN the configuration readers still accept: issue 12 names decoder.stale_after_s,
-// plant.duration_s and plant.torque_timeout_s; this test found plant.torque_timeout_s and
-// deployment.max_duration_s in deploy/ (600 mutations per file). The readers are being reworked on
-// another branch; until that lands these are reported, not failed. Then empty this list.
-const std::set<std::string> kNanStillAccepted = {"decoder.stale_after_s", "plant.duration_s",
-                                                 "plant.torque_timeout_s", "hold.duration_s",
-                                                 "hold.torque_timeout_s", "deployment.max_duration_s"};
 
 std::string top_level_key(const std::string& text) {
   std::istringstream s(text);
@@ -336,12 +329,11 @@ TEST(InputFuzz, DeployConfigFiles) {
       const bool loaded = run_case(dog, what, [&] { load(copy); }, tally);
       // Only a process's own loader validates values; the bare YAML reader has no field types.
       if (loaded && mu.numeric_value_made_nan && it != loaders.end()) {
-        const std::string key = section + "." + key_of(mu.edited_line);
-        if (kNanStillAccepted.count(key) != 0) {
-          std::printf("known, reader rework pending: NaN accepted for %s (%s)\n", key.c_str(), what.c_str());
-        } else {
-          ADD_FAILURE() << what << ": NaN accepted (" << mu.edited_line << ")";
-        }
+        // Every reader rejects NaN (common/config_archive); the issue's decoder.stale_after_s,
+        // plant.duration_s and plant.torque_timeout_s, and deployment.max_duration_s that this
+        // test found, used to pass.
+        ADD_FAILURE() << what << ": NaN accepted for " << section << "." << key_of(mu.edited_line) << " ("
+                      << mu.edited_line << ")";
       }
     }
     test::write_file(copy, bytes);
