@@ -36,20 +36,6 @@ double force_scale(const WholeBodyQpConfig& config, double mass, const Eigen::Ve
   return config.force_scale_fraction * mass * g_norm;
 }
 
-std::vector<Eigen::Vector3d> scene_normals(const robot::Scene& scene) {
-  std::vector<Eigen::Vector3d> normals;
-  for (const robot::ContactSurface& s : scene.surfaces) {
-    normals.push_back(scene.surface_in_world(s.name).linear().col(2));
-  }
-  return normals;
-}
-
-std::vector<double> scene_frictions(const robot::Scene& scene) {
-  std::vector<double> friction;
-  for (const robot::ContactSurface& s : scene.surfaces) friction.push_back(s.friction);
-  return friction;
-}
-
 // Joint position limits, actuated order (lower or upper; ±inf for a continuous joint).
 Eigen::VectorXd position_limits(const robot::RobotModel& robot, int n, bool upper) {
   Eigen::VectorXd limits(n);

@@ -30,10 +30,8 @@ struct ContactSetup {
     params.friction_margin = 0.8;
     params.contact_damping = 15.0;
     params.contact_tilt_gain = 70.0;
-    for (const robot::ContactSurface& s : f.scene.surfaces) {
-      normals.push_back(f.scene.surface_in_world(s.name).linear().col(2));
-      friction.push_back(s.friction);
-    }
+    normals = scene_normals(f.scene);
+    friction = scene_frictions(f.scene);
     layout.n = f.model.num_joints();
     layout.nv = f.model.num_velocities();
     layout.nc = static_cast<int>(active.size());

@@ -17,12 +17,8 @@ namespace {
 
 TEST(ContactForceBounds, ReleasingContactCarriesAtMostItsShareOfTheWeight) {
   QpTermFixture f;
-  std::vector<Eigen::Vector3d> normals;
-  std::vector<double> friction;
-  for (const robot::ContactSurface& s : f.scene.surfaces) {
-    normals.push_back(f.scene.surface_in_world(s.name).linear().col(2));
-    friction.push_back(s.friction);
-  }
+  const std::vector<Eigen::Vector3d> normals = scene_normals(f.scene);
+  const std::vector<double> friction = scene_frictions(f.scene);
   FsmOutput targets;
   targets.active_contacts = f.initial_contacts();
   ASSERT_EQ(targets.active_contacts.size(), 2u);

@@ -104,4 +104,18 @@ void ContactConstraints::report_forces(const QpLayout& layout,
   }
 }
 
+std::vector<Eigen::Vector3d> scene_normals(const robot::Scene& scene) {
+  std::vector<Eigen::Vector3d> normals;
+  for (const robot::ContactSurface& s : scene.surfaces) {
+    normals.push_back(scene.surface_in_world(s.name).linear().col(2));
+  }
+  return normals;
+}
+
+std::vector<double> scene_frictions(const robot::Scene& scene) {
+  std::vector<double> friction;
+  for (const robot::ContactSurface& s : scene.surfaces) friction.push_back(s.friction);
+  return friction;
+}
+
 }  // namespace mindstep::controller

@@ -13,6 +13,7 @@
 #include "controller/fsm.h"
 #include "controller/surface_frame.h"
 #include "controller/whole_body_qp_problem.h"
+#include "robot/scene.h"
 
 namespace mindstep::controller {
 
@@ -68,5 +69,10 @@ class ContactConstraints {
   std::vector<std::array<Eigen::Vector3d, 4>> generators_;  // per contact: pyramid edges
   std::vector<double> friction_;                            // per contact: μ'
 };
+
+/// Per scene surface (Scene::surfaces order): outward world normal, and μ, the inputs of
+/// ContactConstraints.
+std::vector<Eigen::Vector3d> scene_normals(const robot::Scene& scene);
+std::vector<double> scene_frictions(const robot::Scene& scene);
 
 }  // namespace mindstep::controller
