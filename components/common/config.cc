@@ -34,17 +34,19 @@ namespace {
 
 // yaml-cpp keeps both entries of a key given twice and answers lookups with the first: a
 // deployment file's later correction would be silently ignored.
-void check_duplicate_keys(const YAML::Node& node, const std::string& origin, const std::string& path) {
+void check_duplicate_keys(const YAML::Node& node, const std::string& origin,
+                          const std::string& path) {
   if (node.IsMap()) {
     std::map<std::string, int> lines;
     for (const auto& kv : node) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("<complex key>");
+      const std::string key =
+          kv.first.IsScalar() ? kv.first.Scalar() : std::string("<complex key>");
       const std::string child = path.empty() ? key : path + "." + key;
       const int line = kv.first.Mark().line + 1;
       const auto [it, fresh] = lines.emplace(key, line);
       if (!fresh) {
-        throw ConfigError(origin + ": " + child + ": duplicate key (lines " + std::to_string(it->second) +
-                          " and " + std::to_string(line) + ")");
+        throw ConfigError(origin + ": " + child + ": duplicate key (lines " +
+                          std::to_string(it->second) + " and " + std::to_string(line) + ")");
       }
       check_duplicate_keys(kv.second, origin, child);
     }
@@ -81,7 +83,8 @@ bool ConfigNode::take(const std::string& key) {
 }
 
 std::filesystem::path ConfigNode::resolve_input(const std::filesystem::path& p) const {
-  if (p.empty() || !p.is_relative() || file_.empty() || file_.front() == '<' || file_ == "cli") return p;
+  if (p.empty() || !p.is_relative() || file_.empty() || file_.front() == '<' || file_ == "cli")
+    return p;
   return std::filesystem::path(file_).parent_path() / p;
 }
 
@@ -186,9 +189,7 @@ std::string YamlNode::where() const {
   return w;
 }
 
-void YamlNode::fail(const std::string& what) const {
-  throw ConfigError(where() + ": " + what);
-}
+void YamlNode::fail(const std::string& what) const { throw ConfigError(where() + ": " + what); }
 
 void YamlNode::expect_map(std::initializer_list<std::string_view> allowed) const {
   if (!node_.IsMap()) {
@@ -210,8 +211,8 @@ void YamlNode::expect_map(std::initializer_list<std::string_view> allowed) const
       if (kv.first.Mark().line >= 0) {
         line = " (line " + std::to_string(kv.first.Mark().line + 1) + ")";
       }
-      throw ConfigError(file_ + ": " + child + line +
-                               ": unknown key (expected one of: " + list + ")");
+      throw ConfigError(file_ + ": " + child + line + ": unknown key (expected one of: " + list +
+                        ")");
     }
   }
 }
@@ -232,7 +233,7 @@ YamlNode YamlNode::at(const std::string& key) const {
   YAML::Node n = node_[key];
   if (!n.IsDefined() || n.IsNull()) {
     throw ConfigError(file_ + ": " + child + ": missing (required in " +
-                             (path_.empty() ? std::string("the document") : path_) + ")");
+                      (path_.empty() ? std::string("the document") : path_) + ")");
   }
   return YamlNode(n, file_, child);
 }

@@ -12,12 +12,12 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <initializer_list>
-#include <string_view>
 #include <map>
 #include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mindstep::common {
@@ -163,7 +163,8 @@ T ConfigNode::convert(const YAML::Node& n, const std::string& key) const {
   try {
     return n.as<T>();
   } catch (const YAML::Exception&) {
-    std::string got = n.IsScalar() ? "'" + n.Scalar() + "'" : (n.IsSequence() ? "a sequence" : "a mapping");
+    std::string got =
+        n.IsScalar() ? "'" + n.Scalar() + "'" : (n.IsSequence() ? "a sequence" : "a mapping");
     throw ConfigError(where(key) + "cannot convert " + got + " to the expected type");
   }
 }

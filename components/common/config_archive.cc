@@ -49,7 +49,8 @@ void LoadArchive::finish() const {
   if (!missing_.empty()) throw ConfigError(node_.where(missing_) + "missing required key");
 }
 
-void ListArchive::add_line(const std::string& key, const std::string& value, const std::string& doc) {
+void ListArchive::add_line(const std::string& key, const std::string& value,
+                           const std::string& doc) {
   std::string head = "  " + key;
   if (!value.empty()) head += " = " + value;
   // Long defaults (channel label lists) get the doc string on the next line.

@@ -50,8 +50,12 @@ struct Range {
   bool hi_open = false;  ///< hi itself excluded
   std::string wording;   ///< what errors say is expected; empty: built from the bounds
 
-  static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false, {}}; }
-  static Range above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, false, {}}; }
+  static Range at_least(double lo) {
+    return {lo, std::numeric_limits<double>::infinity(), false, false, {}};
+  }
+  static Range above(double lo) {
+    return {lo, std::numeric_limits<double>::infinity(), true, false, {}};
+  }
   static Range between(double lo, double hi) { return {lo, hi, false, false, {}}; }
   static Range above_at_most(double lo, double hi) { return {lo, hi, true, false, {}}; }
   /// The same bounds, with errors saying "expected <text>".
@@ -94,9 +98,13 @@ struct Choices {
 namespace archive_detail {
 
 template <class A, class T>
-concept HasMemberSerialize = requires(A* a, T& t) { t.Serialize(a); };
+concept HasMemberSerialize = requires(A* a, T& t) {
+  t.Serialize(a);
+};
 template <class A, class T>
-concept HasFreeSerialize = requires(A* a, T& t) { Serialize(a, t); };
+concept HasFreeSerialize = requires(A* a, T& t) {
+  Serialize(a, t);
+};
 template <class A, class T>
 concept Serializable = HasMemberSerialize<A, T> || HasFreeSerialize<A, T>;
 
@@ -160,13 +168,20 @@ Options<T> gather(const char* doc, const O&... opts) {
 /// What a value of T is called in "cannot convert 'x' to <...>".
 template <class T>
 std::string type_name() {
-  if constexpr (std::is_same_v<T, bool>) return "true or false";
-  else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) return "a non-negative integer";
-  else if constexpr (std::is_integral_v<T>) return "an integer";
-  else if constexpr (std::is_floating_point_v<T>) return "a number";
-  else if constexpr (std::is_enum_v<T>) return "a name";
-  else if constexpr (std::is_same_v<T, std::filesystem::path>) return "a path";
-  else return "a string";
+  if constexpr (std::is_same_v<T, bool>)
+    return "true or false";
+  else if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>)
+    return "a non-negative integer";
+  else if constexpr (std::is_integral_v<T>)
+    return "an integer";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "a number";
+  else if constexpr (std::is_enum_v<T>)
+    return "a name";
+  else if constexpr (std::is_same_v<T, std::filesystem::path>)
+    return "a path";
+  else
+    return "a string";
 }
 
 /// "'<scalar>'", "a sequence" or "a mapping", for error messages.
@@ -176,14 +191,17 @@ std::string describe_node(const YAML::Node& n);
 /// starting with `where` (that is "<file>: <path>: ").
 template <class T>
 T decode_scalar(const YAML::Node& n, const std::string& where, const Options<T>& o) {
-  if (!n.IsScalar()) throw ConfigError(where + "cannot convert " + describe_node(n) + " to " + type_name<T>());
+  if (!n.IsScalar())
+    throw ConfigError(where + "cannot convert " + describe_node(n) + " to " + type_name<T>());
   const std::string& text = n.Scalar();
   const std::string quoted = "'" + text + "'";
   auto check_range = [&](double v) {
     if (!std::isfinite(v)) {
-      throw ConfigError(where + quoted + ": expected " + (o.range ? o.range->describe() : "a finite number"));
+      throw ConfigError(where + quoted + ": expected " +
+                        (o.range ? o.range->describe() : "a finite number"));
     }
-    if (o.range && !o.range->contains(v)) throw ConfigError(where + quoted + ": expected " + o.range->describe());
+    if (o.range && !o.range->contains(v))
+      throw ConfigError(where + quoted + ": expected " + o.range->describe());
   };
   if constexpr (std::is_enum_v<T>) {
     const auto* c = static_cast<const Choices<T>*>(o.choices);
@@ -204,7 +222,8 @@ T decode_scalar(const YAML::Node& n, const std::string& where, const Options<T>&
         if (!text.empty() && text.front() == '-') {
           // Negative is a range error, not a type error: "-1" is an integer.
           (void)n.as<long long>();
-          throw ConfigError(where + quoted + ": expected " + (o.range ? o.range->describe() : ">= 0"));
+          throw ConfigError(where + quoted + ": expected " +
+                            (o.range ? o.range->describe() : ">= 0"));
         }
         const unsigned long long wide = n.as<unsigned long long>();
         if (wide > std::numeric_limits<T>::max()) throw YAML::BadConversion(n.Mark());
@@ -253,16 +272,18 @@ YAML::Node encode_scalar(const T& v, const Options<T>& o) {
     return YAML::Node(std::string(buf, r.ptr));
   } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
     // yaml-cpp writes (unsigned) char-sized integers as characters; widen everything.
-    if constexpr (std::is_unsigned_v<T>) return YAML::Node(static_cast<unsigned long long>(v));
-    else return YAML::Node(static_cast<long long>(v));
+    if constexpr (std::is_unsigned_v<T>)
+      return YAML::Node(static_cast<unsigned long long>(v));
+    else
+      return YAML::Node(static_cast<long long>(v));
   } else {
     return YAML::Node(v);
   }
 }
 
 template <class T>
-constexpr bool kScalar = std::is_arithmetic_v<T> || std::is_enum_v<T> || std::is_same_v<T, std::string> ||
-                         std::is_same_v<T, std::filesystem::path>;
+constexpr bool kScalar = std::is_arithmetic_v<T> || std::is_enum_v<T> ||
+                         std::is_same_v<T, std::string> || std::is_same_v<T, std::filesystem::path>;
 
 }  // namespace archive_detail
 
@@ -340,7 +361,8 @@ class LoadArchive {
         eo.choices = o.choices;
         const std::string path = node_.path().empty() ? name : node_.path() + "." + name;
         for (std::size_t i = 0; i < n.size(); ++i) {
-          out.push_back(decode(n[i], node_.file() + ": " + path + "[" + std::to_string(i) + "]: ", eo));
+          out.push_back(
+              decode(n[i], node_.file() + ": " + path + "[" + std::to_string(i) + "]: ", eo));
         }
       }
       value = std::move(out);
@@ -349,17 +371,18 @@ class LoadArchive {
       T out;
       for (const auto& kv : n) {
         if (!kv.second.IsScalar()) {
-          throw ConfigError(where + kv.first.Scalar() + ": cannot convert " + describe_node(kv.second) +
-                            " to a string");
+          throw ConfigError(where + kv.first.Scalar() + ": cannot convert " +
+                            describe_node(kv.second) + " to a string");
         }
         out[kv.first.Scalar()] = kv.second.Scalar();
       }
       value = std::move(out);
     } else if constexpr (IsFixedVector<T>::value) {
       if (!n.IsSequence() || n.size() != static_cast<std::size_t>(T::RowsAtCompileTime)) {
-        throw ConfigError(where + "expected a sequence of " + std::to_string(T::RowsAtCompileTime) +
-                          " numbers, got " +
-                          (n.IsSequence() ? std::to_string(n.size()) + " elements" : describe_node(n)));
+        throw ConfigError(
+            where + "expected a sequence of " + std::to_string(T::RowsAtCompileTime) +
+            " numbers, got " +
+            (n.IsSequence() ? std::to_string(n.size()) + " elements" : describe_node(n)));
       }
       Options<double> eo;
       eo.range = o.range;
@@ -373,9 +396,11 @@ class LoadArchive {
   }
 
   template <class T>
-  T decode(const YAML::Node& n, const std::string& where, const archive_detail::Options<T>& o) const {
+  T decode(const YAML::Node& n, const std::string& where,
+           const archive_detail::Options<T>& o) const {
     if constexpr (std::is_enum_v<T>) {
-      if (o.choices == nullptr) throw ConfigError(where + "internal: enum field declared without Choices");
+      if (o.choices == nullptr)
+        throw ConfigError(where + "internal: enum field declared without Choices");
     }
     T v = archive_detail::decode_scalar<T>(n, where, o);
     if constexpr (std::is_same_v<T, std::filesystem::path>) {
@@ -440,7 +465,8 @@ class DumpArchive {
       return map;
     } else if constexpr (IsFixedVector<T>::value) {
       YAML::Node seq(YAML::NodeType::Sequence);
-      for (int i = 0; i < T::RowsAtCompileTime; ++i) seq.push_back(encode_scalar<double>(value[i], {}));
+      for (int i = 0; i < T::RowsAtCompileTime; ++i)
+        seq.push_back(encode_scalar<double>(value[i], {}));
       seq.SetStyle(YAML::EmitterStyle::Flow);
       return seq;
     } else {
@@ -483,20 +509,23 @@ class ListArchive {
       ListArchive a(k);
       serialize_fields(&a, value);
       text_ += a.text_;
-    } else if constexpr (IsOptional<T>::value && Serializable<ListArchive, typename IsOptional<T>::Element>) {
+    } else if constexpr (IsOptional<T>::value &&
+                         Serializable<ListArchive, typename IsOptional<T>::Element>) {
       add_line(k, "", o.doc + " (optional section; absent: off)");
       typename IsOptional<T>::Element element{};
       ListArchive a(k);
       serialize_fields(&a, element);
       text_ += a.text_;
-    } else if constexpr (IsVector<T>::value && Serializable<ListArchive, typename IsVector<T>::Element>) {
+    } else if constexpr (IsVector<T>::value &&
+                         Serializable<ListArchive, typename IsVector<T>::Element>) {
       add_line(k, "", o.doc + " (a list; each entry:)");
       typename IsVector<T>::Element element{};
       ListArchive a(k + "[]");
       serialize_fields(&a, element);
       text_ += a.text_;
     } else {
-      if constexpr (std::is_enum_v<T> || (IsOptional<T>::value && std::is_enum_v<typename IsOptional<T>::Element>)) {
+      if constexpr (std::is_enum_v<T> ||
+                    (IsOptional<T>::value && std::is_enum_v<typename IsOptional<T>::Element>)) {
         // Enum names come from the Choices.
         using E = std::conditional_t<IsOptional<T>::value, typename IsOptional<T>::Element, T>;
         const auto* c = static_cast<const Choices<E>*>(o.choices);

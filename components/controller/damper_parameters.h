@@ -1,6 +1,7 @@
 #pragma once
-// The parameters every velocity damper of the whole-body QP shares (paper §5, after Faverjon and Tournassoud 1987): influence
-// distance d_i, safety distance d_s, gain ξ and the clip on the acceleration a row may demand.
+// The parameters every velocity damper of the whole-body QP shares (paper §5, after Faverjon and
+// Tournassoud 1987): influence distance d_i, safety distance d_s, gain ξ and the clip on the
+// acceleration a row may demand.
 
 namespace mindstep::controller {
 

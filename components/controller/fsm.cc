@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "controller/support_polygon.h"
@@ -130,8 +130,9 @@ Fsm::Fsm(const plans::ContactPlan& plan, const robot::RobotModel& robot, const r
   hull_.resize(4 * max_contacts_ + 1);
   if (plan_.states.size() > 1) {
     k_ = 1;
-    phase_ = plan_.states[1].transition == plans::TransitionType::RemoveContact ? FsmPhase::ShiftCom
-                                                                         : FsmPhase::MoveToWaypoint;
+    phase_ = plan_.states[1].transition == plans::TransitionType::RemoveContact
+                 ? FsmPhase::ShiftCom
+                 : FsmPhase::MoveToWaypoint;
   }
   com_target_ = plan_.states[k_].com;  // until the first transition begins with measurements
 }
@@ -253,8 +254,9 @@ void Fsm::finish_transition(const FsmInput& in, FsmOutput& out) {
     stalled_ = false;
     return;
   }
-  phase_ = plan_.states[k_].transition == plans::TransitionType::RemoveContact ? FsmPhase::ShiftCom
-                                                                        : FsmPhase::MoveToWaypoint;
+  phase_ = plan_.states[k_].transition == plans::TransitionType::RemoveContact
+               ? FsmPhase::ShiftCom
+               : FsmPhase::MoveToWaypoint;
   begin_transition(in);
 }
 
@@ -448,8 +450,7 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
     } else {
       out.moving_target_position =
           goal.translation() +
-          (touching_down_ ? -press_depth_ : config_.touchdown_clearance) *
-              moved_normal_[k_];
+          (touching_down_ ? -press_depth_ : config_.touchdown_clearance) * moved_normal_[k_];
     }
     const Eigen::Vector3d& p = in.surface_position[static_cast<std::size_t>(out.moving_surface)];
     out.moving_distance = (p - out.moving_target_position).norm();

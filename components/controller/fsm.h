@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "plan/contact_plan.h"
 #include "controller/waypoint.h"
+#include "plan/contact_plan.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -118,7 +118,7 @@ struct FsmInput {
   std::vector<Eigen::Vector3d> surface_velocity;  ///< world, m/s, of the same points
   /// world, orientation of each robot surface frame (its z axis the outward normal)
   std::vector<Eigen::Matrix3d> surface_rotation;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< measured CoM, world, m
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();           ///< measured CoM, world, m
   Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();  ///< measured CoM velocity, world, m/s
   bool has_command = false;  ///< a new decoder command arrived since the last tick
   int command = 0;           ///< c_t ∈ {-1, 0, +1} (eq. 7), valid when has_command
@@ -168,9 +168,9 @@ struct FsmOutput {
   Eigen::Quaterniond moving_target_orientation = Eigen::Quaterniond::Identity();  ///< -> world
   /// Feed-forward velocity of moving_target_position, m/s (zero from the FSM, see com_velocity).
   Eigen::Vector3d moving_target_velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d moving_goal_position = Eigen::Vector3d::Zero();                 ///< P_g, world, m
+  Eigen::Vector3d moving_goal_position = Eigen::Vector3d::Zero();  ///< P_g, world, m
   int moving_scene_surface = -1;  ///< scene surface (Scene::surfaces index) of the goal placement
-  double moving_distance = 0.0;  ///< m, moving surface to its current target
+  double moving_distance = 0.0;   ///< m, moving surface to its current target
   /// m, moving surface to the point the stall test measures progress towards: the way-point,
   /// or in "to goal" the goal placement itself (not the aim above or beneath it).
   double stall_distance = 0.0;
@@ -253,26 +253,26 @@ class Fsm {
   std::vector<std::string> robot_surfaces_;
   std::size_t n_surfaces_ = 0;
   std::size_t max_contacts_ = 0;
-  std::vector<StateContacts> state_contacts_;  // per plan state
-  std::vector<int> moved_index_;               // per plan state: robot surface index or -1
-  std::vector<Eigen::Isometry3d> moved_goal_;  // per plan state: placement pose of the moved one
-  std::vector<Eigen::Vector3d> moved_normal_;  // per plan state: scene surface normal (world)
-  std::vector<Eigen::Vector3d> moved_x_;       // per plan state: scene surface x axis (world)
-  std::vector<int> moved_scene_;               // per plan state: scene surface of the moved one
-  std::vector<Eigen::Vector2d> surface_half_;  // per robot surface: rectangle half sizes, m
+  std::vector<StateContacts> state_contacts_;    // per plan state
+  std::vector<int> moved_index_;                 // per plan state: robot surface index or -1
+  std::vector<Eigen::Isometry3d> moved_goal_;    // per plan state: placement pose of the moved one
+  std::vector<Eigen::Vector3d> moved_normal_;    // per plan state: scene surface normal (world)
+  std::vector<Eigen::Vector3d> moved_x_;         // per plan state: scene surface x axis (world)
+  std::vector<int> moved_scene_;                 // per plan state: scene surface of the moved one
+  std::vector<Eigen::Vector2d> surface_half_;    // per robot surface: rectangle half sizes, m
   std::vector<Eigen::Vector2d> corners_, hull_;  // support polygon workspace (4 per contact)
   double support_distance_ = 0.0;  // m, capture_point_margin of the current "Shift CoM"
   Eigen::Vector2d capture_point_ = Eigen::Vector2d::Zero();  // world xy, m, of the same tick
-  Eigen::Vector3d com_target_ = Eigen::Vector3d::Zero();  // update_com_target
+  Eigen::Vector3d com_target_ = Eigen::Vector3d::Zero();     // update_com_target
 
   Waypoint waypoint_;
   std::size_t k_ = 0;  // plan state being reached
   FsmPhase phase_ = FsmPhase::Done;
-  bool started_ = false;  // the current transition's start has been latched
-  bool touching_down_ = false;  // "to goal" aims beneath the goal surface (this tick)
-  bool settle_ = false;         // stalled near the goal: set down where it is
-  double press_depth_ = 0.0;       // m, how far beneath it
-  double last_tick_time_ = -1.0;   // s, time of the previous tick (-1: none yet)
+  bool started_ = false;          // the current transition's start has been latched
+  bool touching_down_ = false;    // "to goal" aims beneath the goal surface (this tick)
+  bool settle_ = false;           // stalled near the goal: set down where it is
+  double press_depth_ = 0.0;      // m, how far beneath it
+  double last_tick_time_ = -1.0;  // s, time of the previous tick (-1: none yet)
   bool paused_ = false;
   bool stalled_ = false;
   bool pause_request_ = false, resume_request_ = false, next_step_request_ = false;

@@ -112,8 +112,8 @@ void ReferenceShaper::shape(FsmOutput& targets, const Eigen::Vector3d& moving_po
     step_blend(moving_blend_, moving_blend_rate_, config_.posture_bandwidth, dt);
     targets.moving_target_orientation =
         moving_from_.slerp(moving_blend_, targets.moving_target_orientation.normalized());
-    moving_.step(targets.moving_target_position, config_.moving_bandwidth,
-                 config_.moving_max_speed, config_.moving_max_acceleration, dt);
+    moving_.step(targets.moving_target_position, config_.moving_bandwidth, config_.moving_max_speed,
+                 config_.moving_max_acceleration, dt);
     targets.moving_target_position = moving_.position();
     targets.moving_target_velocity = moving_.velocity();
   } else {

@@ -60,8 +60,8 @@ class SecondOrderReference {
   /// Advances by dt towards `target` (semi-implicit Euler: stable for ω dt < 1); while the
   /// acceleration does not oppose the velocity (speeding up, or starting from rest) its norm is
   /// capped at max_acceleration.
-  void step(const Eigen::Vector3d& target, double omega, double max_speed,
-            double max_acceleration, double dt);
+  void step(const Eigen::Vector3d& target, double omega, double max_speed, double max_acceleration,
+            double dt);
   const Eigen::Vector3d& position() const { return position_; }
   const Eigen::Vector3d& velocity() const { return velocity_; }
 
@@ -82,9 +82,10 @@ class ReferenceShaper {
              const Eigen::Quaterniond& measured_base_orientation);
 
   /// Replaces targets.com_target and targets.moving_target_position by the references, fills
-  /// targets' feed-forward velocities and, in "Shift CoM", targets.release_load_fraction. A moving link that was not moving at the previous tick
-  /// (lift-off) starts its reference at `moving_position` and `moving_orientation` (its measured
-  /// pose); the orientation target is reached by slerp at posture_bandwidth. dt > 0, s.
+  /// targets' feed-forward velocities and, in "Shift CoM", targets.release_load_fraction. A moving
+  /// link that was not moving at the previous tick (lift-off) starts its reference at
+  /// `moving_position` and `moving_orientation` (its measured pose); the orientation target is
+  /// reached by slerp at posture_bandwidth. dt > 0, s.
   void shape(FsmOutput& targets, const Eigen::Vector3d& moving_position,
              const Eigen::Quaterniond& moving_orientation, double dt);
 

@@ -133,9 +133,8 @@ SceneCollisionDampers::SceneCollisionDampers(const robot::RobotModel& model,
       if (s.link != link) continue;
       auto geometry = robot::fcl_geometry(s);
       if (!geometry) continue;  // mesh: FCL has no primitive for it
-      m.shapes.push_back(
-          {slot, robot.link_index(s.link), s.origin, std::move(geometry),
-           robot::bounding_radius(s)});
+      m.shapes.push_back({slot, robot.link_index(s.link), s.origin, std::move(geometry),
+                          robot::bounding_radius(s)});
     }
   }
   for (const robot::SceneBody& b : scene.bodies) {

@@ -1,19 +1,18 @@
 #include "controller/self_collision_dampers.h"
 
+#include <fcl/narrowphase/distance.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include <fcl/narrowphase/distance.h>
-
 #include "controller/damper_parameters.h"
 #include "robot/collision_geometry.h"
 #include "robot/fcl_geometry.h"
 
 namespace mindstep::controller {
-
 
 void SelfCollisionConfig::validate() const {
   validate_damper_parameters("SelfCollisionConfig", influence_distance, safety_distance, gain,

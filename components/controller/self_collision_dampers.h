@@ -7,10 +7,9 @@
 // with ḋ = nᵀ(v_b − v_a), n = (p_b − p_a)/d, and d̈ ≈ nᵀ(J_b − J_a) nudot + nᵀ(J̇_b − J̇_a) nu (the
 // rotation of n is neglected), one inequality row on nudot per close pair.
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "dynamics/simbody_robot.h"
 #include "robot/robot_model.h"

@@ -3,10 +3,9 @@
 // projected on the ground plane, and how far a point (the CoM's ground projection, or its
 // capture point) lies inside it. The FSM uses this to decide when a contact may be given up.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <span>
-
-#include <Eigen/Core>
 
 namespace mindstep::controller {
 

@@ -49,11 +49,12 @@ const char* to_string(ControllerStatus status) {
 }
 
 WholeBodyControllerInput::WholeBodyControllerInput(const robot::RobotModel& robot)
-    : state(dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(robot.actuated_joints.size()))),
+    : state(dynamics::FloatingBaseState::zero(
+          static_cast<Eigen::Index>(robot.actuated_joints.size()))),
       surface_force(robot.surfaces.size(), Eigen::Vector3d::Zero()) {}
 
-WholeBodyController::WholeBodyController(const plans::ContactPlan& plan, const robot::RobotModel& robot,
-                                         const robot::Scene& scene,
+WholeBodyController::WholeBodyController(const plans::ContactPlan& plan,
+                                         const robot::RobotModel& robot, const robot::Scene& scene,
                                          const WholeBodyControllerConfig& config)
     : robot_(robot),
       scene_(scene),
@@ -73,9 +74,8 @@ WholeBodyController::~WholeBodyController() = default;
 
 void WholeBodyController::check_initial_state(const dynamics::FloatingBaseState& state) const {
   if (!qp_->state_valid(state)) {
-    throw std::invalid_argument(
-        "initial robot state: not finite, or not sized for the robot's " +
-        std::to_string(robot_.actuated_joints.size()) + " joints");
+    throw std::invalid_argument("initial robot state: not finite, or not sized for the robot's " +
+                                std::to_string(robot_.actuated_joints.size()) + " joints");
   }
   dynamics::SimbodyRobot probe(robot_);
   probe.set_state(state);
@@ -90,8 +90,7 @@ void WholeBodyController::check_initial_state(const dynamics::FloatingBaseState&
         angle > config_.start_orientation_tolerance) {
       throw std::invalid_argument(
           "plan '" + fsm_.plan().plan_id + "' states[0]: robot surface " + c.robot_surface +
-          " is " +
-          format("%.3f m and %.3f rad from its placement on ", distance, angle, 0.0) +
+          " is " + format("%.3f m and %.3f rad from its placement on ", distance, angle, 0.0) +
           c.scene_surface +
           format(" (tolerance %.3f m, %.3f rad): the plan does not start where the robot is",
                  config_.start_position_tolerance, config_.start_orientation_tolerance, 0.0));
@@ -109,10 +108,9 @@ WholeBodyControllerOutput WholeBodyController::make_output() const {
 void WholeBodyController::update(const WholeBodyControllerInput& in,
                                  WholeBodyControllerOutput& out) {
   if (in.surface_force.size() != robot_.surfaces.size()) {
-    throw std::invalid_argument("WholeBodyController::update: " +
-                                std::to_string(in.surface_force.size()) +
-                                " surface forces; the robot has " +
-                                std::to_string(robot_.surfaces.size()) + " surfaces");
+    throw std::invalid_argument(
+        "WholeBodyController::update: " + std::to_string(in.surface_force.size()) +
+        " surface forces; the robot has " + std::to_string(robot_.surfaces.size()) + " surfaces");
   }
   const auto t0 = std::chrono::steady_clock::now();
   bool forces_finite = true;
@@ -172,7 +170,8 @@ void WholeBodyController::update(const WholeBodyControllerInput& in,
   shaper_.shape(out.fsm, moving_position, moving_orientation, dt);
 
   qp_->update(in.state, out.fsm, out.qp);
-  out.status = out.qp.status == WbcStatus::kOk ? ControllerStatus::kOk : ControllerStatus::kQpFailed;
+  out.status =
+      out.qp.status == WbcStatus::kOk ? ControllerStatus::kOk : ControllerStatus::kQpFailed;
   out.tick_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -8,18 +8,17 @@
 // It reads nothing of the plant but the state it is given: its dynamics model is its own
 // SimbodyRobot built from the same robot description.
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "plan/contact_plan.h"
 #include "controller/fsm.h"
 #include "controller/reference_shaper.h"
 #include "controller/whole_body_qp.h"
 #include "dynamics/floating_base_state.h"
 #include "dynamics/simbody_robot.h"
+#include "plan/contact_plan.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -67,9 +66,9 @@ const char* to_string(ControllerStatus status);
 
 struct WholeBodyControllerOutput {
   ControllerStatus status = ControllerStatus::kOk;
-  FsmOutput fsm;          ///< FSM status and the shaped targets the QP tracked
-  WholeBodyQpOutput qp;   ///< torques (qp.torque), QP statistics and task errors
-  double tick_time = 0.0; ///< s, measurement + FSM + shaping + QP
+  FsmOutput fsm;           ///< FSM status and the shaped targets the QP tracked
+  WholeBodyQpOutput qp;    ///< torques (qp.torque), QP statistics and task errors
+  double tick_time = 0.0;  ///< s, measurement + FSM + shaping + QP
 };
 
 class WholeBodyController {
@@ -113,7 +112,7 @@ class WholeBodyController {
   ReferenceShaper shaper_;
   std::unique_ptr<WholeBodyQp> qp_;
   std::unique_ptr<dynamics::SimbodyRobot> measure_;  // forward kinematics of the measured state
-  std::vector<int> surface_link_;                 // per robot surface: SimbodyRobot link index
+  std::vector<int> surface_link_;                    // per robot surface: SimbodyRobot link index
   FsmInput fsm_in_;
   Eigen::VectorXd nu_;
   bool started_ = false;

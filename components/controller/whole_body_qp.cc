@@ -108,17 +108,17 @@ void WholeBodyQpConfig::validate() const {
   // Strict positivity of the regularisation makes H positive definite whatever the tasks are.
   require(std::isfinite(acceleration_regularization) && acceleration_regularization > 0.0,
           "acceleration_regularization", acceleration_regularization, "> 0");
-  require(std::isfinite(force_regularization) && force_regularization > 0.0,
-          "force_regularization", force_regularization, "> 0");
-  require(std::isfinite(force_scale_fraction) && force_scale_fraction > 0.0,
-          "force_scale_fraction", force_scale_fraction, "> 0");
+  require(std::isfinite(force_regularization) && force_regularization > 0.0, "force_regularization",
+          force_regularization, "> 0");
+  require(std::isfinite(force_scale_fraction) && force_scale_fraction > 0.0, "force_scale_fraction",
+          force_scale_fraction, "> 0");
   require(std::isfinite(friction_margin) && friction_margin > 0.0 && friction_margin <= 1.0,
           "friction_margin", friction_margin, "in (0, 1]");
   require(std::isfinite(limit_safety_distance) && limit_safety_distance >= 0.0,
           "limit_safety_distance", limit_safety_distance, ">= 0");
-  require(std::isfinite(limit_influence_distance) &&
-              limit_influence_distance > limit_safety_distance,
-          "limit_influence_distance", limit_influence_distance, "> limit_safety_distance");
+  require(
+      std::isfinite(limit_influence_distance) && limit_influence_distance > limit_safety_distance,
+      "limit_influence_distance", limit_influence_distance, "> limit_safety_distance");
   require(std::isfinite(limit_damper_gain) && limit_damper_gain > 0.0, "limit_damper_gain",
           limit_damper_gain, "> 0");
   require(std::isfinite(limit_max_acceleration) && limit_max_acceleration > 0.0,
@@ -130,10 +130,14 @@ void WholeBodyQpConfig::validate() const {
 
 const char* to_string(WbcStatus status) {
   switch (status) {
-    case WbcStatus::kOk: return "ok";
-    case WbcStatus::kInvalidState: return "invalid_state";
-    case WbcStatus::kInvalidTarget: return "invalid_target";
-    case WbcStatus::kQpFailed: return "qp_failed";
+    case WbcStatus::kOk:
+      return "ok";
+    case WbcStatus::kInvalidState:
+      return "invalid_state";
+    case WbcStatus::kInvalidTarget:
+      return "invalid_target";
+    case WbcStatus::kQpFailed:
+      return "qp_failed";
   }
   return "unknown";
 }
@@ -219,10 +223,10 @@ bool WholeBodyQp::targets_valid(const FsmOutput& t) const {
   if (t.posture_joint_target.size() != n_ || !t.posture_joint_target.allFinite()) return false;
   if (t.moving_surface >= n_robot || t.moving_surface < -1) return false;
   if (t.moving_scene_surface >= n_scene || t.moving_scene_surface < -1) return false;
-  if (t.moving_surface >= 0 && (!t.moving_target_position.allFinite() ||
-                                !t.moving_target_velocity.allFinite() ||
-                                !t.moving_target_orientation.coeffs().allFinite() ||
-                                t.moving_target_orientation.norm() < 0.5)) {
+  if (t.moving_surface >= 0 &&
+      (!t.moving_target_position.allFinite() || !t.moving_target_velocity.allFinite() ||
+       !t.moving_target_orientation.coeffs().allFinite() ||
+       t.moving_target_orientation.norm() < 0.5)) {
     return false;
   }
   return true;
@@ -307,9 +311,8 @@ void WholeBodyQp::assemble_objective(const QpLayout& layout, const FsmOutput& ta
                            targets.com_target, targets.com_velocity, qp_);
   if (targets.moving_surface >= 0) {
     const MovingLinkTask::Errors errors =
-        moving_link_.add(layout, dynamics_, targets.moving_surface,
-                         targets.moving_target_position, targets.moving_target_velocity,
-                         targets.moving_target_orientation, qp_);
+        moving_link_.add(layout, dynamics_, targets.moving_surface, targets.moving_target_position,
+                         targets.moving_target_velocity, targets.moving_target_orientation, qp_);
     out.moving_position_error = errors.position;
     out.moving_orientation_error = errors.orientation;
   }
@@ -344,8 +347,15 @@ const qp::QpResult& WholeBodyQp::solve(const QpLayout& layout, int m_in, WholeBo
     // torque through a dynamic phase drops the robot, so the tick is solved again with the torque
     // limits only: collision avoidance is lost for one tick instead of control.
     const int iterations = solved->iterations();
-    const qp::QpProblem relaxed{H,       g,       A_eq,    b_eq, qp_.C.topLeftCorner(n, nx),
-                                qp_.c_lower.head(n), qp_.c_upper.head(n), x_lower, x_upper};
+    const qp::QpProblem relaxed{H,
+                                g,
+                                A_eq,
+                                b_eq,
+                                qp_.C.topLeftCorner(n, nx),
+                                qp_.c_lower.head(n),
+                                qp_.c_upper.head(n),
+                                x_lower,
+                                x_upper};
     solved = &solver.solve(relaxed);
     out.iterations_relaxed_first = iterations;
     out.dampers_relaxed = true;
@@ -354,8 +364,15 @@ const qp::QpResult& WholeBodyQp::solve(const QpLayout& layout, int m_in, WholeBo
     // Still infeasible: the torque limits themselves cannot be met with the contacts held (a
     // stretched leg under load). The plant saturates torques anyway; a saturated but consistent
     // command keeps the robot under control where a held stale one does not.
-    const qp::QpProblem unconstrained{H,       g,       A_eq,    b_eq, qp_.C.topLeftCorner(0, nx),
-                                      qp_.c_lower.head(0), qp_.c_upper.head(0), x_lower, x_upper};
+    const qp::QpProblem unconstrained{H,
+                                      g,
+                                      A_eq,
+                                      b_eq,
+                                      qp_.C.topLeftCorner(0, nx),
+                                      qp_.c_lower.head(0),
+                                      qp_.c_upper.head(0),
+                                      x_lower,
+                                      x_upper};
     solved = &solver.solve(unconstrained);
     out.dampers_relaxed = true;
     out.torque_limits_relaxed = true;

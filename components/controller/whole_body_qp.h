@@ -11,9 +11,10 @@
 // and lockstep runs are bit-identical only as long as it stays.
 //
 // Decision variables x = [nudot (6+n), w (16 per active contact)]. nudot is the generalized
-// acceleration in the wire order of dynamics::FloatingBaseState. Each active contact carries a force
-// at each of the robot surface's 4 corners, and each corner force is a non-negative combination of
-// the 4 edges of the friction pyramid inscribed in the Coulomb cone of the scene surface,
+// acceleration in the wire order of dynamics::FloatingBaseState. Each active contact carries a
+// force at each of the robot surface's 4 corners, and each corner force is a non-negative
+// combination of the 4 edges of the friction pyramid inscribed in the Coulomb cone of the scene
+// surface,
 //   f_corner = s Σ_i w_i g_i,  g_i = (n ± μ' t₁ or n ± μ' t₂) / |·|,  w_i ≥ 0,
 // with s = WholeBodyQpConfig::force_scale_fraction · m g (so that w is O(1), the solver's
 // tolerances being distances in x) and μ' = friction_margin · μ. The cone constraint is therefore
@@ -44,11 +45,11 @@
 //
 // Objective (weights and gains in WholeBodyQpConfig), ½ Σ_t w_t |A_t x − b_t|² + regularisation:
 //  - CoM: c̈ = c̈* with c̈* = k_p (c* − c) + k_d (ċ* − ċ), ċ* the target's feed-forward velocity.
-//    The base translation rows of the equations of motion are exactly the total linear momentum balance m c̈ = Σ f + m g (base linear velocity is
-//    the world velocity of the base origin), so the task is written on the forces,
-//    A = Σ_c (force rows of Γ_c) s / m, b = c̈* − g, which needs no J̇_com nu (without any
-//    contact c̈ = g whatever x is, and the task is absent). ċ is likewise read from the momentum:
-//    m ċ = (M nu)_0..2.
+//    The base translation rows of the equations of motion are exactly the total linear momentum
+//    balance m c̈ = Σ f + m g (base linear velocity is the world velocity of the base origin), so
+//    the task is written on the forces, A = Σ_c (force rows of Γ_c) s / m, b = c̈* − g, which needs
+//    no J̇_com nu (without any contact c̈ = g whatever x is, and the task is absent). ċ is likewise
+//    read from the momentum: m ċ = (M nu)_0..2.
 //  - moving link (the FSM's moving surface, if any): 6-D surface-frame acceleration to a PD on its
 //    position (with the target's feed-forward velocity) and orientation target;
 //  - base orientation toward the posture's base orientation (keeps the trunk upright);
@@ -61,14 +62,13 @@
 //    moving link come down onto its goal surface (but not through the goal body's other faces:
 //    that is what stalls the foot against a step edge in the paper's Figure 9).
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "controller/constraints/collision_constraints.h"
 #include "controller/constraints/contact_constraints.h"
@@ -162,18 +162,18 @@ struct WholeBodyQpConfig {
 
 /// Outcome of one tick.
 enum class WbcStatus {
-  kOk,            ///< QP optimal; torque computed from its solution.
-  kInvalidState,  ///< non-finite or wrongly sized state: torque held.
-  kInvalidTarget, ///< non-finite target, too many contacts or a bad surface index: torque held.
-  kQpFailed,      ///< QP not optimal (see qp_status): torque held.
+  kOk,             ///< QP optimal; torque computed from its solution.
+  kInvalidState,   ///< non-finite or wrongly sized state: torque held.
+  kInvalidTarget,  ///< non-finite target, too many contacts or a bad surface index: torque held.
+  kQpFailed,       ///< QP not optimal (see qp_status): torque held.
 };
 const char* to_string(WbcStatus status);
 
 /// The wrench one active contact exerts on the robot (from the QP solution).
 struct ContactForces {
   int robot_surface = -1;
-  std::array<Eigen::Vector3d, 4> corner_position;  ///< world, m (ContactSurface corner order)
-  std::array<Eigen::Vector3d, 4> corner_force;     ///< world, N, applied on the robot
+  std::array<Eigen::Vector3d, 4> corner_position;     ///< world, m (ContactSurface corner order)
+  std::array<Eigen::Vector3d, 4> corner_force;        ///< world, N, applied on the robot
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< scene surface normal, world
   double friction = 0.0;                              ///< μ' used
   Eigen::Vector3d force = Eigen::Vector3d::Zero();    ///< Σ corner forces, world, N
@@ -192,7 +192,8 @@ struct WholeBodyQpOutput {
   qp::QpStatus qp_status = qp::QpStatus::kOptimal;
   int num_variables = 0;
   int num_equalities = 0;
-  int num_inequalities = 0;  ///< general rows (torque limits, collision dampers); bounds not counted
+  int num_inequalities =
+      0;  ///< general rows (torque limits, collision dampers); bounds not counted
   /// Smallest self-collision shape distance, m (+inf when avoidance is off).
   double min_self_distance = std::numeric_limits<double>::infinity();
   /// Smallest link-to-scene distance, m (+inf when avoidance is off or nothing is near), and the
@@ -212,10 +213,10 @@ struct WholeBodyQpOutput {
   double tick_time = 0.0;   ///< s, model update + assembly + solve
   double objective = 0.0;
   /// Task errors at the measured state (for the controller status topic).
-  double com_error = 0.0;                   ///< m, |c* − c|
-  double moving_position_error = 0.0;       ///< m, moving surface to its target (0 if none)
-  double moving_orientation_error = 0.0;    ///< rad (0 if none)
-  double base_orientation_error = 0.0;      ///< rad, base to the posture's base orientation
+  double com_error = 0.0;                 ///< m, |c* − c|
+  double moving_position_error = 0.0;     ///< m, moving surface to its target (0 if none)
+  double moving_orientation_error = 0.0;  ///< rad (0 if none)
+  double base_orientation_error = 0.0;    ///< rad, base to the posture's base orientation
 };
 
 class WholeBodyQp {

@@ -7,7 +7,8 @@ RobotDynamics::RobotDynamics(int nv)
       h(Eigen::VectorXd::Zero(nv)),
       nu(Eigen::VectorXd::Zero(nv)) {}
 
-void RobotDynamics::update(const dynamics::SimbodyRobot& robot, const dynamics::FloatingBaseState& s) {
+void RobotDynamics::update(const dynamics::SimbodyRobot& robot,
+                           const dynamics::FloatingBaseState& s) {
   model = &robot;
   state = &s;
   robot.mass_matrix(M);

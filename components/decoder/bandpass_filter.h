@@ -24,7 +24,8 @@ struct Biquad {
 /// The sections of the band-pass for a sampling rate (Hz), unit gain at the geometric centre of
 /// the prewarped band. Throws std::invalid_argument if the rate is outside eeg::kMinSampleRateHz ..
 /// kMaxSampleRateHz, the band is not 0 < low < high < rate/2 or the order is out of range.
-std::vector<Biquad> design_butterworth_bandpass(const BandpassConfig& config, double sample_rate_hz);
+std::vector<Biquad> design_butterworth_bandpass(const BandpassConfig& config,
+                                                double sample_rate_hz);
 
 /// |H(f)| of the designed filter predicted by the analytic Butterworth formula through the bilinear
 /// frequency map w = tan(pi f / fs): |H|^2 = 1 / (1 + ((w^2 - w0^2) / (B w))^(2 order)), with

@@ -24,7 +24,7 @@ struct CalibrationTrial {
   std::size_t recording = 0;  ///< index into the list of recordings
   double onset_s = 0.0;       ///< cue onset, s from the recording's first sample
   double duration_s = 0.0;
-  int label = 0;              ///< +1 or -1
+  int label = 0;  ///< +1 or -1
 };
 
 /// The trials of one recording, in onset order. Throws std::invalid_argument if a text is listed

@@ -49,7 +49,8 @@ CovarianceDataset build_dataset(const std::vector<PreprocessedSignal>& signals,
 
   std::size_t n_rows = 0;
   for (const auto& s : ds.trials) {
-    n_rows += static_cast<std::size_t>(s.end_step - s.first_step + static_cast<Eigen::Index>(config.sample_stride) - 1) /
+    n_rows += static_cast<std::size_t>(s.end_step - s.first_step +
+                                       static_cast<Eigen::Index>(config.sample_stride) - 1) /
               config.sample_stride;
   }
   const auto nt = static_cast<Eigen::Index>(ds.trials.size());

@@ -2,11 +2,10 @@
 // The (C_t, k_t) pairs of eq. 4 and per-trial covariance summaries, extracted from preprocessed
 // calibration recordings with the online recursion (eq. 6) run continuously over each recording.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "decoder/calibration_trials.h"
 #include "decoder/preprocessor.h"
@@ -36,7 +35,7 @@ struct TrialSpan {
 struct CovarianceDataset {
   std::vector<std::string> channels;  ///< canonical labels, order of the svec entries
   DatasetConfig config;
-  std::vector<TrialSpan> trials;      ///< trials with at least one step in their epoch
+  std::vector<TrialSpan> trials;  ///< trials with at least one step in their epoch
   /// svec(C_t) (uV^2, see symmetric_features.h) of the kept steps, one row each.
   Eigen::MatrixXd samples;
   std::vector<std::size_t> sample_trial;  ///< trial index of each sample row

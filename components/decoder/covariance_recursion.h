@@ -2,9 +2,8 @@
 // Recursive covariance of the preprocessed EEG, paper eq. 6:
 //   C_1 = x_1^T x_1,   C_t = x_t^T x_t / N + (N - 1) / N C_{t-1}.
 
-#include <cstddef>
-
 #include <Eigen/Core>
+#include <cstddef>
 
 namespace mindstep::decoder {
 

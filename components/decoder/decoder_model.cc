@@ -1,13 +1,12 @@
 #include "decoder/decoder_model.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <yaml-cpp/yaml.h>
-
 
 namespace mindstep::decoder {
 
@@ -25,7 +24,8 @@ void DecoderModel::validate() const {
   if (n == 0) throw std::invalid_argument("model.channels is empty");
   std::set<std::string> seen;
   for (const auto& c : channels) {
-    if (!seen.insert(c).second) throw std::invalid_argument("model.channels: duplicate '" + c + "'");
+    if (!seen.insert(c).second)
+      throw std::invalid_argument("model.channels: duplicate '" + c + "'");
   }
   if (w.rows() != n || w.cols() != n) {
     throw std::invalid_argument("model.w is " + std::to_string(w.rows()) + "x" +
@@ -165,15 +165,16 @@ DecoderModel model_from_yaml(const std::string& text, const std::string& source)
   m.preprocessing.band.order = r.get<int>(band["order"], "preprocessing.band.order");
   m.preprocessing.output_rate_hz =
       r.get<double>(pre["output_rate_hz"], "preprocessing.output_rate_hz");
-  const auto res = r.map(pre["resampler"], "preprocessing.resampler",
-                         {"passband_fraction", "attenuation_db"});
+  const auto res =
+      r.map(pre["resampler"], "preprocessing.resampler", {"passband_fraction", "attenuation_db"});
   m.preprocessing.resampler.passband_fraction =
       r.get<double>(res["passband_fraction"], "preprocessing.resampler.passband_fraction");
   m.preprocessing.resampler.attenuation_db =
       r.get<double>(res["attenuation_db"], "preprocessing.resampler.attenuation_db");
   const auto sp = r.map(pre["spatial"], "preprocessing.spatial",
                         {"laplacian", "neighbours", "max_angle_rad", "common_average"});
-  m.preprocessing.spatial.laplacian = r.get<bool>(sp["laplacian"], "preprocessing.spatial.laplacian");
+  m.preprocessing.spatial.laplacian =
+      r.get<bool>(sp["laplacian"], "preprocessing.spatial.laplacian");
   m.preprocessing.spatial.neighbours =
       r.get<std::size_t>(sp["neighbours"], "preprocessing.spatial.neighbours");
   m.preprocessing.spatial.max_angle_rad =

@@ -3,12 +3,11 @@
 // online (preprocessing, N of eq. 6, feature scale, channel order), plus training metadata; stored
 // as YAML.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "decoder/preprocessor.h"
 
@@ -29,11 +28,11 @@ struct TrainingMetadata {
 struct DecoderModel {
   std::vector<std::string> channels;  ///< canonical 10-10 labels, the row/column order of W
   PreprocessingConfig preprocessing;
-  double covariance_window = 128.0;   ///< N of eq. 6, steps at preprocessing.output_rate_hz
+  double covariance_window = 128.0;  ///< N of eq. 6, steps at preprocessing.output_rate_hz
   /// Features are C_t / feature_scale (uV^2): the mean channel variance over the calibration
   /// samples, so the entries of W are O(1) whatever the amplifier's scale.
   double feature_scale = 1.0;
-  Eigen::MatrixXd w;                  ///< symmetric, channels x channels, per unit of C/feature_scale
+  Eigen::MatrixXd w;  ///< symmetric, channels x channels, per unit of C/feature_scale
   double b = 0.0;
   TrainingMetadata training;
 

@@ -63,9 +63,12 @@ std::vector<std::size_t> stratified_folds(const std::vector<int>& labels, std::s
 
 const TrialwiseFigures& EvaluationReport::figures(TrialScore s) const {
   switch (s) {
-    case TrialScore::kMeanLogit: return mean_logit;
-    case TrialScore::kEndLogit: return end_logit;
-    case TrialScore::kEpochCovariance: return epoch_covariance;
+    case TrialScore::kMeanLogit:
+      return mean_logit;
+    case TrialScore::kEndLogit:
+      return end_logit;
+    case TrialScore::kEpochCovariance:
+      return epoch_covariance;
   }
   return mean_logit;
 }

@@ -46,8 +46,8 @@ struct TrialwiseFigures {
 struct EvaluationReport {
   std::size_t n_trials = 0, n_plus = 0, n_minus = 0;
   TrialwiseFigures mean_logit, end_logit, epoch_covariance;  ///< pooled over the test folds
-  double mean_rank = 0.0;                 ///< rank of W, mean over the fold models
-  double sample_accuracy = 0.0;           ///< kept test steps, sign(a_t) == k_t
+  double mean_rank = 0.0;        ///< rank of W, mean over the fold models
+  double sample_accuracy = 0.0;  ///< kept test steps, sign(a_t) == k_t
   /// Commands of eq. 7 inside test epochs, the hysteresis running over whole recordings.
   std::size_t commands = 0;
   std::size_t wrong_direction_commands = 0;  ///< command sign opposite to the trial's class

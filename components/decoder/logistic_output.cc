@@ -1,18 +1,17 @@
 #include "decoder/logistic_output.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Eigenvalues>
 
 namespace mindstep::decoder {
 
 double logit(const Eigen::MatrixXd& w, double b, const Eigen::MatrixXd& c) {
   if (w.rows() != c.rows() || w.cols() != c.cols()) {
     throw std::invalid_argument("logit: W is " + std::to_string(w.rows()) + "x" +
-                                std::to_string(w.cols()) + " but C is " +
-                                std::to_string(c.rows()) + "x" + std::to_string(c.cols()));
+                                std::to_string(w.cols()) + " but C is " + std::to_string(c.rows()) +
+                                "x" + std::to_string(c.cols()));
   }
   return w.cwiseProduct(c).sum() + b;
 }

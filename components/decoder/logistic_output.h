@@ -2,9 +2,8 @@
 // Logistic output of the decoder, paper eq. 1-3:
 //   a_t = tr(W^T C_t) + b,   P(k_t = +1 | C_t) = 1 / (1 + exp(-a_t)),   P(k_t = -1) = 1 - that.
 
-#include <cstddef>
-
 #include <Eigen/Core>
+#include <cstddef>
 
 namespace mindstep::decoder {
 

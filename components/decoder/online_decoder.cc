@@ -13,17 +13,21 @@ const DecoderModel& checked(const DecoderModel& m) {
 
 const char* to_string(ChunkStatus s) {
   switch (s) {
-    case ChunkStatus::kOk: return "ok";
-    case ChunkStatus::kNonFinite: return "non-finite samples";
-    case ChunkStatus::kWrongChannelCount: return "wrong channel count";
-    case ChunkStatus::kTooLong: return "chunk too long";
+    case ChunkStatus::kOk:
+      return "ok";
+    case ChunkStatus::kNonFinite:
+      return "non-finite samples";
+    case ChunkStatus::kWrongChannelCount:
+      return "wrong channel count";
+    case ChunkStatus::kTooLong:
+      return "chunk too long";
   }
   return "unknown";
 }
 
 OnlineDecoder::OnlineDecoder(const DecoderModel& model,
-                             const std::vector<std::string>& stream_labels,
-                             double stream_rate_hz, const OnlineDecoderConfig& config)
+                             const std::vector<std::string>& stream_labels, double stream_rate_hz,
+                             const OnlineDecoderConfig& config)
     : config_(config),
       preprocessor_(checked(model).preprocessing, model.channels, stream_labels, stream_rate_hz),
       covariance_(model.channels.size(), model.covariance_window),
@@ -32,16 +36,18 @@ OnlineDecoder::OnlineDecoder(const DecoderModel& model,
   if (config.max_chunk_samples == 0) {
     throw std::invalid_argument("online decoder: max_chunk_samples must be > 0");
   }
-  x_.resize(model.channels.size() * static_cast<std::size_t>(preprocessor_.max_outputs_per_input()));
+  x_.resize(model.channels.size() *
+            static_cast<std::size_t>(preprocessor_.max_outputs_per_input()));
   // Outputs of a chunk of n inputs: at most ceil(n * up / down) + 1.
   const auto ratio = reduced_ratio(stream_rate_hz, model.preprocessing.output_rate_hz);
-  const auto max_out = (static_cast<std::int64_t>(config.max_chunk_samples) * ratio.up +
-                        ratio.down - 1) / ratio.down + 1;
+  const auto max_out =
+      (static_cast<std::int64_t>(config.max_chunk_samples) * ratio.up + ratio.down - 1) /
+          ratio.down +
+      1;
   outputs_.resize(static_cast<std::size_t>(max_out));
 }
 
-ChunkResult OnlineDecoder::process(const Eigen::Ref<const Eigen::MatrixXd>& chunk,
-                                   double t0) {
+ChunkResult OnlineDecoder::process(const Eigen::Ref<const Eigen::MatrixXd>& chunk, double t0) {
   if (static_cast<std::size_t>(chunk.cols()) != preprocessor_.n_stream_channels()) {
     ++rejected_chunks_;
     hysteresis_.force_zero();
@@ -63,7 +69,8 @@ ChunkResult OnlineDecoder::process(const Eigen::Ref<const Eigen::MatrixXd>& chun
     for (std::int64_t i = 0; i < k; ++i) {
       DecoderOutput& o = outputs_[n_out++];
       o = DecoderOutput{};
-      o.source_time_s = t0 + (static_cast<double>(i + 1) * chunk.rows() / static_cast<double>(k) - 1) * dt;
+      o.source_time_s =
+          t0 + (static_cast<double>(i + 1) * chunk.rows() / static_cast<double>(k) - 1) * dt;
       o.valid = false;
     }
     outputs_emitted_ += n_out;

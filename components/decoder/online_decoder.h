@@ -2,13 +2,12 @@
 // The decoder's online pipeline for one EEG stream (paper §4): preprocessing to 128 Hz,
 // covariance recursion (eq. 6), logit and probabilities (eq. 1-3), hysteresis (eq. 7).
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "decoder/covariance_recursion.h"
 #include "decoder/decoder_model.h"
@@ -25,11 +24,12 @@ struct OnlineDecoderConfig {
 
 /// One 128-Hz decoder output.
 struct DecoderOutput {
-  double source_time_s = 0.0;  ///< time of the newest input sample the output contains (stream clock)
-  double p_plus = 0.5;         ///< P(k_t = +1 | C_t), eq. 1
-  double logit = 0.0;          ///< a_t, eq. 3
-  int command = 0;             ///< c_t of eq. 7 after the class-to-command mapping
-  bool valid = true;           ///< false on the output grid of a rejected chunk (command 0)
+  double source_time_s =
+      0.0;              ///< time of the newest input sample the output contains (stream clock)
+  double p_plus = 0.5;  ///< P(k_t = +1 | C_t), eq. 1
+  double logit = 0.0;   ///< a_t, eq. 3
+  int command = 0;      ///< c_t of eq. 7 after the class-to-command mapping
+  bool valid = true;    ///< false on the output grid of a rejected chunk (command 0)
 };
 
 enum class ChunkStatus {

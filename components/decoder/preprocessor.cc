@@ -24,12 +24,14 @@ void validate(const PreprocessingConfig& c) {
                                 " high_hz=" + std::to_string(c.band.high_hz));
   }
   if (!(c.resampler.passband_fraction > 0 && c.resampler.passband_fraction < 1)) {
-    throw std::invalid_argument("preprocessing.resampler.passband_fraction must be in (0, 1), got " +
-                                std::to_string(c.resampler.passband_fraction));
+    throw std::invalid_argument(
+        "preprocessing.resampler.passband_fraction must be in (0, 1), got " +
+        std::to_string(c.resampler.passband_fraction));
   }
   if (!(c.resampler.attenuation_db >= 20 && c.resampler.attenuation_db <= 200)) {
-    throw std::invalid_argument("preprocessing.resampler.attenuation_db must be in [20, 200], got " +
-                                std::to_string(c.resampler.attenuation_db));
+    throw std::invalid_argument(
+        "preprocessing.resampler.attenuation_db must be in [20, 200], got " +
+        std::to_string(c.resampler.attenuation_db));
   }
   if (c.spatial.laplacian && (c.spatial.neighbours == 0 || !(c.spatial.max_angle_rad > 0))) {
     throw std::invalid_argument(
@@ -86,12 +88,11 @@ void Preprocessor::reset() {
 
 PreprocessedSignal preprocess_recording(const PreprocessingConfig& config,
                                         const std::vector<std::string>& channels,
-                                        const eeg::Recording& recording,
-                                        const StopCheck& stop) {
+                                        const eeg::Recording& recording, const StopCheck& stop) {
   if (static_cast<std::size_t>(recording.samples.cols()) != recording.labels.size()) {
-    throw std::invalid_argument("recording '" + recording.source + "': " +
-                                std::to_string(recording.samples.cols()) + " sample columns but " +
-                                std::to_string(recording.labels.size()) + " labels");
+    throw std::invalid_argument(
+        "recording '" + recording.source + "': " + std::to_string(recording.samples.cols()) +
+        " sample columns but " + std::to_string(recording.labels.size()) + " labels");
   }
   if (!recording.samples.allFinite()) {
     throw std::invalid_argument("recording '" + recording.source + "' holds non-finite samples");
@@ -99,7 +100,8 @@ PreprocessedSignal preprocess_recording(const PreprocessingConfig& config,
   Preprocessor pre(config, channels, recording.labels, recording.sample_rate_hz);
   const auto n = static_cast<Eigen::Index>(channels.size());
   const double expected = std::ceil(static_cast<double>(recording.samples.rows()) *
-                                    config.output_rate_hz / recording.sample_rate_hz) + 2;
+                                    config.output_rate_hz / recording.sample_rate_hz) +
+                          2;
   PreprocessedSignal sig;
   sig.rate_hz = config.output_rate_hz;
   // Row-major staging: the chain writes whole samples; transposed once at the end.

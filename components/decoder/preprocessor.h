@@ -3,12 +3,11 @@
 // picking by label, 7-30 Hz band-pass at the input rate, resampling to 128 Hz, Laplacian + common
 // average. Training and online decoding both go through this class, so they see the same x_t.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "decoder/bandpass_filter.h"
 #include "decoder/resampler.h"

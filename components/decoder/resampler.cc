@@ -69,15 +69,16 @@ Resampler::Resampler(const ResamplerConfig& config, double in_rate_hz, double ou
   const double a = config.attenuation_db;
 
   // Kaiser's formulas for beta and length (Oppenheim & Schafer 7.6).
-  const double beta = a > 50 ? 0.1102 * (a - 8.7)
-                             : (a >= 21 ? 0.5842 * std::pow(a - 21, 0.4) + 0.07886 * (a - 21) : 0.0);
+  const double beta = a > 50
+                          ? 0.1102 * (a - 8.7)
+                          : (a >= 21 ? 0.5842 * std::pow(a - 21, 0.4) + 0.07886 * (a - 21) : 0.0);
   const double dw = 2.0 * pi * (f_stop - f_pass) / f_up;
   const double wanted_taps = std::ceil((a - 8.0) / (2.285 * dw)) + 1;
   if (!(wanted_taps <= static_cast<double>(kMaxTaps))) {
     std::ostringstream err;
-    err << "resampler: " << in_rate_hz << " Hz -> " << out_rate_hz << " Hz (ratio " << L << "/"
-        << M << ") with passband_fraction " << config.passband_fraction << " and attenuation_db "
-        << a << " needs a " << wanted_taps << "-tap anti-alias filter, more than the " << kMaxTaps
+    err << "resampler: " << in_rate_hz << " Hz -> " << out_rate_hz << " Hz (ratio " << L << "/" << M
+        << ") with passband_fraction " << config.passband_fraction << " and attenuation_db " << a
+        << " needs a " << wanted_taps << "-tap anti-alias filter, more than the " << kMaxTaps
         << " allowed (use a rate with a simpler ratio to the output rate, or a lower "
            "passband_fraction or attenuation_db)";
     throw std::invalid_argument(err.str());

@@ -57,8 +57,8 @@ Eigen::MatrixXd spatial_filter_matrix(const SpatialFilterConfig& config,
     }
   }
   if (!config.common_average) return lap;
-  const Eigen::MatrixXd car =
-      Eigen::MatrixXd::Identity(n, n) - Eigen::MatrixXd::Constant(n, n, 1.0 / static_cast<double>(n));
+  const Eigen::MatrixXd car = Eigen::MatrixXd::Identity(n, n) -
+                              Eigen::MatrixXd::Constant(n, n, 1.0 / static_cast<double>(n));
   return car * lap;
 }
 

@@ -2,19 +2,18 @@
 // Spatial filtering of the decoder (paper §4): small surface Laplacian followed by common-average
 // subtraction, applied as one matrix that also picks the model's channels out of a stream.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 namespace mindstep::decoder {
 
 struct SpatialFilterConfig {
-  bool laplacian = true;          ///< x_i - mean of its montage neighbours
-  std::size_t neighbours = 4;     ///< k nearest electrodes (eeg::Montage::neighbours)
-  double max_angle_rad = 0.6;     ///< farthest neighbour allowed, great-circle radians
-  bool common_average = true;     ///< then subtract the mean over the channels
+  bool laplacian = true;       ///< x_i - mean of its montage neighbours
+  std::size_t neighbours = 4;  ///< k nearest electrodes (eeg::Montage::neighbours)
+  double max_angle_rad = 0.6;  ///< farthest neighbour allowed, great-circle radians
+  bool common_average = true;  ///< then subtract the mean over the channels
 };
 
 /// Matches required channels (canonical 10-10 labels, the model's order) against a stream's raw

@@ -3,9 +3,8 @@
 // entries scaled by sqrt(2) so that <svec(A), svec(B)> = tr(A^T B) and |svec(A)| = |A|_F. The
 // trainer works on these vectors (half the memory and flops of full matrices).
 
-#include <cstddef>
-
 #include <Eigen/Core>
+#include <cstddef>
 
 namespace mindstep::decoder {
 

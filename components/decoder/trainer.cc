@@ -1,11 +1,10 @@
 #include "decoder/trainer.h"
 
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <stdexcept>
-
-#include <Eigen/Eigenvalues>
 
 #include "decoder/logistic_output.h"
 #include "decoder/symmetric_features.h"
@@ -84,7 +83,8 @@ SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& fe
   // A = [F / s, 1], by power iteration (a slight underestimate is fixed by backtracking).
   double lip = 1.0;
   {
-    Eigen::VectorXd v = Eigen::VectorXd::Constant(d + 1, 1.0 / std::sqrt(static_cast<double>(d + 1)));
+    Eigen::VectorXd v =
+        Eigen::VectorXd::Constant(d + 1, 1.0 / std::sqrt(static_cast<double>(d + 1)));
     Eigen::VectorXd av(m), u(d + 1);
     for (int it = 0; it < 30; ++it) {
       stop.poll("estimating the step size of eq. 4");
@@ -255,8 +255,8 @@ DecoderModel train_on_dataset(const CovarianceDataset& ds, const std::vector<std
   }
   if (n_plus == 0 || n_minus == 0) {
     throw std::invalid_argument("train: need trials of both classes, got " +
-                                std::to_string(n_plus) + " of k=+1 and " +
-                                std::to_string(n_minus) + " of k=-1");
+                                std::to_string(n_plus) + " of k=+1 and " + std::to_string(n_minus) +
+                                " of k=-1");
   }
   const std::size_t n = ds.n_channels();
   const double scale = feature_scale_of(x, n);
@@ -312,7 +312,8 @@ std::vector<std::string> training_channels(const std::vector<eeg::Recording>& ca
   return c;
 }
 
-CalibrationData prepare_calibration(const std::vector<eeg::Recording>& calibration, const TrainerConfig& config) {
+CalibrationData prepare_calibration(const std::vector<eeg::Recording>& calibration,
+                                    const TrainerConfig& config) {
   validate(config);
   const auto channels = training_channels(calibration, config);
   std::vector<PreprocessedSignal> signals;

@@ -3,11 +3,10 @@
 // a calibration session with the spectral l1 (nuclear-norm) penalty on W, solved by accelerated
 // proximal gradient (FISTA) with eigenvalue soft-thresholding of the symmetric W.
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "decoder/calibration_trials.h"
 #include "decoder/covariance_dataset.h"
@@ -43,8 +42,7 @@ struct SolverResult {
 SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& features,
                                      const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
                                      std::size_t n, double lambda, double feature_scale,
-                                     const SolverConfig& config = {},
-                                     const StopCheck& stop = {});
+                                     const SolverConfig& config = {}, const StopCheck& stop = {});
 
 struct TrainerConfig {
   /// Canonical labels to decode from; empty: every channel of the first calibration recording
@@ -74,8 +72,7 @@ double feature_scale_of(const Eigen::Ref<const Eigen::MatrixXd>& samples, std::s
 /// Trains on the given trials of a dataset (all when `trials` is empty): feature scale from those
 /// trials only, eq. 4 on their sample rows. Fills the model but not training.source_files.
 DecoderModel train_on_dataset(const CovarianceDataset& dataset,
-                              const std::vector<std::size_t>& trials,
-                              const TrainerConfig& config);
+                              const std::vector<std::size_t>& trials, const TrainerConfig& config);
 
 /// The channel list train() uses for a recording set (see TrainerConfig::channels).
 std::vector<std::string> training_channels(const std::vector<eeg::Recording>& calibration,
@@ -88,7 +85,8 @@ struct CalibrationData {
   CovarianceDataset dataset;
 };
 /// Validates the config, picks the channels, preprocesses, extracts trials and builds the dataset.
-CalibrationData prepare_calibration(const std::vector<eeg::Recording>& calibration, const TrainerConfig& config);
+CalibrationData prepare_calibration(const std::vector<eeg::Recording>& calibration,
+                                    const TrainerConfig& config);
 
 /// Whole training from calibration recordings: cue annotations -> trials, the online
 /// preprocessing and recursion -> (C_t, k_t), eq. 4. Throws std::invalid_argument if there are no

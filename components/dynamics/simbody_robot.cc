@@ -1,11 +1,10 @@
 #include "dynamics/simbody_robot.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
-
-#include <Eigen/Eigenvalues>
 
 namespace mindstep::dynamics {
 namespace {
@@ -86,8 +85,8 @@ void add_link_inertia(const robot::RobotModel& model, const urdf::Link& link,
   const Eigen::Matrix3d I_c_body = R_bi * Ic * R_bi.transpose();
   body.mass += in.mass;
   body.first_moment += in.mass * c;
-  body.inertia += I_c_body + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                        c * c.transpose());
+  body.inertia +=
+      I_c_body + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
 }
 
 Eigen::Isometry3d joint_motion(const JointInfo& j, double q) {
@@ -213,8 +212,8 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
 
   // ---- body groups: links welded together (fixed and locked-mimic joints) ----
   struct Group {
-    std::string link;          // link whose frame is the body frame
-    int parent = -1;           // parent group
+    std::string link;  // link whose frame is the body frame
+    int parent = -1;   // parent group
     const JointInfo* joint = nullptr;
     Eigen::Isometry3d X_PL = Eigen::Isometry3d::Identity();  // joint's parent link in parent body
     BodyInertia inertia;
@@ -274,7 +273,8 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
     if (o.massless_link_mass <= 0.0) {
       throw std::invalid_argument(
           where + ": link '" + groups[g].link + "' is moved by " +
-          (groups[g].joint ? "joint '" + groups[g].joint->name + "'" : std::string("the free base")) +
+          (groups[g].joint ? "joint '" + groups[g].joint->name + "'"
+                           : std::string("the free base")) +
           " but neither it nor anything below it has mass; give it an <inertial> or set "
           "SimbodyRobotOptions.massless_link_mass");
     }
@@ -338,8 +338,8 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
                                                         g.mobod};
     const std::vector<SimTK::MobilizerQIndex> coords{SimTK::MobilizerQIndex(0),
                                                      SimTK::MobilizerQIndex(0)};
-    SimTK::Constraint::CoordinateCoupler(matter_, new SimTK::Function::Linear(coefficients),
-                                         bodies, coords);
+    SimTK::Constraint::CoordinateCoupler(matter_, new SimTK::Function::Linear(coefficients), bodies,
+                                         coords);
     has_constraints_ = true;
   }
 
@@ -373,8 +373,8 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
       const int master = actuated.at(g.joint->mimic->joint);
       mimic_q_.push_back(MimicCoordinate{mob.getFirstQIndex(state_), master,
                                          g.joint->mimic->multiplier, g.joint->mimic->offset});
-      couplings_.push_back(Coupling{mob.getFirstUIndex(state_), 6 + master,
-                                    g.joint->mimic->multiplier});
+      couplings_.push_back(
+          Coupling{mob.getFirstUIndex(state_), 6 + master, g.joint->mimic->multiplier});
       continue;
     }
     const int j = actuated.at(g.joint->name);
@@ -390,8 +390,8 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
     effort_limits_[j] = g.joint->effort;
   }
   for (int k = 0; k < 3; ++k) {
-    couplings_.push_back(Coupling{base_u_ + k, 3 + k, 1.0});      // omega
-    couplings_.push_back(Coupling{base_u_ + 3 + k, k, 1.0});      // v
+    couplings_.push_back(Coupling{base_u_ + k, 3 + k, 1.0});  // omega
+    couplings_.push_back(Coupling{base_u_ + 3 + k, k, 1.0});  // v
   }
 
   // ---- passive joint forces, with per-joint stability caps at the free-floating q = 0 ----
@@ -545,9 +545,8 @@ void SimbodyRobot::set_state(const FloatingBaseState& s) {
 void SimbodyRobot::apply_joint_torques(SimTK::State& s,
                                        const Eigen::Ref<const Eigen::VectorXd>& tau) const {
   if (tau.size() != num_joints()) {
-    throw std::invalid_argument("SimbodyRobot::apply_joint_torques: " +
-                                std::to_string(tau.size()) + " torques for " +
-                                std::to_string(num_joints()) + " joints");
+    throw std::invalid_argument("SimbodyRobot::apply_joint_torques: " + std::to_string(tau.size()) +
+                                " torques for " + std::to_string(num_joints()) + " joints");
   }
   for (int j = 0; j < num_joints(); ++j) mobility_torques_[joint_u_[j]] = tau[j];
   torques_.setAllMobilityForces(s, mobility_torques_);
@@ -561,9 +560,9 @@ void SimbodyRobot::map_to_wire(const SimTK::Vector& tree, Eigen::Ref<Eigen::Vect
 void SimbodyRobot::mass_matrix(Eigen::Ref<Eigen::MatrixXd> M) const {
   const int nv = num_velocities();
   if (M.rows() != nv || M.cols() != nv) {
-    throw std::invalid_argument("SimbodyRobot::mass_matrix: output is " +
-                                std::to_string(M.rows()) + "x" + std::to_string(M.cols()) +
-                                ", expected " + std::to_string(nv) + "x" + std::to_string(nv));
+    throw std::invalid_argument("SimbodyRobot::mass_matrix: output is " + std::to_string(M.rows()) +
+                                "x" + std::to_string(M.cols()) + ", expected " +
+                                std::to_string(nv) + "x" + std::to_string(nv));
   }
   matter_.calcM(state_, M_tree_);
   M.setZero();
@@ -601,10 +600,9 @@ void SimbodyRobot::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& nud
                                     Eigen::Ref<Eigen::VectorXd> tau) const {
   const int nv = num_velocities();
   if (nudot.size() != nv || tau.size() != nv) {
-    throw std::invalid_argument("SimbodyRobot::inverse_dynamics: nudot has " +
-                                std::to_string(nudot.size()) + " and tau " +
-                                std::to_string(tau.size()) + " entries, expected " +
-                                std::to_string(nv));
+    throw std::invalid_argument(
+        "SimbodyRobot::inverse_dynamics: nudot has " + std::to_string(nudot.size()) + " and tau " +
+        std::to_string(tau.size()) + " entries, expected " + std::to_string(nv));
   }
   udot_tree_ = 0.0;
   for (const Coupling& c : couplings_) udot_tree_[c.tree_u] += c.coefficient * nudot[c.wire];
@@ -669,8 +667,8 @@ void SimbodyRobot::frame_jacobian_row(
   // dᵀv + (p − o_C) × d · w. O(path length) and allocation-free, where Simbody's transposed
   // products (multiplyByStationJacobianTranspose, multiplyBySystemJacobianTranspose) build
   // temporaries on every call.
-  const SimTK::Vec3 p = body.getBodyOriginLocation(state_) +
-                        body.getBodyRotation(state_) * (f.X_BL * to_vec3(point));
+  const SimTK::Vec3 p =
+      body.getBodyOriginLocation(state_) + body.getBodyRotation(state_) * (f.X_BL * to_vec3(point));
   const SimTK::Vec3 d = to_vec3(direction_world);
   row_tree_ = 0.0;
   for (const SimTK::MobilizedBody* c = &body; !c->isGround(); c = &c->getParentMobilizedBody()) {

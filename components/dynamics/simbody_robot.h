@@ -4,6 +4,8 @@
 // in the wire convention of FloatingBaseState. Used by the plant (which adds contact forces) and by
 // the controller (queries only). Knows nothing of DDS or of the scene.
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <functional>
 #include <memory>
 #include <string>
@@ -11,12 +13,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include "dynamics/simbody.h"
-
 #include "dynamics/floating_base_state.h"
 #include "dynamics/joint_forces.h"
+#include "dynamics/simbody.h"
 #include "robot/robot_model.h"
 
 namespace mindstep::dynamics {
@@ -43,15 +42,16 @@ struct SimbodyRobotOptions {
   /// Requested stop stiffness, N·m/rad (N/m for prismatic joints). Each joint gets
   /// min(limit_stiffness, 0.25 / (h² · Minv_ii)), i.e. h·omega <= 0.5 for the joint's own stop
   /// mode, where Minv_ii is the diagonal of the inverse mass matrix of the free-floating robot at
-  /// q = 0 (the lightest the joint ever is): light joints (fingers, wrists) get softer stops instead
-  /// of an unstable integration.
+  /// q = 0 (the lightest the joint ever is): light joints (fingers, wrists) get softer stops
+  /// instead of an unstable integration.
   double limit_stiffness = 2.0e4;
   /// Damping ratio of the stop's spring-damper (about the joint's effective inertia).
   double limit_damping_ratio = 1.0;
   /// Apply URDF <dynamics damping friction>.
   bool joint_dynamics = true;
   /// Regularisation of URDF Coulomb friction (tau = -f·tanh(qdot/v)), rad/s. Raised per joint to
-  /// 4·f·h·Minv_ii when smaller, so that the friction's linearised damping f/v keeps h·(f/v)·Minv_ii
+  /// 4·f·h·Minv_ii when smaller, so that the friction's linearised damping f/v keeps
+  /// h·(f/v)·Minv_ii
   /// <= 0.25 (URDF damping itself must satisfy h·d·Minv_ii <= 0.5 or construction fails).
   double friction_velocity = 0.01;
   /// Mass given to a link that a joint moves but that has no mass and no massive descendant

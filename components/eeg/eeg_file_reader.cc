@@ -185,8 +185,8 @@ void check_signal_rate(const std::filesystem::path& file, const std::string& sig
   const double rate = static_cast<double>(samples_per_record) / record_duration_s;
   if (!(rate >= kMinSampleRateHz && rate <= kMaxSampleRateHz)) {
     fail(file, signal + "samples per record " + std::to_string(samples_per_record) +
-                   " / duration of a data record " + number(record_duration_s) + " s = " +
-                   number(rate) + " Hz is not an EEG sample rate (expected " +
+                   " / duration of a data record " + number(record_duration_s) +
+                   " s = " + number(rate) + " Hz is not an EEG sample rate (expected " +
                    number(kMinSampleRateHz) + " .. " + number(kMaxSampleRateHz) + " Hz)");
   }
 }
@@ -197,8 +197,7 @@ void check_recording_values(const std::filesystem::path& file, std::uint64_t rec
                             std::uint64_t values_per_record) {
   if (values_per_record != 0 && records > kMaxRecordingValues / values_per_record) {
     fail(file, std::to_string(records) + " records x " + std::to_string(values_per_record) +
-                   " samples per record are more than the " +
-                   std::to_string(kMaxRecordingValues) +
+                   " samples per record are more than the " + std::to_string(kMaxRecordingValues) +
                    " values a recording may hold in memory (split the file)");
   }
 }

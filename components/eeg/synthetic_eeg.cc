@@ -67,7 +67,8 @@ void SyntheticEegConfig::validate() const {
   }
   if (labels.empty()) bad("labels", "[]", "at least one 10-10 electrode label");
   if (labels.size() > kMaxChannels) {
-    bad("labels", std::to_string(labels.size()) + " labels", "at most " + std::to_string(kMaxChannels));
+    bad("labels", std::to_string(labels.size()) + " labels",
+        "at most " + std::to_string(kMaxChannels));
   }
   // Each source is a column of the electrode mixing matrix, updated every sample.
   if (background_sources < 1 || background_sources > kMaxBackgroundSources) {

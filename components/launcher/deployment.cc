@@ -24,7 +24,8 @@ Deployment load_deployment(const std::filesystem::path& file) {
       throw ConfigError(dep.where(entry + ".name") + "duplicate component name '" + s.name + "'");
     }
   }
-  if (d.components.empty()) throw ConfigError(dep.where("components") + "expected at least one component");
+  if (d.components.empty())
+    throw ConfigError(dep.where("components") + "expected at least one component");
   root.finish();
   return d;
 }

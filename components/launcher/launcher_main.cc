@@ -3,9 +3,8 @@
 // 0 the run ended as planned (or was interrupted), 1 a required component failed, 2 bad deployment.
 
 #include <signal.h>
-#include <unistd.h>
-
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <map>
@@ -62,13 +61,15 @@ int run(const std::string& deployment_file, runtime::ComponentContext& ctx) {
   const auto here = self_dir();
   std::map<std::size_t, const launcher::ComponentSpec*> spec_of;
   for (const auto& c : dep.components) {
-    if (c.start_delay_s > 0 && runtime::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                   std::chrono::duration<double>(c.start_delay_s)))) {
+    if (c.start_delay_s > 0 &&
+        runtime::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::nanoseconds>(
+            std::chrono::duration<double>(c.start_delay_s)))) {
       break;
     }
     const auto exe = launcher::find_executable(c.executable, here);
     if (!exe) {
-      spdlog::error("{}: executable '{}' not found next to the launcher or on PATH", c.name, c.executable);
+      spdlog::error("{}: executable '{}' not found next to the launcher or on PATH", c.name,
+                    c.executable);
       supervisor.stop_all(std::chrono::milliseconds(int(dep.stop_timeout_s * 1000)));
       return 2;
     }
@@ -114,23 +115,27 @@ int run(const std::string& deployment_file, runtime::ComponentContext& ctx) {
       std::lock_guard lock(mutex);
       for (const auto& [name, v] : beats) {
         const double age = (common::monotonic_ns() - v.last_ns) * 1e-9;
-        spdlog::info("health {}: period {:.1f} us (jitter {:.1f}, max {:.1f}), overruns {}, deadline misses {}, in {}, out {}{}{}",
-                     name, v.last.period_mean_us(), v.last.period_jitter_us(), v.last.period_max_us(),
-                     v.last.overruns(), v.last.deadline_misses(), v.last.samples_in(), v.last.samples_out(),
-                     age > 3.0 ? fmt::format(", SILENT for {:.1f} s", age) : "",
-                     v.last.message().size() == 0 ? "" : ", last message: " + v.last.message().to_string());
+        spdlog::info(
+            "health {}: period {:.1f} us (jitter {:.1f}, max {:.1f}), overruns {}, deadline misses "
+            "{}, in {}, out {}{}{}",
+            name, v.last.period_mean_us(), v.last.period_jitter_us(), v.last.period_max_us(),
+            v.last.overruns(), v.last.deadline_misses(), v.last.samples_in(), v.last.samples_out(),
+            age > 3.0 ? fmt::format(", SILENT for {:.1f} s", age) : "",
+            v.last.message().size() == 0 ? "" : ", last message: " + v.last.message().to_string());
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  for (const auto& e : supervisor.stop_all(std::chrono::milliseconds(int(dep.stop_timeout_s * 1000)))) {
+  for (const auto& e :
+       supervisor.stop_all(std::chrono::milliseconds(int(dep.stop_timeout_s * 1000)))) {
     const auto* spec = spec_of.at(e.index);
     // 143 = SIGTERM delivered before the component installed its handler; 0 = clean shutdown.
     if (e.exit_code != 0 && e.exit_code != 128 + SIGTERM) {
       spdlog::warn("{} stopped with code {}", spec->name, e.exit_code);
     }
   }
-  spdlog::info("deployment {} ended ({})", dep.name, rc == 0 ? "ok" : "a required component failed");
+  spdlog::info("deployment {} ended ({})", dep.name,
+               rc == 0 ? "ok" : "a required component failed");
   return rc;
 }
 

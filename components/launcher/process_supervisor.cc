@@ -18,7 +18,8 @@ namespace mindstep::launcher {
 
 ProcessSupervisor::~ProcessSupervisor() { stop_all(std::chrono::milliseconds(2000)); }
 
-std::size_t ProcessSupervisor::start(const std::string& name, const std::vector<std::string>& argv) {
+std::size_t ProcessSupervisor::start(const std::string& name,
+                                     const std::vector<std::string>& argv) {
   if (argv.empty()) throw std::invalid_argument("start " + name + ": empty command");
   std::vector<char*> cargv;
   for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
@@ -97,7 +98,9 @@ std::size_t ProcessSupervisor::running_count() const {
 std::optional<std::filesystem::path> find_executable(const std::string& name,
                                                      const std::filesystem::path& self_dir) {
   namespace fs = std::filesystem;
-  auto ok = [](const fs::path& p) { return fs::is_regular_file(p) && access(p.c_str(), X_OK) == 0; };
+  auto ok = [](const fs::path& p) {
+    return fs::is_regular_file(p) && access(p.c_str(), X_OK) == 0;
+  };
   if (name.find('/') != std::string::npos) {
     if (ok(name)) return fs::path(name);
     return std::nullopt;

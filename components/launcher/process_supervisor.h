@@ -15,7 +15,7 @@ namespace mindstep::launcher {
 
 struct ChildExit {
   std::size_t index;
-  int exit_code;     ///< exit status, or 128 + signal number when killed by a signal
+  int exit_code;  ///< exit status, or 128 + signal number when killed by a signal
 };
 
 class ProcessSupervisor {

@@ -34,8 +34,11 @@ Eigen::Matrix3d so3_left_jacobian_inverse(const Eigen::Vector3d& r) {
 }
 
 ChainJacobian::ChainJacobian(const robot::RobotModel& model, const robot::KinematicTree& tree)
-    : tree_(tree), parent_(tree.num_links(), -1), joint_(tree.num_links()),
-      sub_mass_(tree.num_links()), sub_moment_(tree.num_links()) {
+    : tree_(tree),
+      parent_(tree.num_links(), -1),
+      joint_(tree.num_links()),
+      sub_mass_(tree.num_links()),
+      sub_moment_(tree.num_links()) {
   for (const robot::JointInfo& j : model.joints) {
     const std::size_t child = tree.link_index(j.child_link);
     parent_[child] = static_cast<int>(tree.link_index(j.parent_link));
@@ -56,8 +59,8 @@ ChainJacobian::ChainJacobian(const robot::RobotModel& model, const robot::Kinema
 }
 
 void ChainJacobian::point(const std::vector<Eigen::Isometry3d>& poses,
-                          const Eigen::Vector3d& base_r, std::size_t link,
-                          const Eigen::Vector3d& p, Eigen::Ref<Eigen::MatrixXd> j) const {
+                          const Eigen::Vector3d& base_r, std::size_t link, const Eigen::Vector3d& p,
+                          Eigen::Ref<Eigen::MatrixXd> j) const {
   if (j.rows() != 3 || j.cols() != num_params()) {
     throw std::invalid_argument("ChainJacobian::point: Jacobian is " + std::to_string(j.rows()) +
                                 "x" + std::to_string(j.cols()) + ", expected 3x" +
@@ -82,16 +85,17 @@ void ChainJacobian::angular(const std::vector<Eigen::Isometry3d>& poses,
                             const Eigen::Vector3d& base_r, std::size_t link,
                             Eigen::Ref<Eigen::MatrixXd> j) const {
   if (j.rows() != 3 || j.cols() != num_params()) {
-    throw std::invalid_argument("ChainJacobian::angular: Jacobian is " +
-                                std::to_string(j.rows()) + "x" + std::to_string(j.cols()) +
-                                ", expected 3x" + std::to_string(num_params()));
+    throw std::invalid_argument("ChainJacobian::angular: Jacobian is " + std::to_string(j.rows()) +
+                                "x" + std::to_string(j.cols()) + ", expected 3x" +
+                                std::to_string(num_params()));
   }
   j.setZero();
   j.middleCols<3>(3) = so3_left_jacobian(base_r);
   for (int l = static_cast<int>(link); l > 0; l = parent_[static_cast<std::size_t>(l)]) {
     const Joint& jt = joint_[static_cast<std::size_t>(l)];
     if (jt.movable && !jt.prismatic) {
-      j.col(6 + jt.q_index) += jt.multiplier * (poses[static_cast<std::size_t>(l)].linear() * jt.axis);
+      j.col(6 + jt.q_index) +=
+          jt.multiplier * (poses[static_cast<std::size_t>(l)].linear() * jt.axis);
     }
   }
 }
@@ -128,8 +132,9 @@ void ChainJacobian::com(const std::vector<Eigen::Isometry3d>& poses, const Eigen
     }
     const Eigen::Vector3d a = poses[l].linear() * jt.axis;
     const Eigen::Vector3d v =
-        jt.prismatic ? Eigen::Vector3d(sub_mass_[l] * a)
-                     : Eigen::Vector3d(a.cross(sub_moment_[l] - sub_mass_[l] * poses[l].translation()));
+        jt.prismatic
+            ? Eigen::Vector3d(sub_mass_[l] * a)
+            : Eigen::Vector3d(a.cross(sub_moment_[l] - sub_mass_[l] * poses[l].translation()));
     j.col(6 + jt.q_index) += jt.multiplier / total * v;
   }
 }

@@ -50,8 +50,8 @@ class ChainJacobian {
     double multiplier = 1.0;
   };
   const robot::KinematicTree& tree_;
-  std::vector<int> parent_;    // per link, -1 for the root
-  std::vector<Joint> joint_;   // per link: the joint into it
+  std::vector<int> parent_;   // per link, -1 for the root
+  std::vector<Joint> joint_;  // per link: the joint into it
   mutable std::vector<double> sub_mass_;
   mutable std::vector<Eigen::Vector3d> sub_moment_;  // mass-weighted CoM positions, world
 };

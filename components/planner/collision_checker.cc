@@ -8,9 +8,9 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "robot/fcl_geometry.h"
-#include <stdexcept>
 
 namespace mindstep::planner {
 
@@ -18,10 +18,10 @@ namespace {
 
 std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const robot::CollisionShape& s) {
   if (auto g = robot::fcl_geometry(s)) return g;
-  throw std::invalid_argument("CollisionChecker: link '" + s.link + "' has a mesh collision shape ('" +
-                              s.mesh_filename + "'); the planner handles boxes, cylinders and spheres");
+  throw std::invalid_argument("CollisionChecker: link '" + s.link +
+                              "' has a mesh collision shape ('" + s.mesh_filename +
+                              "'); the planner handles boxes, cylinders and spheres");
 }
-
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #pragma once
 // Signed distances between the robot's collision primitives and the scene boxes, and between the
-// robot's self-collision link pairs (FCL through libccd: GJK distances when apart, collision-query depths when penetrating).
+// robot's self-collision link pairs (FCL through libccd: GJK distances when apart, collision-query
+// depths when penetrating).
 
 #include <Eigen/Geometry>
 #include <limits>
@@ -22,11 +23,11 @@ namespace mindstep::planner {
 
 /// One checked pair: a robot shape against a scene body, or two robot shapes (self-collision).
 struct CollisionPair {
-  std::size_t shape = 0;        ///< index in CollisionChecker::shapes()
-  bool self = false;            ///< true: against robot shape `other`; false: scene body `other`
+  std::size_t shape = 0;  ///< index in CollisionChecker::shapes()
+  bool self = false;      ///< true: against robot shape `other`; false: scene body `other`
   std::size_t other = 0;
-  std::string link;             ///< link of `shape`
-  std::string other_name;       ///< link of the other shape, or the scene body name
+  std::string link;        ///< link of `shape`
+  std::string other_name;  ///< link of the other shape, or the scene body name
 };
 
 /// Robot-vs-scene and self-collision distance queries. Mesh shapes are rejected (the planner

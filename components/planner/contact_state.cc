@@ -47,9 +47,8 @@ std::string ContactState::key(double resolution) const {
   for (const Contact& c : contacts) {
     sorted.push_back(&c);
   }
-  std::sort(sorted.begin(), sorted.end(), [](const Contact* a, const Contact* b) {
-    return a->robot_surface < b->robot_surface;
-  });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const Contact* a, const Contact* b) { return a->robot_surface < b->robot_surface; });
   std::ostringstream out;
   auto q = [resolution](double v) { return std::llround(v / resolution); };
   for (const Contact* c : sorted) {
@@ -114,14 +113,14 @@ void check_state(const ContactState& state, const robot::RobotModel& model,
     const bool any = allow_any && (std::isnan(x) || std::isnan(y));
     if (!any) {
       if (!std::isfinite(x) || !std::isfinite(y)) {
-        throw std::invalid_argument(where + ": non-finite placement (" + std::to_string(x) +
-                                    ", " + std::to_string(y) + ")");
+        throw std::invalid_argument(where + ": non-finite placement (" + std::to_string(x) + ", " +
+                                    std::to_string(y) + ")");
       }
       if (std::abs(x) > ss->half_x + 1e-9 || std::abs(y) > ss->half_y + 1e-9) {
-        throw std::invalid_argument(where + ": placement (" + std::to_string(x) + ", " +
-                                    std::to_string(y) + ") m is outside the surface (|x| <= " +
-                                    std::to_string(ss->half_x) + ", |y| <= " +
-                                    std::to_string(ss->half_y) + ")");
+        throw std::invalid_argument(
+            where + ": placement (" + std::to_string(x) + ", " + std::to_string(y) +
+            ") m is outside the surface (|x| <= " + std::to_string(ss->half_x) +
+            ", |y| <= " + std::to_string(ss->half_y) + ")");
       }
     }
     if (!(allow_any && std::isnan(c.yaw)) && !std::isfinite(c.yaw)) {

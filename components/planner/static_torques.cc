@@ -7,8 +7,11 @@ namespace mindstep::planner {
 
 StaticTorques::StaticTorques(const robot::RobotModel& model, const robot::KinematicTree& tree,
                              const Eigen::Vector3d& gravity)
-    : tree_(tree), gravity_(gravity), parent_(tree.num_links(), -1),
-      force_(tree.num_links()), moment_(tree.num_links()) {
+    : tree_(tree),
+      gravity_(gravity),
+      parent_(tree.num_links(), -1),
+      force_(tree.num_links()),
+      moment_(tree.num_links()) {
   for (const robot::JointInfo& j : model.joints) {
     const std::size_t child = tree.link_index(j.child_link);
     parent_[child] = static_cast<int>(tree.link_index(j.parent_link));
@@ -34,8 +37,9 @@ void StaticTorques::compute(const std::vector<Eigen::Isometry3d>& world_from_lin
                             Eigen::Ref<Eigen::VectorXd> tau) const {
   const std::size_t n = tree_.num_links();
   if (world_from_link.size() != n) {
-    throw std::invalid_argument("StaticTorques::compute: " + std::to_string(world_from_link.size()) +
-                                " link poses, expected " + std::to_string(n));
+    throw std::invalid_argument(
+        "StaticTorques::compute: " + std::to_string(world_from_link.size()) +
+        " link poses, expected " + std::to_string(n));
   }
   if (static_cast<std::size_t>(tau.size()) != tree_.num_actuated()) {
     throw std::invalid_argument("StaticTorques::compute: tau has " + std::to_string(tau.size()) +
@@ -66,9 +70,9 @@ void StaticTorques::compute(const std::vector<Eigen::Isometry3d>& world_from_lin
   for (const Joint& j : joints_) {
     const Eigen::Isometry3d& frame = world_from_link[j.child];
     const Eigen::Vector3d axis = frame.linear() * j.axis;
-    const double external = j.prismatic
-                                ? axis.dot(force_[j.child])
-                                : axis.dot(moment_[j.child] - frame.translation().cross(force_[j.child]));
+    const double external =
+        j.prismatic ? axis.dot(force_[j.child])
+                    : axis.dot(moment_[j.child] - frame.translation().cross(force_[j.child]));
     tau[static_cast<Eigen::Index>(j.q_index)] -= j.multiplier * external;
   }
 }

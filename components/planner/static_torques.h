@@ -13,9 +13,9 @@ namespace mindstep::planner {
 
 /// A force applied by the environment on a robot link at a point.
 struct PointForce {
-  std::size_t link = 0;                              ///< index in KinematicTree::link_names()
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< application point, world, m
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< world, N
+  std::size_t link = 0;                             ///< index in KinematicTree::link_names()
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< application point, world, m
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< world, N
 };
 
 /// Static joint torques of a floating-base robot. Constant model data plus a preallocated

@@ -130,7 +130,8 @@ ContactModel::ContactModel(const dynamics::SimbodyRobot& robot, const robot::Sce
   const ContactConfig& c = config_;
   require_positive(c.stiffness, "stiffness");
   require_positive(c.tangential_stiffness, "tangential_stiffness");
-  if (!(c.dissipation >= 0.0)) throw std::invalid_argument("ContactConfig.dissipation: must be >= 0");
+  if (!(c.dissipation >= 0.0))
+    throw std::invalid_argument("ContactConfig.dissipation: must be >= 0");
   if (!(c.tangential_damping >= 0.0)) {
     throw std::invalid_argument("ContactConfig.tangential_damping: must be >= 0");
   }
@@ -184,8 +185,8 @@ ContactModel::ContactModel(const dynamics::SimbodyRobot& robot, const robot::Sce
       for (int j = 0; j < c.grid_y; ++j) {
         const double x = s.half_x * (2.0 * i / (c.grid_x - 1) - 1.0);
         const double y = s.half_y * (2.0 * j / (c.grid_y - 1) - 1.0);
-        points_.push_back(Point{lf.body, X_BS * SimTK::Vec3(x, y, 0.0), k_point, kt_point,
-                                bt_point});
+        points_.push_back(
+            Point{lf.body, X_BS * SimTK::Vec3(x, y, 0.0), k_point, kt_point, bt_point});
       }
     }
     g.last = static_cast<int>(points_.size());
@@ -200,8 +201,9 @@ ContactModel::ContactModel(const dynamics::SimbodyRobot& robot, const robot::Sce
     const double ktc = c.collision_point_tangential_stiffness > 0.0
                            ? c.collision_point_tangential_stiffness
                            : kt_point;
-    const double btc =
-        c.collision_point_tangential_damping > 0.0 ? c.collision_point_tangential_damping : bt_point;
+    const double btc = c.collision_point_tangential_damping > 0.0
+                           ? c.collision_point_tangential_damping
+                           : bt_point;
     std::unordered_map<std::string, int> wanted;
     for (const std::string& l : c.collision_links) {
       try {
@@ -375,7 +377,8 @@ std::vector<Eigen::Vector3d> ContactModel::surface_points(const SimTK::State& st
     if (g.surface != surface) continue;
     for (int i = g.first; i < g.last; ++i) {
       const Point& p = points_[i];
-      out.push_back(to_eigen(matter_->getMobilizedBody(p.body).getBodyTransform(state) * p.station));
+      out.push_back(
+          to_eigen(matter_->getMobilizedBody(p.body).getBodyTransform(state) * p.station));
     }
   }
   return out;
@@ -385,7 +388,8 @@ void ContactModel::compute(const SimTK::State& state, ContactResult& out) const 
   const ContactResult::Anchor* anchor = anchors(state);
   for (SurfaceContact& s : out.surfaces) s = SurfaceContact{};
   for (LinkCollision& l : out.links) l = LinkCollision{};
-  for (SimTK::SpatialVec& f : out.body_forces) f = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  for (SimTK::SpatialVec& f : out.body_forces)
+    f = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
 
   for (const Group& g : groups_) {
     const SimTK::MobilizedBody& mob = matter_->getMobilizedBody(g.body);

@@ -4,12 +4,11 @@
 // each scene box; each penetrating point gets a Hunt–Crossley normal force and a Coulomb-limited
 // tangential spring-damper ("bristle") friction force. Applied through one SimTK::Force::Custom.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include "dynamics/simbody.h"
-
 #include "robot/scene.h"
 
 namespace mindstep::dynamics {
@@ -98,8 +97,8 @@ struct LinkCollision {
 
 /// Contact forces of one state (Simbody cache, valid once the state is realized to Velocity).
 struct ContactResult {
-  std::vector<SurfaceContact> surfaces;      ///< RobotModel::surfaces order
-  std::vector<LinkCollision> links;          ///< ContactModel::collision_links() order
+  std::vector<SurfaceContact> surfaces;        ///< RobotModel::surfaces order
+  std::vector<LinkCollision> links;            ///< ContactModel::collision_links() order
   std::vector<SimTK::SpatialVec> body_forces;  ///< per Simbody body index (world, at origin)
   struct Anchor {
     SimTK::Vec3 point{0.0};  ///< world, m
@@ -114,8 +113,8 @@ class ContactModel {
  public:
   /// Throws std::invalid_argument naming the element for a bad configuration or scene (non-positive
   /// sizes, a surface on an unknown link or body, unknown collision links, ...).
-  ContactModel(const dynamics::SimbodyRobot& robot, const robot::Scene& scene, const ContactConfig& config,
-               SimTK::GeneralForceSubsystem& forces);
+  ContactModel(const dynamics::SimbodyRobot& robot, const robot::Scene& scene,
+               const ContactConfig& config, SimTK::GeneralForceSubsystem& forces);
 
   /// Contact forces of a state of the robot's system realized to Velocity.
   const ContactResult& result(const SimTK::State& state) const;
@@ -141,13 +140,13 @@ class ContactModel {
     SimTK::Vec3 station;  ///< in the body frame, m
     double k, kt, bt;     ///< per-point normal/tangential parameters
   };
-  struct Group {          ///< points of one surface or one link primitive, culled together
+  struct Group {  ///< points of one surface or one link primitive, culled together
     SimTK::MobilizedBodyIndex body;
-    SimTK::Vec3 centre;   ///< bounding sphere centre, body frame
-    double radius;        ///< m
-    int first, last;      ///< point range [first, last)
-    int surface;          ///< surface index or -1
-    int link;             ///< collision link index or -1
+    SimTK::Vec3 centre;          ///< bounding sphere centre, body frame
+    double radius;               ///< m
+    int first, last;             ///< point range [first, last)
+    int surface;                 ///< surface index or -1
+    int link;                    ///< collision link index or -1
     SimTK::Vec3 surface_origin;  ///< surface origin, body frame (surfaces only)
   };
   struct Box {

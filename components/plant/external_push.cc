@@ -62,8 +62,8 @@ void validate_pushes(const std::vector<ExternalPush>& pushes,
       std::string valid;
       for (const std::string& l : link_names) valid += (valid.empty() ? "" : ", ") + l;
       throw std::invalid_argument(where + ".link: '" + pushes[i].link +
-                                  "' is not a link of robot '" + robot_name +
-                                  "' (links: " + valid + ")");
+                                  "' is not a link of robot '" + robot_name + "' (links: " + valid +
+                                  ")");
     }
   }
 }
@@ -101,7 +101,8 @@ void ExternalPushForce::set_schedule(const std::vector<ExternalPush>& pushes) {
 Eigen::Vector3d ExternalPushForce::total_force(long step) const {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const Resolved& r : resolved_) {
-    if (step >= r.first_step && step < r.end_step) sum += Eigen::Vector3d(r.force[0], r.force[1], r.force[2]);
+    if (step >= r.first_step && step < r.end_step)
+      sum += Eigen::Vector3d(r.force[0], r.force[1], r.force[2]);
   }
   return sum;
 }

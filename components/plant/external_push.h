@@ -3,10 +3,9 @@
 // one link during a time window, and the Simbody force element that applies them. What a push
 // test needs (a known impulse on a known body), not a general disturbance model.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "dynamics/simbody.h"
 #include "dynamics/simbody_robot.h"

@@ -54,8 +54,8 @@ PlantSimulation::PlantSimulation(const robot::RobotModel& robot, const robot::Sc
     const auto it = std::find(rb.joint_names().begin(), rb.joint_names().end(), joint);
     if (it == rb.joint_names().end()) {
       throw std::invalid_argument("scene '" + scene_.name + "': posture names joint '" + joint +
-                                  "', which is not an actuated joint of robot '" +
-                                  robot.name + "'");
+                                  "', which is not an actuated joint of robot '" + robot.name +
+                                  "'");
     }
     if (!std::isfinite(value)) {
       throw std::invalid_argument("scene '" + scene_.name + "': posture of joint '" + joint +
@@ -74,16 +74,19 @@ PlantSimulation::PlantSimulation(const robot::RobotModel& robot, const robot::Sc
       const auto& names = contact_->surface_names();
       const auto it = std::find(names.begin(), names.end(), ic.robot_surface);
       if (it == names.end()) {
-        throw std::invalid_argument("scene '" + scene_.name + "': initial contact names robot "
-                                    "surface '" + ic.robot_surface + "', unknown to robot '" +
-                                    robot.name + "'");
+        throw std::invalid_argument("scene '" + scene_.name +
+                                    "': initial contact names robot "
+                                    "surface '" +
+                                    ic.robot_surface + "', unknown to robot '" + robot.name + "'");
       }
       Eigen::Isometry3d X_scene;
       try {
         X_scene = scene_.surface_in_world(ic.scene_surface);
       } catch (const std::exception&) {
-        throw std::invalid_argument("scene '" + scene_.name + "': initial contact names scene "
-                                    "surface '" + ic.scene_surface + "', which does not exist");
+        throw std::invalid_argument("scene '" + scene_.name +
+                                    "': initial contact names scene "
+                                    "surface '" +
+                                    ic.scene_surface + "', which does not exist");
       }
       const Eigen::Vector3d normal = X_scene.linear().col(2);
       if (normal.z() < 0.5) {

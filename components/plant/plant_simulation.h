@@ -2,17 +2,16 @@
 // The plant simulation core: the Simbody robot standing in a scene of fixed boxes, compliant
 // contact, advanced by exactly one fixed step per call. DDS-free; the plant node wraps it.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "plant/contact_model.h"
-#include "plant/external_push.h"
 #include "dynamics/floating_base_state.h"
 #include "dynamics/simbody_robot.h"
+#include "plant/contact_model.h"
+#include "plant/external_push.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -122,7 +121,7 @@ class PlantSimulation {
 
   PlantConfig config_;
   robot::Scene scene_;
-  std::unique_ptr<ContactModel> contact_;  // declared before robot_: outlives the system
+  std::unique_ptr<ContactModel> contact_;      // declared before robot_: outlives the system
   std::unique_ptr<ExternalPushForce> pushes_;  // idem
   std::unique_ptr<dynamics::SimbodyRobot> robot_;
   dynamics::FloatingBaseState initial_;

@@ -5,7 +5,8 @@
 
 namespace mindstep::plant {
 
-StandingController::StandingController(const dynamics::SimbodyRobot& robot, const Eigen::VectorXd& posture,
+StandingController::StandingController(const dynamics::SimbodyRobot& robot,
+                                       const Eigen::VectorXd& posture,
                                        const std::vector<std::string>& surfaces, double kp_max,
                                        double time_step)
     : robot_(robot), posture_(posture) {
@@ -50,8 +51,8 @@ const Eigen::VectorXd& StandingController::torque(const dynamics::FloatingBaseSt
     w = A.transpose() * y;
   }
   tau_ = g_.tail(n) - Jc_.rightCols(n).transpose() * w;
-  tau_ += kp_.cwiseProduct(posture_ - state.joint_positions) -
-          kd_.cwiseProduct(state.joint_velocities);
+  tau_ +=
+      kp_.cwiseProduct(posture_ - state.joint_positions) - kd_.cwiseProduct(state.joint_velocities);
   return tau_;
 }
 

@@ -4,13 +4,12 @@
 // It is the plant's reference torque source: the standing tests use it, and so does the
 // mindstep-hold process, the test torque publisher that exercises the plant over DDS.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "plant/plant_simulation.h"
 #include "dynamics/simbody_robot.h"
+#include "plant/plant_simulation.h"
 
 namespace mindstep::plant {
 

@@ -73,12 +73,12 @@ const char* side_name(ConstraintSide side) {
 
 void validate(const QpDimensions& dims, const QpSettings& settings) {
   if (dims.num_variables <= 0) {
-    throw std::invalid_argument("QpDimensions.num_variables = " +
-                                std::to_string(dims.num_variables) + ": expected > 0");
+    throw std::invalid_argument(
+        "QpDimensions.num_variables = " + std::to_string(dims.num_variables) + ": expected > 0");
   }
   if (dims.max_equalities < 0) {
-    throw std::invalid_argument("QpDimensions.max_equalities = " +
-                                std::to_string(dims.max_equalities) + ": expected >= 0");
+    throw std::invalid_argument(
+        "QpDimensions.max_equalities = " + std::to_string(dims.max_equalities) + ": expected >= 0");
   }
   if (dims.max_inequalities < 0) {
     throw std::invalid_argument("QpDimensions.max_inequalities = " +
@@ -236,17 +236,19 @@ bool DenseQpSolver::check_input(const QpProblem& p) {
   }
   for (Eigen::Index i = 0; i < m_in; ++i) {
     if (p.c_lower[i] == kInf || p.c_upper[i] == -kInf) {
-      msg.format("inequality row %ld has bounds [%g, %g]: a lower bound of +inf or an upper bound "
-                 "of -inf is not a constraint",
-                 long(i), p.c_lower[i], p.c_upper[i]);
+      msg.format(
+          "inequality row %ld has bounds [%g, %g]: a lower bound of +inf or an upper bound "
+          "of -inf is not a constraint",
+          long(i), p.c_lower[i], p.c_upper[i]);
       return invalid();
     }
   }
   for (Eigen::Index i = 0; i < nb; ++i) {
     if (p.x_lower[i] == kInf || p.x_upper[i] == -kInf) {
-      msg.format("bounds of variable %ld are [%g, %g]: a lower bound of +inf or an upper bound of "
-                 "-inf is not a constraint",
-                 long(i), p.x_lower[i], p.x_upper[i]);
+      msg.format(
+          "bounds of variable %ld are [%g, %g]: a lower bound of +inf or an upper bound of "
+          "-inf is not a constraint",
+          long(i), p.x_lower[i], p.x_upper[i]);
       return invalid();
     }
   }
@@ -540,10 +542,10 @@ void DenseQpSolver::dual_iterations(const QpProblem& p) {
     double u_plus = 0.0;  // multiplier of c, accumulated over partial steps
     for (;;) {
       if (result_.iterations_ >= settings_.max_iterations) {
-        result_.message_.format("no optimum after %d active-set steps (max_iterations); was adding "
-                                "%s %d (%s)",
-                                result_.iterations_, kind_name(c.kind), c.index,
-                                side_name(to_ref(c).side));
+        result_.message_.format(
+            "no optimum after %d active-set steps (max_iterations); was adding "
+            "%s %d (%s)",
+            result_.iterations_, kind_name(c.kind), c.index, side_name(to_ref(c).side));
         fail(QpStatus::kMaxIterations, ConstraintRef{});
         return;
       }
@@ -574,9 +576,10 @@ void DenseQpSolver::dual_iterations(const QpProblem& p) {
       const double t2 = dependent ? kInf : std::max(-slack, 0.0) / d2sq;
       if (k < 0 && dependent) {
         const ConstraintRef ref = to_ref(c);
-        result_.message_.format("constraints are infeasible: %s %d (%s) cannot be satisfied together "
-                                "with the %d active constraints",
-                                kind_name(ref.kind), ref.index, side_name(ref.side), q);
+        result_.message_.format(
+            "constraints are infeasible: %s %d (%s) cannot be satisfied together "
+            "with the %d active constraints",
+            kind_name(ref.kind), ref.index, side_name(ref.side), q);
         fail(QpStatus::kInfeasible, ref);
         return;
       }
@@ -633,7 +636,8 @@ void DenseQpSolver::finish(const QpProblem& p) {
     num_previous_ = 0;
     for (int j = 0; j < q_; ++j) {
       const Active& c = active_[static_cast<std::size_t>(j)];
-      if (c.kind != ConstraintKind::kEquality) previous_[static_cast<std::size_t>(num_previous_++)] = c;
+      if (c.kind != ConstraintKind::kEquality)
+        previous_[static_cast<std::size_t>(num_previous_++)] = c;
     }
   }
 }

@@ -36,9 +36,8 @@
 // Weakly active constraints (zero multiplier) are handled by the ratio test: a step may have zero
 // length, in which case it drops the weakly active constraint and counts as an iteration.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "qp/qp_types.h"
 
@@ -79,7 +78,8 @@ class QpResult {
  public:
   QpStatus status() const { return status_; }
   bool optimal() const { return status_ == QpStatus::kOptimal; }
-  /// Solution (n). Meaningful for kOptimal; for kInfeasible / kMaxIterations it is the last iterate.
+  /// Solution (n). Meaningful for kOptimal; for kInfeasible / kMaxIterations it is the last
+  /// iterate.
   const Eigen::VectorXd& x() const { return x_; }
   /// ½ xᵀHx + gᵀx at x().
   double objective() const { return objective_; }

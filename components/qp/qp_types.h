@@ -6,11 +6,10 @@
 //
 // shared by the solver (dense_qp_solver.h) and its callers (the whole-body controller).
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string_view>
-
-#include <Eigen/Core>
 
 namespace mindstep::qp {
 
@@ -42,10 +41,10 @@ struct QpProblem {
 
 /// Outcome of a solve.
 enum class QpStatus : std::uint8_t {
-  kOptimal,              ///< x satisfies the KKT conditions to the solver's tolerances.
-  kInfeasible,           ///< No x satisfies the constraints; QpResult::blocking_constraint says
-                         ///< which constraint could not be added.
-  kMaxIterations,        ///< QpSettings::max_iterations active-set steps without reaching optimality.
+  kOptimal,        ///< x satisfies the KKT conditions to the solver's tolerances.
+  kInfeasible,     ///< No x satisfies the constraints; QpResult::blocking_constraint says
+                   ///< which constraint could not be added.
+  kMaxIterations,  ///< QpSettings::max_iterations active-set steps without reaching optimality.
   kNotPositiveDefinite,  ///< The Cholesky factorisation of H failed (H not positive definite).
   kInvalidInput,         ///< Dimension mismatch or NaN in the data; QpResult::message() says which.
 };

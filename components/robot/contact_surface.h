@@ -34,7 +34,8 @@ struct ContactSurface {
 /// Reads one surface map {name, <frame_key>, pose, half_x, half_y[, friction]}. `frame_key` is
 /// "link" for robot surfaces and "body" for scene surfaces; friction is accepted (and required)
 /// only when `with_friction`. Throws naming the file and the element.
-ContactSurface read_surface(const common::YamlNode& node, const char* frame_key, bool with_friction);
+ContactSurface read_surface(const common::YamlNode& node, const char* frame_key,
+                            bool with_friction);
 
 /// Reads a robot surface file: a map with the single key `surfaces`, a list of robot surfaces
 /// (frame key `link`). Link names are checked by the robot loader, not here.

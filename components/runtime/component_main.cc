@@ -17,10 +17,11 @@ namespace {
 // DdsSettings lives in the participant header, which knows nothing of files.
 template <class Archive>
 void Serialize(Archive* a, DdsSettings& s) {
-  a->Visit("domain_id", &s.domain_id, "DDS domain (--domain overrides)", common::Range::between(0, 232));
+  a->Visit("domain_id", &s.domain_id, "DDS domain (--domain overrides)",
+           common::Range::between(0, 232));
   // Relative paths in a file are relative to that file, so deployments can move as a folder.
-  a->Visit("qos_file", &s.qos_file, "QoS profiles XML; empty: the installed default (--qos overrides)",
-           common::InputPath{});
+  a->Visit("qos_file", &s.qos_file,
+           "QoS profiles XML; empty: the installed default (--qos overrides)", common::InputPath{});
 }
 
 }  // namespace
@@ -57,7 +58,8 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
   int domain = -1;
   std::string qos_file;
   app.add_option("-c,--config", config_file, "YAML configuration file")->check(CLI::ExistingFile);
-  app.add_option("--set", overrides, "override a configuration key: section.key=value (repeatable)");
+  app.add_option("--set", overrides,
+                 "override a configuration key: section.key=value (repeatable)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
   app.add_option("--domain", domain, "DDS domain id (overrides dds.domain_id)");
   app.add_option("--qos", qos_file, "QoS profiles XML (overrides dds.qos_file)");
@@ -67,8 +69,9 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
                  "print the effective configuration (file, then --set) as YAML and exit");
   }
   if (component.config_keys) {
-    app.footer("Configuration keys (section.key = default; --set section.key= restores the default):\n" +
-               component.config_keys() + dds_settings_keys());
+    app.footer(
+        "Configuration keys (section.key = default; --set section.key= restores the default):\n" +
+        component.config_keys() + dds_settings_keys());
   }
   if (component.add_options) component.add_options(app);
   try {
@@ -122,8 +125,9 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
     return 2;
   } catch (const std::bad_alloc&) {
     // The readers bound what inputs may ask for; what still does not fit is this machine's limit.
-    spdlog::error("out of memory: an input or configuration value asks for more memory than this "
-                  "machine has (std::bad_alloc)");
+    spdlog::error(
+        "out of memory: an input or configuration value asks for more memory than this "
+        "machine has (std::bad_alloc)");
     return 1;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

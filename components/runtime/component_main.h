@@ -1,12 +1,11 @@
 #pragma once
 // The one skeleton every component process uses: parse the command line (--config, --set,
-// --log-level, --domain, --qos, --print-config), load the configuration strictly, install the signal handlers,
-// call the component's body, and map failures to exit codes:
+// --log-level, --domain, --qos, --print-config), load the configuration strictly, install the
+// signal handlers, call the component's body, and map failures to exit codes:
 //   0  stopped cleanly      2  configuration error (bad file, key, value; message names it)
 //   1  runtime failure      3  bad command line
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>

@@ -44,10 +44,9 @@ class Health {
   /// Figures since the previous snapshot (period statistics restart; counters are cumulative).
   HealthSnapshot snapshot_and_reset_periods() {
     std::lock_guard lock(mutex_);
-    HealthSnapshot s{state_.load(),       rate_hz_.load(),   periods_.mean(),
-                     periods_.stddev(),   periods_.max(),    periods_.count(),
-                     overruns_.load(),    deadline_misses_.load(), in_.load(),
-                     out_.load(),         message_};
+    HealthSnapshot s{state_.load(),  rate_hz_.load(),  periods_.mean(),  periods_.stddev(),
+                     periods_.max(), periods_.count(), overruns_.load(), deadline_misses_.load(),
+                     in_.load(),     out_.load(),      message_};
     periods_.reset();
     return s;
   }

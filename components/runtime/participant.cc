@@ -1,7 +1,6 @@
 #include "runtime/participant.h"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-
 #include <stdexcept>
 
 #include "runtime/qos_profiles.h"

@@ -8,7 +8,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -19,8 +18,8 @@ namespace mindstep::runtime {
 
 /// DDS settings of a component (configuration section "dds").
 struct DdsSettings {
-  int domain_id = 0;                 ///< DDS domain; deployments on a shared network pick their own
-  std::filesystem::path qos_file;    ///< empty: default_qos_file()
+  int domain_id = 0;               ///< DDS domain; deployments on a shared network pick their own
+  std::filesystem::path qos_file;  ///< empty: default_qos_file()
 };
 
 class Participant {

@@ -39,7 +39,8 @@ std::uint64_t PeriodicLoop::run(const std::function<bool(std::uint64_t)>& tick) 
       if (Shutdown::requested()) return k;  // EINTR from SIGINT/SIGTERM
     }
     const std::int64_t start = now_ns();
-    if (last_start >= 0 && health_) health_->add_period_us(static_cast<double>(start - last_start) * 1e-3);
+    if (last_start >= 0 && health_)
+      health_->add_period_us(static_cast<double>(start - last_start) * 1e-3);
     last_start = start;
     if (!tick(k++)) break;
     next += p;

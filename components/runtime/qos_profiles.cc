@@ -1,8 +1,7 @@
 #include "runtime/qos_profiles.h"
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -12,7 +11,8 @@ namespace mindstep::runtime {
 namespace dds = eprosima::fastdds::dds;
 
 std::filesystem::path default_qos_file() {
-  if (const char* env = std::getenv("MINDSTEP_QOS_FILE"); env != nullptr && *env != '\0') return env;
+  if (const char* env = std::getenv("MINDSTEP_QOS_FILE"); env != nullptr && *env != '\0')
+    return env;
   return MINDSTEP_DEFAULT_QOS_FILE;
 }
 

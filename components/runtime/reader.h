@@ -3,14 +3,13 @@
 // DDS listener thread (lowest latency) or taken by polling; liveliness and deadline events are
 // forwarded so components can fall back to a safe output when a writer disappears.
 
+#include <atomic>
+#include <chrono>
+#include <fastdds/dds/core/condition/StatusCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/core/condition/WaitSet.hpp>
-#include <fastdds/dds/core/condition/StatusCondition.hpp>
-
-#include <atomic>
-#include <chrono>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -41,19 +40,20 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
     namespace dds = eprosima::fastdds::dds;
     auto* topic = participant.topic<PubSubT>(std::string(spec.name));
     dds::DataReaderQos qos;
-    if (participant.subscriber()->get_datareader_qos_from_profile(std::string(spec.reader_profile), qos) !=
-        ReturnCode_t::RETCODE_OK) {
+    if (participant.subscriber()->get_datareader_qos_from_profile(
+            std::string(spec.reader_profile), qos) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("QoS profile '" + std::string(spec.reader_profile) +
                                "' not found in the loaded QoS file");
     }
     subscriber_ = participant.subscriber();
-    dds::StatusMask mask = dds::StatusMask::subscription_matched() << dds::StatusMask::liveliness_changed()
+    dds::StatusMask mask = dds::StatusMask::subscription_matched()
+                           << dds::StatusMask::liveliness_changed()
                            << dds::StatusMask::requested_deadline_missed();
     if (callbacks_.on_sample) mask << dds::StatusMask::data_available();
     reader_ = subscriber_->create_datareader(topic, qos, this, mask);
     if (reader_ == nullptr) {
-      throw std::runtime_error("cannot create reader on " + std::string(spec.name) + " with profile " +
-                               std::string(spec.reader_profile));
+      throw std::runtime_error("cannot create reader on " + std::string(spec.name) +
+                               " with profile " + std::string(spec.reader_profile));
     }
   }
   ~Reader() override {
@@ -102,8 +102,9 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
       callbacks_.on_sample(scratch_, info);
     }
   }
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
-                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
     matched_.store(s.current_count);
   }
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
@@ -111,8 +112,9 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
     alive_.store(s.alive_count);
     if (callbacks_.on_liveliness) callbacks_.on_liveliness(s.alive_count);
   }
-  void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
-                                    const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
+  void on_requested_deadline_missed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus&) override {
     deadline_misses_.fetch_add(1);
     if (callbacks_.on_deadline_missed) callbacks_.on_deadline_missed();
   }

@@ -15,38 +15,47 @@ struct TopicSpec {
 };
 
 namespace topics {
-inline constexpr TopicSpec kEegInfo{"eeg_info", "mindstep/eeg/info", "eeg_info.writer", "eeg_info.reader"};
-inline constexpr TopicSpec kEegChunk{"eeg_chunk", "mindstep/eeg/chunks", "eeg_chunk.writer", "eeg_chunk.reader"};
-inline constexpr TopicSpec kMarker{"marker", "mindstep/eeg/markers", "marker.writer", "marker.reader"};
+inline constexpr TopicSpec kEegInfo{"eeg_info", "mindstep/eeg/info", "eeg_info.writer",
+                                    "eeg_info.reader"};
+inline constexpr TopicSpec kEegChunk{"eeg_chunk", "mindstep/eeg/chunks", "eeg_chunk.writer",
+                                     "eeg_chunk.reader"};
+inline constexpr TopicSpec kMarker{"marker", "mindstep/eeg/markers", "marker.writer",
+                                   "marker.reader"};
 inline constexpr TopicSpec kDecoderOutput{"decoder_output", "mindstep/decoder/output",
                                           "decoder_output.writer", "decoder_output.reader"};
 inline constexpr TopicSpec kPlanRequest{"plan_request", "mindstep/planner/request",
                                         "plan_request.writer", "plan_request.reader"};
-inline constexpr TopicSpec kContactPlan{"contact_plan", "mindstep/planner/plan", "contact_plan.writer",
-                                        "contact_plan.reader"};
+inline constexpr TopicSpec kContactPlan{"contact_plan", "mindstep/planner/plan",
+                                        "contact_plan.writer", "contact_plan.reader"};
 // Robot state and torques have two QoS variants: best-effort keep-last-1 in real-time mode (a late
 // sample is worthless, the next one is 1 ms away) and reliable in lockstep mode (each step waits
 // for its answer, so none may be lost).
-inline constexpr TopicSpec kRobotState{"robot_state", "mindstep/robot/state", "robot_state.realtime.writer",
+inline constexpr TopicSpec kRobotState{"robot_state", "mindstep/robot/state",
+                                       "robot_state.realtime.writer",
                                        "robot_state.realtime.reader"};
 inline constexpr TopicSpec kRobotStateLockstep{"robot_state", "mindstep/robot/state",
-                                               "robot_state.lockstep.writer", "robot_state.lockstep.reader"};
+                                               "robot_state.lockstep.writer",
+                                               "robot_state.lockstep.reader"};
 inline constexpr TopicSpec kJointTorques{"joint_torques", "mindstep/robot/torques",
-                                         "joint_torques.realtime.writer", "joint_torques.realtime.reader"};
+                                         "joint_torques.realtime.writer",
+                                         "joint_torques.realtime.reader"};
 inline constexpr TopicSpec kJointTorquesLockstep{"joint_torques", "mindstep/robot/torques",
                                                  "joint_torques.lockstep.writer",
                                                  "joint_torques.lockstep.reader"};
 inline constexpr TopicSpec kControllerStatus{"controller_status", "mindstep/controller/status",
-                                             "controller_status.writer", "controller_status.reader"};
+                                             "controller_status.writer",
+                                             "controller_status.reader"};
 inline constexpr TopicSpec kHeartbeat{"heartbeat", "mindstep/health/heartbeat", "heartbeat.writer",
                                       "heartbeat.reader"};
 inline constexpr TopicSpec kOperatorCommand{"operator_command", "mindstep/operator/command",
                                             "operator_command.writer", "operator_command.reader"};
 
-inline constexpr std::array kAll{kEegInfo,         kEegChunk,     kMarker,
-                                 kDecoderOutput,   kPlanRequest,  kContactPlan,
-                                 kRobotState,      kRobotStateLockstep, kJointTorques,
-                                 kJointTorquesLockstep, kControllerStatus, kHeartbeat,
+inline constexpr std::array kAll{kEegInfo,          kEegChunk,
+                                 kMarker,           kDecoderOutput,
+                                 kPlanRequest,      kContactPlan,
+                                 kRobotState,       kRobotStateLockstep,
+                                 kJointTorques,     kJointTorquesLockstep,
+                                 kControllerStatus, kHeartbeat,
                                  kOperatorCommand};
 }  // namespace topics
 

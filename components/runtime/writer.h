@@ -1,10 +1,9 @@
 #pragma once
 // A typed DataWriter created from a QoS profile, with the counters a heartbeat reports.
 
+#include <atomic>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
-
-#include <atomic>
 #include <stdexcept>
 #include <string>
 
@@ -23,16 +22,16 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
     namespace dds = eprosima::fastdds::dds;
     auto* topic = participant.topic<PubSubT>(std::string(spec.name));
     dds::DataWriterQos qos;
-    if (participant.publisher()->get_datawriter_qos_from_profile(std::string(spec.writer_profile), qos) !=
-        ReturnCode_t::RETCODE_OK) {
+    if (participant.publisher()->get_datawriter_qos_from_profile(std::string(spec.writer_profile),
+                                                                 qos) != ReturnCode_t::RETCODE_OK) {
       throw std::runtime_error("QoS profile '" + std::string(spec.writer_profile) +
                                "' not found in the loaded QoS file");
     }
     publisher_ = participant.publisher();
     writer_ = publisher_->create_datawriter(topic, qos, this, dds::StatusMask::all());
     if (writer_ == nullptr) {
-      throw std::runtime_error("cannot create writer on " + std::string(spec.name) + " with profile " +
-                               std::string(spec.writer_profile));
+      throw std::runtime_error("cannot create writer on " + std::string(spec.name) +
+                               " with profile " + std::string(spec.writer_profile));
     }
   }
   ~Writer() override {
@@ -68,8 +67,9 @@ class Writer : private eprosima::fastdds::dds::DataWriterListener {
                               const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
     matched_.store(s.current_count);
   }
-  void on_offered_deadline_missed(eprosima::fastdds::dds::DataWriter*,
-                                  const eprosima::fastdds::dds::OfferedDeadlineMissedStatus&) override {
+  void on_offered_deadline_missed(
+      eprosima::fastdds::dds::DataWriter*,
+      const eprosima::fastdds::dds::OfferedDeadlineMissedStatus&) override {
     deadline_misses_.fetch_add(1);
   }
 

@@ -1,9 +1,10 @@
 #pragma once
 // A schedule of decoder commands c_t ∈ {-1, 0, +1} (eq. 7) that stands in for a BMI user: the
-// "scripted decoder output" that stands in for a BMI user and the decoder. Rules fire on what the controller reports (robot
-// time, FSM state) and queue commands; tick() hands out one queued command per decoder tick
-// (128 Hz), as the real decoder emits at most one c_t per tick. Free of DDS: the node maps
-// ControllerStatus samples onto ControllerReport and publishes what tick() returns.
+// "scripted decoder output" that stands in for a BMI user and the decoder. Rules fire on what the
+// controller reports (robot time, FSM state) and queue commands; tick() hands out one queued
+// command per decoder tick (128 Hz), as the real decoder emits at most one c_t per tick. Free of
+// DDS: the node maps ControllerStatus samples onto ControllerReport and publishes what tick()
+// returns.
 
 #include <cstddef>
 #include <cstdint>

@@ -4,7 +4,6 @@
 // samples and for the events (cues, annotations, triggers) that fall before a stream time.
 
 #include <Eigen/Core>
-
 #include <cstddef>
 #include <optional>
 #include <string>

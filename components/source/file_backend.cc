@@ -27,7 +27,8 @@ FileBackend::FileBackend(eeg::Recording recording, const FileBackendConfig& conf
 }
 
 void FileBackend::init() {
-  if (recording_.sample_rate_hz <= 0 || recording_.samples.rows() == 0 || recording_.samples.cols() == 0) {
+  if (recording_.sample_rate_hz <= 0 || recording_.samples.rows() == 0 ||
+      recording_.samples.cols() == 0) {
     throw std::invalid_argument(recording_.source + ": recording has no samples");
   }
   // A recording built in memory has not been through the file reader's bounds.
@@ -35,16 +36,17 @@ void FileBackend::init() {
   eeg::check_channel_count(static_cast<std::size_t>(recording_.samples.cols()),
                            recording_.source + ": channels");
   if (recording_.labels.size() != static_cast<std::size_t>(recording_.samples.cols())) {
-    throw std::invalid_argument(recording_.source + ": " + std::to_string(recording_.labels.size()) +
-                                " labels for " + std::to_string(recording_.samples.cols()) +
-                                " sample columns");
+    throw std::invalid_argument(recording_.source + ": " +
+                                std::to_string(recording_.labels.size()) + " labels for " +
+                                std::to_string(recording_.samples.cols()) + " sample columns");
   }
   description_.kind = "file";
   description_.description = config_.path.filename().string();
   description_.sample_rate_hz = recording_.sample_rate_hz;
   description_.labels = recording_.labels;
   description_.units = recording_.units;
-  for (const auto& l : recording_.labels) description_.positions.push_back(eeg::position_10_10(eeg::canonical_label(l)));
+  for (const auto& l : recording_.labels)
+    description_.positions.push_back(eeg::position_10_10(eeg::canonical_label(l)));
   for (const auto& a : recording_.annotations) {
     SourceEvent e{a.onset_s, a.duration_s, a.text, -1};
     if (auto it = config_.class_labels.find(a.text); it != config_.class_labels.end()) {
@@ -53,8 +55,9 @@ void FileBackend::init() {
     }
     events_.push_back(e);
   }
-  std::stable_sort(events_.begin(), events_.end(),
-                   [](const SourceEvent& a, const SourceEvent& b) { return a.onset_s < b.onset_s; });
+  std::stable_sort(events_.begin(), events_.end(), [](const SourceEvent& a, const SourceEvent& b) {
+    return a.onset_s < b.onset_s;
+  });
 }
 
 std::size_t FileBackend::read(Eigen::Ref<Eigen::MatrixXd> out) {

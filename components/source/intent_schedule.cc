@@ -10,7 +10,8 @@ void validate_schedule(const std::vector<IntentSegment>& schedule) {
     if (!(s.end_s > s.start_s) || s.start_s < 0) {
       throw std::invalid_argument("intent schedule segment " + std::to_string(i) + " (" + s.label +
                                   "): expected 0 <= start < end, got start " +
-                                  std::to_string(s.start_s) + " s, end " + std::to_string(s.end_s) + " s");
+                                  std::to_string(s.start_s) + " s, end " + std::to_string(s.end_s) +
+                                  " s");
     }
     if (i > 0 && s.start_s < schedule[i - 1].end_s - 1e-9) {
       throw std::invalid_argument("intent schedule segment " + std::to_string(i) + " (" + s.label +
@@ -25,9 +26,12 @@ int intent_code(eeg::Intent intent) { return static_cast<int>(intent); }
 
 const char* intent_name(eeg::Intent intent) {
   switch (intent) {
-    case eeg::Intent::Rest: return "rest";
-    case eeg::Intent::Left: return "left";
-    case eeg::Intent::Right: return "right";
+    case eeg::Intent::Rest:
+      return "rest";
+    case eeg::Intent::Left:
+      return "left";
+    case eeg::Intent::Right:
+      return "right";
   }
   return "?";
 }

@@ -15,8 +15,8 @@ struct IntentSegment {
   double start_s = 0.0;
   double end_s = 0.0;
   eeg::Intent intent = eeg::Intent::Rest;
-  std::string label;    ///< marker label ("left", "right", "rest", "intent:left", ...)
-  bool marker = true;   ///< publish a marker at start_s
+  std::string label;   ///< marker label ("left", "right", "rest", "intent:left", ...)
+  bool marker = true;  ///< publish a marker at start_s
 };
 
 /// Checks ordering (start < end, no overlap); throws std::invalid_argument naming the segment.

@@ -46,11 +46,15 @@ void make_schedule(SourceConfig& c, common::ConfigNode& syn) {
     const auto& segs = is->segments();
     for (std::size_t i = 0; i < segs.size(); ++i) {
       const double start = t + segs[i].start_s;
-      double end = i + 1 < segs.size() ? t + segs[i + 1].start_s : (is->end_s() ? t + *is->end_s() : start + 1e9);
-      c.schedule.push_back({start, end, segs[i].intent, std::string("intent:") + eeg::to_string(segs[i].intent), true});
+      double end = i + 1 < segs.size() ? t + segs[i + 1].start_s
+                                       : (is->end_s() ? t + *is->end_s() : start + 1e9);
+      c.schedule.push_back({start, end, segs[i].intent,
+                            std::string("intent:") + eeg::to_string(segs[i].intent), true});
     }
-    if (is->end_s()) t += *is->end_s();
-    else t = 0;  // open-ended script: no natural end
+    if (is->end_s())
+      t += *is->end_s();
+    else
+      t = 0;  // open-ended script: no natural end
   }
   if (w.duration_s > 0) {
     c.duration_s = w.duration_s;
@@ -82,10 +86,12 @@ SourceConfig read_source_config(common::ConfigNode& root) {
     }
   }
   if (c.backend == "file" && c.file.path.empty()) {
-    throw common::ConfigError(s.child("file").where("path") + "the file backend needs a recording path");
+    throw common::ConfigError(s.child("file").where("path") +
+                              "the file backend needs a recording path");
   }
   if (c.backend != "synthetic" && c.backend != "file") {
-    throw common::ConfigError(s.where("backend") + "'" + c.backend + "': expected synthetic or file");
+    throw common::ConfigError(s.where("backend") + "'" + c.backend +
+                              "': expected synthetic or file");
   }
   return c;
 }
@@ -99,7 +105,8 @@ std::string source_config_keys() {
 
 YAML::Node dump_source_config(const SourceConfig& config) {
   SourceConfig c = config;
-  return common::dump_fields([&](auto* a) { a->Section("source", "", [&](auto* s) { c.Serialize(s); }); });
+  return common::dump_fields(
+      [&](auto* a) { a->Section("source", "", [&](auto* s) { c.Serialize(s); }); });
 }
 
 std::unique_ptr<EegBackend> make_backend(const SourceConfig& config) {

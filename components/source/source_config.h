@@ -26,18 +26,22 @@ void Serialize(Archive* a, SyntheticEegConfig& c) {
   a->Visit("seed", &c.seed, "random seed of the subject");
   a->Visit("background_sources", &c.background_sources, "pink-noise cortical patches");
   a->Visit("background_uV", &c.background_uV, "background RMS per electrode, uV");
-  a->Visit("background_spread_rad", &c.background_spread_rad, "spatial kernel width of a patch, rad");
+  a->Visit("background_spread_rad", &c.background_spread_rad,
+           "spatial kernel width of a patch, rad");
   a->Visit("alpha_hz", &c.alpha_hz, "alpha rhythm frequency, Hz");
   a->Visit("alpha_uV", &c.alpha_uV, "alpha amplitude, uV");
   a->Visit("mu_hz", &c.mu_hz, "mu rhythm frequency, Hz");
   a->Visit("mu_uV", &c.mu_uV, "mu amplitude, uV");
   a->Visit("beta_hz", &c.beta_hz, "beta rhythm frequency, Hz");
   a->Visit("beta_uV", &c.beta_uV, "beta amplitude, uV");
-  a->Visit("rhythm_bandwidth_hz", &c.rhythm_bandwidth_hz, "-3 dB width of each rhythm generator, Hz");
-  a->Visit("rhythm_spread_rad", &c.rhythm_spread_rad, "spatial kernel width of the rhythm generators, rad");
+  a->Visit("rhythm_bandwidth_hz", &c.rhythm_bandwidth_hz,
+           "-3 dB width of each rhythm generator, Hz");
+  a->Visit("rhythm_spread_rad", &c.rhythm_spread_rad,
+           "spatial kernel width of the rhythm generators, rad");
   a->Visit("erd_depth", &c.erd_depth, "contralateral mu/beta amplitude removed by imagery, 0..1");
   a->Visit("ers_fraction", &c.ers_fraction, "ipsilateral amplitude increase");
-  a->Visit("erd_time_constant_s", &c.erd_time_constant_s, "onset/offset time constant of ERD/ERS, s");
+  a->Visit("erd_time_constant_s", &c.erd_time_constant_s,
+           "onset/offset time constant of ERD/ERS, s");
   a->Visit("sensor_noise_uV", &c.sensor_noise_uV, "white noise per electrode, RMS uV");
   a->Visit("blink_rate_per_min", &c.blink_rate_per_min, "eye blinks per minute");
   a->Visit("blink_uV", &c.blink_uV, "blink peak at Fpz, uV");
@@ -48,7 +52,8 @@ void Serialize(Archive* a, SyntheticEegConfig& c) {
   a->Visit("line_noise_uV", &c.line_noise_uV, "line noise amplitude (peak), uV");
   a->Visit("line_hz", &c.line_hz, "line frequency, Hz");
   a->Visit("flat_channel", &c.flat_channel, "label of a channel that outputs 0, or empty");
-  a->Visit("popping_channel", &c.popping_channel, "label of an electrode with random DC jumps, or empty");
+  a->Visit("popping_channel", &c.popping_channel,
+           "label of an electrode with random DC jumps, or empty");
   a->Visit("popping_rate_per_min", &c.popping_rate_per_min, "DC jumps per minute");
   a->Visit("popping_uV", &c.popping_uV, "size of a DC jump, uV");
   a->Visit("popping_decay_s", &c.popping_decay_s, "time constant of a jump's decay, s");
@@ -78,7 +83,8 @@ inline const common::Choices<Pace> kPaces{{{"realtime", Pace::RealTime}, {"fast"
 /// `source.file`: replay of a recording.
 template <class Archive>
 void Serialize(Archive* a, FileBackendConfig& f) {
-  a->Visit("path", &f.path, "EDF/BDF/GDF recording (the file backend needs it)", common::InputPath{});
+  a->Visit("path", &f.path, "EDF/BDF/GDF recording (the file backend needs it)",
+           common::InputPath{});
   a->Visit("loop", &f.loop, "start again at the end");
   a->Visit("class_labels", &f.class_labels, "annotation text -> rest, left or right");
 }
@@ -94,15 +100,16 @@ struct SyntheticSchedule {
 
 struct SourceConfig {
   std::string stream_id = "eeg";
-  std::string backend = "synthetic";   ///< "synthetic" or "file"
-  double chunk_duration_s = 1.0 / 128; ///< chunk k holds samples [floor(k*d*fs), floor((k+1)*d*fs))
-  Pace pace = Pace::RealTime;          ///< real time, or as fast as the readers take it
+  std::string backend = "synthetic";  ///< "synthetic" or "file"
+  double chunk_duration_s =
+      1.0 / 128;               ///< chunk k holds samples [floor(k*d*fs), floor((k+1)*d*fs))
+  Pace pace = Pace::RealTime;  ///< real time, or as fast as the readers take it
   /// With pace fast: switch to real time from this stream time on (e.g. a calibration replayed
   /// fast, then online control in real time); negative: never.
   double realtime_from_s = -1.0;
-  int wait_for_readers = 0;            ///< chunk readers to wait for before streaming
-  double wait_timeout_s = 30.0;        ///< give up waiting for readers after this long
-  bool exit_at_end = true;             ///< exit when a finite source ends (else idle until stopped)
+  int wait_for_readers = 0;      ///< chunk readers to wait for before streaming
+  double wait_timeout_s = 30.0;  ///< give up waiting for readers after this long
+  bool exit_at_end = true;       ///< exit when a finite source ends (else idle until stopped)
 
   // synthetic backend
   eeg::SyntheticEegConfig subject;
@@ -120,8 +127,10 @@ struct SourceConfig {
     a->Visit(MINDSTEP_NVP(backend), "synthetic or file");
     a->Visit(MINDSTEP_NVP(chunk_duration_s), "chunk length, s", Range::above_at_most(0, 1));
     a->Visit(MINDSTEP_NVP(pace), "real time, or as fast as the readers take it", kPaces);
-    a->Visit(MINDSTEP_NVP(realtime_from_s), "pace fast: real time from this stream time on, s; negative: never");
-    a->Visit(MINDSTEP_NVP(wait_for_readers), "chunk readers to wait for before streaming", Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(realtime_from_s),
+             "pace fast: real time from this stream time on, s; negative: never");
+    a->Visit(MINDSTEP_NVP(wait_for_readers), "chunk readers to wait for before streaming",
+             Range::at_least(0));
     a->Visit(MINDSTEP_NVP(wait_timeout_s), "give up waiting for readers after this long, s");
     a->Visit(MINDSTEP_NVP(exit_at_end), "exit when a finite source ends (else idle until stopped)");
     a->Section("synthetic", "synthetic backend", [&](auto* s) {
@@ -130,8 +139,10 @@ struct SourceConfig {
       s->Visit("realtime_after_calibration", &synthetic.realtime_after_calibration,
                "pace fast: real time after the calibration");
       s->Visit("script", &synthetic.script, "intent script after the calibration (or script_file)");
-      s->Visit("script_file", &synthetic.script_file, "intent script file (or script)", common::InputPath{});
-      s->Visit("duration_s", &synthetic.duration_s, "end of the stream, s; 0: end of the schedule, or endless",
+      s->Visit("script_file", &synthetic.script_file, "intent script file (or script)",
+               common::InputPath{});
+      s->Visit("duration_s", &synthetic.duration_s,
+               "end of the stream, s; 0: end of the schedule, or endless",
                Range::at_least(0).expect(">= 0 (0: end of the schedule, or endless)"));
     });
     a->Visit(MINDSTEP_NVP(file), "file backend");

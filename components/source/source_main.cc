@@ -58,7 +58,8 @@ int run(runtime::ComponentContext& ctx) {
   const auto max_chunk = static_cast<std::size_t>(std::ceil(cfg.chunk_duration_s * fs)) + 1;
   if (max_chunk * channels > msg::MAX_EEG_CHUNK) {
     throw std::invalid_argument("source.chunk_duration_s: " + std::to_string(cfg.chunk_duration_s) +
-                                " s x " + std::to_string(channels) + " channels exceeds the chunk bound of " +
+                                " s x " + std::to_string(channels) +
+                                " channels exceeds the chunk bound of " +
                                 std::to_string(msg::MAX_EEG_CHUNK) + " values");
   }
 
@@ -70,7 +71,8 @@ int run(runtime::ComponentContext& ctx) {
 
   if (cfg.wait_for_readers > 0) {
     spdlog::info("waiting for {} EEG reader(s)", cfg.wait_for_readers);
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg.wait_timeout_s);
+    const auto end =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg.wait_timeout_s);
     while (chunk_writer.matched() < cfg.wait_for_readers && !runtime::Shutdown::requested()) {
       if (std::chrono::steady_clock::now() > end) {
         throw std::runtime_error("no EEG reader matched within source.wait_timeout_s = " +
@@ -84,8 +86,9 @@ int run(runtime::ComponentContext& ctx) {
   const auto nominal_chunk = static_cast<std::size_t>(std::llround(cfg.chunk_duration_s * fs));
   auto info = make_info(cfg, desc, start_ns, nominal_chunk);
   info_writer.write(info);
-  spdlog::info("streaming '{}' ({}, {} channels at {} Hz, {} s chunks, {})", cfg.stream_id, desc.description,
-               channels, fs, cfg.chunk_duration_s, cfg.pace == source::Pace::RealTime ? "real time" : "fast");
+  spdlog::info("streaming '{}' ({}, {} channels at {} Hz, {} s chunks, {})", cfg.stream_id,
+               desc.description, channels, fs, cfg.chunk_duration_s,
+               cfg.pace == source::Pace::RealTime ? "real time" : "fast");
 
   Eigen::MatrixXd block(max_chunk, channels);
   msg::EegChunk chunk;
@@ -102,7 +105,8 @@ int run(runtime::ComponentContext& ctx) {
   ctx.health.set_state(runtime::ComponentState::Running);
 
   auto publish_chunk = [&](std::uint64_t k) -> bool {
-    const auto end_sample = static_cast<std::uint64_t>(std::floor((k + 1) * cfg.chunk_duration_s * fs + 1e-9));
+    const auto end_sample =
+        static_cast<std::uint64_t>(std::floor((k + 1) * cfg.chunk_duration_s * fs + 1e-9));
     const std::size_t want = static_cast<std::size_t>(end_sample - sample_index);
     const std::size_t got = want == 0 ? 0 : backend->read(block.topRows(want));
     const double t_first = static_cast<double>(sample_index) / fs;
@@ -122,14 +126,16 @@ int run(runtime::ComponentContext& ctx) {
       auto& s = chunk.samples();
       s.resize(got * channels);
       for (std::size_t r = 0; r < got; ++r) {
-        for (std::size_t c = 0; c < channels; ++c) s[r * channels + c] = static_cast<float>(block(r, c));
+        for (std::size_t c = 0; c < channels; ++c)
+          s[r * channels + c] = static_cast<float>(block(r, c));
       }
       chunk.sequence_number(k);
       chunk.first_sample_index(sample_index);
       chunk.sample_count(static_cast<std::uint32_t>(got));
       chunk.source_time_ns(start_ns + static_cast<std::int64_t>(std::llround(t_first * 1e9)));
       chunk.publish_time_ns(common::wall_time_ns());
-      if (!chunk_writer.write(chunk)) ctx.health.set_message("chunk " + std::to_string(k) + " not written");
+      if (!chunk_writer.write(chunk))
+        ctx.health.set_message("chunk " + std::to_string(k) + " not written");
       ctx.health.add_out();
       sample_index += got;
     }
@@ -142,7 +148,8 @@ int run(runtime::ComponentContext& ctx) {
     // As fast as the readers take it: reliable history is bounded, so wait for acknowledgment
     // every 16 chunks instead of overwriting samples a reader has not received.
     for (; !runtime::Shutdown::requested(); ++k) {
-      if (cfg.realtime_from_s >= 0 && static_cast<double>(sample_index) / fs >= cfg.realtime_from_s) break;
+      if (cfg.realtime_from_s >= 0 && static_cast<double>(sample_index) / fs >= cfg.realtime_from_s)
+        break;
       if (!publish_chunk(k)) break;
       // In slices, so that a stop request is seen within 0.1 s even when no reader acknowledges.
       if (k % 16 == 15) {
@@ -151,7 +158,8 @@ int run(runtime::ComponentContext& ctx) {
         }
       }
     }
-    if (cfg.realtime_from_s >= 0 && !ended) spdlog::info("real time from stream time {:.2f} s", sample_index / fs);
+    if (cfg.realtime_from_s >= 0 && !ended)
+      spdlog::info("real time from stream time {:.2f} s", sample_index / fs);
   }
   if (!ended && (cfg.pace == source::Pace::RealTime || cfg.realtime_from_s >= 0)) {
     runtime::PeriodicLoop loop(std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -177,7 +185,8 @@ int run(runtime::ComponentContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  runtime::ComponentMain main{"source", "EEG signal source: synthetic motor imagery or file replay", {}, run};
+  runtime::ComponentMain main{
+      "source", "EEG signal source: synthetic motor imagery or file replay", {}, run};
   main.config_keys = source::source_config_keys;
   main.effective_config = [](common::ConfigNode& root) {
     return source::dump_source_config(source::read_source_config(root));

@@ -21,7 +21,8 @@ SyntheticBackend::SyntheticBackend(const eeg::SyntheticEegConfig& config,
   description_.sample_rate_hz = config.sample_rate_hz;
   description_.labels = config.labels;
   description_.units.assign(config.labels.size(), "uV");
-  for (const auto& l : config.labels) description_.positions.push_back(eeg::position_10_10(eeg::canonical_label(l)));
+  for (const auto& l : config.labels)
+    description_.positions.push_back(eeg::position_10_10(eeg::canonical_label(l)));
 }
 
 eeg::Intent SyntheticBackend::intent_at(double t_s) const {
@@ -36,7 +37,8 @@ std::size_t SyntheticBackend::read(Eigen::Ref<Eigen::MatrixXd> out) {
   std::size_t rows = static_cast<std::size_t>(out.rows());
   if (duration_s_) {
     const auto total = static_cast<std::uint64_t>(std::llround(*duration_s_ * fs));
-    rows = static_cast<std::size_t>(std::min<std::uint64_t>(rows, total > sample_ ? total - sample_ : 0));
+    rows = static_cast<std::size_t>(
+        std::min<std::uint64_t>(rows, total > sample_ ? total - sample_ : 0));
   }
   std::size_t done = 0;
   while (done < rows) {

@@ -117,7 +117,8 @@ node:
   EXPECT_EQ(c.seed, 18446744073709551615ull);
   EXPECT_FALSE(c.enabled);
   EXPECT_EQ(c.surfaces, std::vector<std::string>{"LeftPalm"});
-  EXPECT_EQ(c.labels, (std::map<std::string, std::string>{{"T0", "rest"}}));  // replaced, not merged
+  EXPECT_EQ(c.labels,
+            (std::map<std::string, std::string>{{"T0", "rest"}}));  // replaced, not merged
   ASSERT_TRUE(c.extra.has_value());
   EXPECT_EQ(c.extra->kp, 3.0);
   EXPECT_EQ(c.extra->iterations, 10);
@@ -130,9 +131,14 @@ node:
 
 TEST(ConfigArchive, UnknownKeyNamesFilePathAndTheValidKeys) {
   const std::string e = error_of("node: {robot: r, gains: {kq: 3}}");
-  EXPECT_EQ(e.find("cfg.yaml: node.gains.kq: unknown key (expected one of: iterations, kp)"), 0u) << e;
-  const std::string p = error_of("node: {robot: r, pushes: [{link: W}, {link: W, force: [1, 2, 3]}]}");
-  EXPECT_EQ(p.find("cfg.yaml: node.pushes[1].force: unknown key (expected one of: force_n, link, start_s)"), 0u)
+  EXPECT_EQ(e.find("cfg.yaml: node.gains.kq: unknown key (expected one of: iterations, kp)"), 0u)
+      << e;
+  const std::string p =
+      error_of("node: {robot: r, pushes: [{link: W}, {link: W, force: [1, 2, 3]}]}");
+  EXPECT_EQ(
+      p.find(
+          "cfg.yaml: node.pushes[1].force: unknown key (expected one of: force_n, link, start_s)"),
+      0u)
       << p;
 }
 
@@ -147,18 +153,25 @@ TEST(ConfigArchive, UnknownKeyIsReportedBeforeAMissingRequiredKey) {
 TEST(ConfigArchive, DuplicateKeyIsAnErrorWithBothLines) {
   const std::string e = error_of("node:\n  robot: r\n  duration_s: 1\n  duration_s: 2\n");
   EXPECT_EQ(e, "cfg.yaml: node.duration_s: duplicate key (lines 3 and 4)");
-  EXPECT_NE(error_of("node: {robot: r, pushes: [{link: a, link: b}]}").find("node.pushes[0].link: duplicate key"),
+  EXPECT_NE(error_of("node: {robot: r, pushes: [{link: a, link: b}]}")
+                .find("node.pushes[0].link: duplicate key"),
             std::string::npos);
 }
 
 TEST(ConfigArchive, NonFiniteAndOutOfRangeValuesNameThePathAndTheRange) {
-  EXPECT_EQ(error_of("node: {robot: r, duration_s: .nan}"), "cfg.yaml: node.duration_s: '.nan': expected >= 0");
-  EXPECT_EQ(error_of("node: {robot: r, duration_s: .inf}"), "cfg.yaml: node.duration_s: '.inf': expected >= 0");
-  EXPECT_EQ(error_of("node: {robot: r, duration_s: -1}"), "cfg.yaml: node.duration_s: '-1': expected >= 0");
-  EXPECT_EQ(error_of("node: {robot: r, fraction: 0}"), "cfg.yaml: node.fraction: '0': expected in (0, 1]");
-  EXPECT_EQ(error_of("node: {robot: r, fraction: 1.5}"), "cfg.yaml: node.fraction: '1.5': expected in (0, 1]");
+  EXPECT_EQ(error_of("node: {robot: r, duration_s: .nan}"),
+            "cfg.yaml: node.duration_s: '.nan': expected >= 0");
+  EXPECT_EQ(error_of("node: {robot: r, duration_s: .inf}"),
+            "cfg.yaml: node.duration_s: '.inf': expected >= 0");
+  EXPECT_EQ(error_of("node: {robot: r, duration_s: -1}"),
+            "cfg.yaml: node.duration_s: '-1': expected >= 0");
+  EXPECT_EQ(error_of("node: {robot: r, fraction: 0}"),
+            "cfg.yaml: node.fraction: '0': expected in (0, 1]");
+  EXPECT_EQ(error_of("node: {robot: r, fraction: 1.5}"),
+            "cfg.yaml: node.fraction: '1.5': expected in (0, 1]");
   EXPECT_EQ(load("node: {robot: r, fraction: 1}").fraction, 1.0);  // the closed end is allowed
-  EXPECT_EQ(error_of("node: {robot: r, gains: {kp: .nan}}"), "cfg.yaml: node.gains.kp: '.nan': expected > 0");
+  EXPECT_EQ(error_of("node: {robot: r, gains: {kp: .nan}}"),
+            "cfg.yaml: node.gains.kp: '.nan': expected > 0");
   EXPECT_EQ(error_of("node: {robot: r, extra: {iterations: 0}}"),
             "cfg.yaml: node.extra.iterations: '0': expected >= 1");
   // A field without a range still takes no NaN.
@@ -172,19 +185,25 @@ TEST(ConfigArchive, WrongTypeNamesThePathAndTheExpectedType) {
             "cfg.yaml: node.duration_s: cannot convert 'long' to a number");
   EXPECT_EQ(error_of("node: {robot: r, gains: {iterations: 2.5}}"),
             "cfg.yaml: node.gains.iterations: cannot convert '2.5' to an integer");
-  EXPECT_EQ(error_of("node: {robot: r, enabled: maybe}"), "cfg.yaml: node.enabled: cannot convert 'maybe' to true or false");
-  EXPECT_EQ(error_of("node: {robot: r, name: [a, b]}"), "cfg.yaml: node.name: cannot convert a sequence to a string");
-  EXPECT_EQ(error_of("node: {robot: r, mode: fast}"), "cfg.yaml: node.mode: 'fast': expected realtime or lockstep");
-  EXPECT_EQ(error_of("node: {robot: r, surfaces: LeftSole}"), "cfg.yaml: node.surfaces: expected a sequence");
+  EXPECT_EQ(error_of("node: {robot: r, enabled: maybe}"),
+            "cfg.yaml: node.enabled: cannot convert 'maybe' to true or false");
+  EXPECT_EQ(error_of("node: {robot: r, name: [a, b]}"),
+            "cfg.yaml: node.name: cannot convert a sequence to a string");
+  EXPECT_EQ(error_of("node: {robot: r, mode: fast}"),
+            "cfg.yaml: node.mode: 'fast': expected realtime or lockstep");
+  EXPECT_EQ(error_of("node: {robot: r, surfaces: LeftSole}"),
+            "cfg.yaml: node.surfaces: expected a sequence");
   EXPECT_EQ(error_of("node: {robot: r, surfaces: [a, [b]]}"),
             "cfg.yaml: node.surfaces[1]: cannot convert a sequence to a string");
-  EXPECT_EQ(error_of("node: {robot: r, gains: 3}"), "cfg.yaml: node.gains: expected a mapping of keys to values");
+  EXPECT_EQ(error_of("node: {robot: r, gains: 3}"),
+            "cfg.yaml: node.gains: expected a mapping of keys to values");
   EXPECT_EQ(error_of("node: {robot: r, pushes: [{link: a, force_n: [1, 2]}]}"),
             "cfg.yaml: node.pushes[0].force_n: expected a sequence of 3 numbers, got 2 elements");
 }
 
 TEST(ConfigArchive, EmptySetUnsetsTheKey) {
-  YAML::Node root = parse_yaml("node: {robot: r, output: run.txt, name: other, duration_s: 5}", "cfg.yaml");
+  YAML::Node root =
+      parse_yaml("node: {robot: r, output: run.txt, name: other, duration_s: 5}", "cfg.yaml");
   apply_override(root, "node.output=");
   apply_override(root, "node.name=");
   apply_override(root, "node.duration_s=7");
@@ -213,7 +232,9 @@ TEST(ConfigArchive, HelpListsEveryKeyWithItsDefaultDocAndBounds) {
     return help.substr(at, help.find('\n', at) - at);
   };
   EXPECT_NE(line_of("node.duration_s").find("= 0"), std::string::npos) << help;
-  EXPECT_NE(line_of("node.duration_s").find("run length, s; 0: until stopped (>= 0)"), std::string::npos) << help;
+  EXPECT_NE(line_of("node.duration_s").find("run length, s; 0: until stopped (>= 0)"),
+            std::string::npos)
+      << help;
   EXPECT_NE(line_of("node.fraction").find("= 0.7"), std::string::npos) << help;
   EXPECT_NE(line_of("node.mode").find("= realtime"), std::string::npos) << help;
   EXPECT_NE(line_of("node.mode").find("(realtime or lockstep)"), std::string::npos) << help;
@@ -245,9 +266,8 @@ TEST(ConfigArchive, DumpReadsBackToTheSameStruct) {
   c.gains.kp = 1e-300;
   c.pushes = {Push{"WAIST", 5.0, {60, 0, 1.0 / 7}}, Push{"CHEST", 2.5, {0, -60, 0}}};
 
-  const std::string text = to_yaml_text(dump_fields([&](auto* a) {
-    a->Section("node", "", [&](auto* s) { c.Serialize(s); });
-  }));
+  const std::string text = to_yaml_text(
+      dump_fields([&](auto* a) { a->Section("node", "", [&](auto* s) { c.Serialize(s); }); }));
   const Cfg r = load(ConfigNode::load_string(text, "<dump>"));
   EXPECT_EQ(r.robot, c.robot);
   EXPECT_EQ(r.output, c.output);
@@ -272,7 +292,8 @@ TEST(ConfigArchive, DumpReadsBackToTheSameStruct) {
   // An unset optional is left out of the dump, and reads back unset.
   Cfg d;
   d.robot = "r";
-  const std::string plain = to_yaml_text(dump_fields([&](auto* a) { a->Section("node", "", [&](auto* s) { d.Serialize(s); }); }));
+  const std::string plain = to_yaml_text(
+      dump_fields([&](auto* a) { a->Section("node", "", [&](auto* s) { d.Serialize(s); }); }));
   EXPECT_EQ(plain.find("extra"), std::string::npos) << plain;
   EXPECT_FALSE(load(ConfigNode::load_string(plain, "<dump>")).extra.has_value());
 }

@@ -55,9 +55,9 @@ TEST(Config, ValuesOverrideDefaults) {
 }
 
 TEST(Config, MisspelledKeyNamesItsPathAndTheExpectedKeys) {
-  const std::string e =
-      error_of("decoder:\n  model: x\n  hysteresis:\n    p_thres: 0.7\n");
-  EXPECT_NE(e.find("decoder.yaml: decoder.hysteresis.p_thres: unknown key"), std::string::npos) << e;
+  const std::string e = error_of("decoder:\n  model: x\n  hysteresis:\n    p_thres: 0.7\n");
+  EXPECT_NE(e.find("decoder.yaml: decoder.hysteresis.p_thres: unknown key"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("expected one of: p_thresh"), std::string::npos) << e;
 }
 

@@ -81,7 +81,8 @@ TEST(YamlNode, MissingAndMalformedFilesAreErrors) {
   EXPECT_THAT(error_of([&] { YamlNode::load_file(dir.path() / "nope.yaml"); }),
               HasSubstr("nope.yaml: cannot open file"));
   const auto bad = dir.write("bad.yaml", "a: [1, 2\n");
-  EXPECT_THAT(error_of([&] { YamlNode::load_file(bad); }), HasSubstr("bad.yaml: YAML syntax error at line 2"));
+  EXPECT_THAT(error_of([&] { YamlNode::load_file(bad); }),
+              HasSubstr("bad.yaml: YAML syntax error at line 2"));
 }
 
 TEST(YamlNode, PoseUsesUrdfRollPitchYaw) {

@@ -16,7 +16,7 @@ namespace {
 
 struct StepRun {
   bool done = false;
-  double peak_height = 0.0;  // m, highest left-sole height during the first "Move contact link"
+  double peak_height = 0.0;      // m, highest left-sole height during the first "Move contact link"
   double crossing_height = 0.0;  // m, left-sole height when it crossed the threshold plane
   int applied = 0;
   double max_waypoint_error = 0.0;  // m, FSM way-point vs eq. 8-9 computed here
@@ -30,11 +30,12 @@ StepRun run(int up_commands) {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   bool lifted = false, first_step_over = false;
   const Eigen::Vector3d goal =
-      plans::placement_pose(loop.scene, *loop.plan.states[2].find_contact("LeftSole")).translation();
+      plans::placement_pose(loop.scene, *loop.plan.states[2].find_contact("LeftSole"))
+          .translation();
   const Eigen::Vector3d n = loop.scene.surface_in_world("step_top").linear().col(2);
   for (int k = 0; k < 40000 && !r.done; ++k) {
-    const bool moving_left = loop.out.fsm.target_state == 2 &&
-                             loop.out.fsm.phase == FsmPhase::MoveToWaypoint;
+    const bool moving_left =
+        loop.out.fsm.target_state == 2 && loop.out.fsm.phase == FsmPhase::MoveToWaypoint;
     const int command = moving_left && k % 8 == 0 && r.applied < up_commands ? +1 : 0;
     // The lift-off point P_s: the left sole where the plant has it when "Move contact link"
     // begins (the controller measures the same state).
@@ -45,7 +46,8 @@ StepRun run(int up_commands) {
       start = sole;
     }
     if (lifted && !first_step_over) {
-      r.peak_height = std::max(r.peak_height, surface_pose(loop.sim, loop.robot, "LeftSole").translation().z());
+      r.peak_height =
+          std::max(r.peak_height, surface_pose(loop.sim, loop.robot, "LeftSole").translation().z());
       if (loop.out.fsm.target_state > 2) first_step_over = true;
     }
     if (loop.out.fsm.threshold_crossed && loop.out.fsm.target_state == 2) {
@@ -61,7 +63,8 @@ StepRun run(int up_commands) {
       const Eigen::Vector3d v = u.cross(z.cross(u)).normalized();
       const double height = std::min(wc.max_height, wc.height + r.applied * wc.height_step);
       const Eigen::Vector3d expected = goal - 0.5 * (goal - psg) + height * v;
-      r.max_waypoint_error = std::max(r.max_waypoint_error, (loop.out.fsm.waypoint - expected).norm());
+      r.max_waypoint_error =
+          std::max(r.max_waypoint_error, (loop.out.fsm.waypoint - expected).norm());
       r.final_waypoint_height = loop.out.fsm.waypoint_height;
     }
     if (loop.out.fsm.phase == FsmPhase::Done) r.done = true;
@@ -71,11 +74,13 @@ StepRun run(int up_commands) {
   const int last_state = loop.out.fsm.target_state;
   const double last_time = loop.sim.state().time;
   const double last_com_z = loop.sim.robot().center_of_mass().z();
-  std::printf("%d up commands: %d applied, way-point height %.3f m, max error vs eq. 8-9 %.2e m, "
-              "sole height at the threshold %.3f m, peak %.3f m, climb %s (%s, plan state %d, t = %.2f s, CoM z %.3f m)\n",
-              up_commands, r.applied, r.final_waypoint_height, r.max_waypoint_error, r.crossing_height,
-              r.peak_height,
-              r.done ? "done" : "NOT done", fsm_phase_name(last_phase), last_state, last_time, last_com_z);
+  std::printf(
+      "%d up commands: %d applied, way-point height %.3f m, max error vs eq. 8-9 %.2e m, "
+      "sole height at the threshold %.3f m, peak %.3f m, climb %s (%s, plan state %d, t = %.2f s, "
+      "CoM z %.3f m)\n",
+      up_commands, r.applied, r.final_waypoint_height, r.max_waypoint_error, r.crossing_height,
+      r.peak_height, r.done ? "done" : "NOT done", fsm_phase_name(last_phase), last_state,
+      last_time, last_com_z);
   return r;
 }
 

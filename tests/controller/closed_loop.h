@@ -3,14 +3,13 @@
 // the harness of the stair-climb, way-point and push tests (the DDS processes do the same over
 // topics).
 
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "plan/contact_plan.h"
 #include "controller/whole_body_controller.h"
+#include "plan/contact_plan.h"
 #include "plant/plant_simulation.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
@@ -42,7 +41,7 @@ struct ClosedLoop {
   double max_penetration = 0.0;   ///< m, deepest robot surface into the scene
   double max_moving_error = 0.0;  ///< m, moving link to its shaped target
   int max_iterations = 0;
-  double max_tick_time = 0.0;     ///< s
+  double max_tick_time = 0.0;  ///< s
 };
 
 /// World pose of a robot surface at the plant's current state.

@@ -11,7 +11,9 @@
 namespace mindstep::controller {
 namespace {
 
-std::filesystem::path deploy(const std::string& name) { return test::source_dir() / "deploy/config" / name; }
+std::filesystem::path deploy(const std::string& name) {
+  return test::source_dir() / "deploy/config" / name;
+}
 
 ControllerNodeConfig read_file(const std::filesystem::path& file) {
   auto root = common::ConfigNode::load_file(file);
@@ -62,11 +64,15 @@ TEST(ControllerNodeConfig, TheKerbDeploymentReadsAsWritten) {
 
 TEST(ControllerNodeConfig, MisspeltKeysNameTheirPath) {
   const std::string e = error_of("controller: {robot: r, scene: s, fsm: {relase_force: 3}}");
-  EXPECT_EQ(e.find("controller.yaml: controller.fsm.relase_force: unknown key (expected one of: "), 0u) << e;
+  EXPECT_EQ(e.find("controller.yaml: controller.fsm.relase_force: unknown key (expected one of: "),
+            0u)
+      << e;
   EXPECT_NE(e.find("release_force"), std::string::npos) << e;
-  EXPECT_EQ(error_of("controller: {robot: r, scene: s, plan: p}").find("controller.yaml: controller.plan: unknown key"),
+  EXPECT_EQ(error_of("controller: {robot: r, scene: s, plan: p}")
+                .find("controller.yaml: controller.plan: unknown key"),
             0u);
-  EXPECT_EQ(error_of("controller: {scene: s}"), "controller.yaml: controller.robot: missing required key");
+  EXPECT_EQ(error_of("controller: {scene: s}"),
+            "controller.yaml: controller.robot: missing required key");
 }
 
 TEST(ControllerNodeConfig, BadValuesNameTheKeyAndTheBound) {
@@ -79,7 +85,8 @@ TEST(ControllerNodeConfig, BadValuesNameTheKeyAndTheBound) {
   EXPECT_EQ(error_of("controller: {robot: r, scene: s, qp: {com_kp: .inf}}"),
             "controller.yaml: controller.qp.com_kp: '.inf': expected a finite number");
   // The core's own checks still apply, prefixed with the section.
-  const std::string e = error_of("controller: {robot: r, scene: s, waypoint: {height: 0.5, max_height: 0.4}}");
+  const std::string e =
+      error_of("controller: {robot: r, scene: s, waypoint: {height: 0.5, max_height: 0.4}}");
   EXPECT_EQ(e.find("controller.yaml: controller: "), 0u) << e;
 }
 

@@ -71,14 +71,15 @@ StallRun run(ClosedLoop& loop, int ups_per_stall, double t_end) {
   }
   r.stalled_at_end = loop.out.fsm.stalled;
   r.end_time = loop.sim.state().time;
-  std::printf("%d up commands per stall: %d stall report(s), first at t = %.2f s with the left sole at "
-              "(%.3f, %.3f) m, way-point (%.3f, %.3f) m, robot %.4f m from '%s'; %d commands applied, "
-              "highest way-point h = %.3f m; climb %s at t = %.2f s; max penetration %.4f m, "
-              "%d ticks without dampers, %d QP failures\n",
-              ups_per_stall, r.stalls, r.first_stall_time, r.stall_sole.x(), r.stall_sole.z(),
-              r.stall_waypoint.x(), r.stall_waypoint.z(), r.stall_clearance, r.stall_body.c_str(),
-              r.applied, r.max_waypoint_height, r.done ? "done" : "NOT done",
-              r.done ? r.done_time : r.end_time, loop.max_penetration, loop.relaxed, loop.failures);
+  std::printf(
+      "%d up commands per stall: %d stall report(s), first at t = %.2f s with the left sole at "
+      "(%.3f, %.3f) m, way-point (%.3f, %.3f) m, robot %.4f m from '%s'; %d commands applied, "
+      "highest way-point h = %.3f m; climb %s at t = %.2f s; max penetration %.4f m, "
+      "%d ticks without dampers, %d QP failures\n",
+      ups_per_stall, r.stalls, r.first_stall_time, r.stall_sole.x(), r.stall_sole.z(),
+      r.stall_waypoint.x(), r.stall_waypoint.z(), r.stall_clearance, r.stall_body.c_str(),
+      r.applied, r.max_waypoint_height, r.done ? "done" : "NOT done",
+      r.done ? r.done_time : r.end_time, loop.max_penetration, loop.relaxed, loop.failures);
   return r;
 }
 
@@ -116,8 +117,10 @@ TEST(Figure9, UpCommandsAfterTheStallLiftTheFootOverTheKerbAndTheClimbCompletes)
   const StallRun r = run(loop, kUps, 25.0);
   ASSERT_TRUE(r.done) << "the climb did not complete";
   ASSERT_GE(r.stalls, 1);
-  EXPECT_NEAR(r.max_waypoint_height, loop.controller.config().fsm.waypoint.height +
-                                         kUps * loop.controller.config().fsm.waypoint.height_step, 1e-9);
+  EXPECT_NEAR(r.max_waypoint_height,
+              loop.controller.config().fsm.waypoint.height +
+                  kUps * loop.controller.config().fsm.waypoint.height_step,
+              1e-9);
   // Each stall in a "to way-point" is answered, at most once per foot, and every command lands.
   EXPECT_LE(r.stalls, 4);
   EXPECT_EQ(r.applied % kUps, 0);

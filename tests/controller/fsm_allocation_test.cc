@@ -43,25 +43,25 @@ TEST(FsmAllocation, TickAllocatesNothingOverAWholePlan) {
   long allocations = 0;
   int ticks = 0;
   {
-  test::AllocationCounter counter;
-  // Every phase, with commands, pause/resume and forced steps (each transition is forced after
-  // the link moved a little so that both way-point sub-states are exercised).
-  while (fsm.phase() != FsmPhase::Done && ticks < 10000) {
-    in.time += 0.005;
-    in.has_command = (ticks % 2) == 0;
-    in.command = (ticks % 3) - 1;
-    if (out.moving_surface >= 0) {
-      const auto m = static_cast<std::size_t>(out.moving_surface);
-      in.surface_velocity[m] = 10.0 * (out.moving_target_position - in.surface_position[m]);
-      in.surface_position[m] += 0.005 * in.surface_velocity[m];
+    test::AllocationCounter counter;
+    // Every phase, with commands, pause/resume and forced steps (each transition is forced after
+    // the link moved a little so that both way-point sub-states are exercised).
+    while (fsm.phase() != FsmPhase::Done && ticks < 10000) {
+      in.time += 0.005;
+      in.has_command = (ticks % 2) == 0;
+      in.command = (ticks % 3) - 1;
+      if (out.moving_surface >= 0) {
+        const auto m = static_cast<std::size_t>(out.moving_surface);
+        in.surface_velocity[m] = 10.0 * (out.moving_target_position - in.surface_position[m]);
+        in.surface_position[m] += 0.005 * in.surface_velocity[m];
+      }
+      if (ticks % 50 == 10) fsm.request_pause();
+      if (ticks % 50 == 20) fsm.request_resume();
+      if (ticks % 50 == 49) fsm.request_next_step();
+      fsm.tick(in, out);
+      ++ticks;
     }
-    if (ticks % 50 == 10) fsm.request_pause();
-    if (ticks % 50 == 20) fsm.request_resume();
-    if (ticks % 50 == 49) fsm.request_next_step();
-    fsm.tick(in, out);
-    ++ticks;
-  }
-  allocations = counter.count();
+    allocations = counter.count();
   }
   EXPECT_EQ(fsm.phase(), FsmPhase::Done);
   EXPECT_GT(ticks, 100);

@@ -27,7 +27,8 @@ struct World {
       : robot(robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml")),
         scene(robot::load_scene(mindstep::test::source_dir() / "models/scenes" / (name + ".yaml"),
                                 robot)),
-        plan(plans::load_contact_plan(mindstep::test::source_dir() / "models/plans" / (name + ".yaml"))) {}
+        plan(plans::load_contact_plan(mindstep::test::source_dir() / "models/plans" /
+                                      (name + ".yaml"))) {}
   int surface(const std::string& name) const {
     for (std::size_t i = 0; i < robot.surfaces.size(); ++i) {
       if (robot.surfaces[i].name == name) return static_cast<int>(i);
@@ -45,8 +46,10 @@ class SyntheticRobot {
     weight_ = w.robot.total_mass() * 9.81;
     for (const plans::ContactPlacement& c : w.plan.states.front().contacts) {
       const int i = w.surface(c.robot_surface);
-      in_.surface_position[static_cast<std::size_t>(i)] = plans::placement_pose(w.scene, c).translation();
-      in_.surface_rotation[static_cast<std::size_t>(i)] = plans::placement_pose(w.scene, c).linear();
+      in_.surface_position[static_cast<std::size_t>(i)] =
+          plans::placement_pose(w.scene, c).translation();
+      in_.surface_rotation[static_cast<std::size_t>(i)] =
+          plans::placement_pose(w.scene, c).linear();
       in_.normal_force[i] = weight_ / static_cast<double>(w.plan.states.front().contacts.size());
     }
   }
@@ -288,7 +291,8 @@ TEST(Fsm, ShiftComKeepsTheLoadUntilTheCapturePointIsOverTheSupport) {
   const double inner_edge = right_sole.y() + sole.half_y;
   const double outside = capture.y() - inner_edge;
   ASSERT_GT(outside, 0.0);
-  const double lever = (in.surface_position[static_cast<std::size_t>(left)].head<2>() - capture).norm();
+  const double lever =
+      (in.surface_position[static_cast<std::size_t>(left)].head<2>() - capture).norm();
   FsmOutput out = fsm.make_output();
   for (int k = 0; k < 100; ++k) {
     in.time = 0.01 * k;
@@ -601,8 +605,10 @@ TEST(Fsm, AFootRockingInPlaceIsStalledAndACommandRestartsTheWindow) {
     }
     if (o.command == CommandResult::Applied) cleared_by_command = !o.stalled;
     if (o.phase == FsmPhase::MoveToWaypoint) {
-      const Eigen::Vector3d& p = r.input().surface_position[static_cast<std::size_t>(o.moving_surface)];
-      stall_distance_error = std::max(stall_distance_error, std::abs(o.stall_distance - (p - o.waypoint).norm()));
+      const Eigen::Vector3d& p =
+          r.input().surface_position[static_cast<std::size_t>(o.moving_surface)];
+      stall_distance_error =
+          std::max(stall_distance_error, std::abs(o.stall_distance - (p - o.waypoint).norm()));
     }
   });
   ASSERT_GE(detections.size(), 2u);

@@ -33,7 +33,8 @@ const plans::ContactPlan& planned_stair() {
 bool climb(int ups, ClosedLoop& loop) {
   int applied = 0;
   for (int k = 0; k < 40000; ++k) {
-    const bool moving = loop.out.fsm.target_state == 2 && loop.out.fsm.phase == FsmPhase::MoveToWaypoint;
+    const bool moving =
+        loop.out.fsm.target_state == 2 && loop.out.fsm.phase == FsmPhase::MoveToWaypoint;
     loop.step(moving && k % 8 == 0 && applied < ups ? +1 : 0);
     if (loop.out.fsm.command == CommandResult::Applied) ++applied;
     if (loop.out.fsm.phase == FsmPhase::Done) break;
@@ -41,8 +42,8 @@ bool climb(int ups, ClosedLoop& loop) {
   }
   // Hold the final double support 1 s.
   for (int k = 0; k < 1000; ++k) loop.step();
-  std::printf("planner's stair plan, %d up commands: %s at t = %.2f s, CoM (%.3f, %.3f, %.3f)\n", ups,
-              fsm_phase_name(loop.out.fsm.phase), loop.sim.state().time,
+  std::printf("planner's stair plan, %d up commands: %s at t = %.2f s, CoM (%.3f, %.3f, %.3f)\n",
+              ups, fsm_phase_name(loop.out.fsm.phase), loop.sim.state().time,
               loop.sim.robot().center_of_mass().x(), loop.sim.robot().center_of_mass().y(),
               loop.sim.robot().center_of_mass().z());
   return loop.out.fsm.phase == FsmPhase::Done && loop.sim.robot().center_of_mass().z() > 0.85;

@@ -72,7 +72,8 @@ class PushRun {
     }
     loop_.sim.set_pushes(schedule);
     base_height0_ = loop_.sim.state().robot.base_position.z();
-    for (int i = 0; i < 2; ++i) soles0_[i] = surface_pose(loop_.sim, loop_.robot, kSoles[i]).translation();
+    for (int i = 0; i < 2; ++i)
+      soles0_[i] = surface_pose(loop_.sim, loop_.robot, kSoles[i]).translation();
     com_prev_ = loop_.sim.robot().center_of_mass();
   }
 
@@ -87,7 +88,8 @@ class PushRun {
       com_prev_ = com;
       const double base_z = loop_.sim.state().robot.base_position.z();
       max_base_height_error_ = std::max(max_base_height_error_, std::abs(base_z - base_height0_));
-      const Eigen::Vector3d up = loop_.sim.state().robot.base_orientation * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d up =
+          loop_.sim.state().robot.base_orientation * Eigen::Vector3d::UnitZ();
       const double tilt = std::acos(std::clamp(up.z(), -1.0, 1.0));
       Eigen::Vector3d soles[2];
       double slide = 0.0;
@@ -107,7 +109,8 @@ class PushRun {
         }
         if (t < r.start + 5.0) {
           double d = 0.0;
-          for (int i = 0; i < 2; ++i) d = std::max(d, (soles[i] - r.soles_before[i]).head<2>().norm());
+          for (int i = 0; i < 2; ++i)
+            d = std::max(d, (soles[i] - r.soles_before[i]).head<2>().norm());
           r.max_sole_slide = std::max(r.max_sole_slide, d);
           r.residual_sole_slide = d;
           r.max_tilt = std::max(r.max_tilt, tilt);
@@ -159,16 +162,18 @@ PushResponse make_push(const std::string& name, const Eigen::Vector3d& impulse, 
 
 void print(const PushRun& run) {
   for (const PushResponse& r : run.responses()) {
-    std::printf("push %-9s %5.1f N·s at %4.1f s: peak CoM speed %.3f m/s, CoM excursion %.4f m, "
-                "recovered in %.2f s, sole slip %.4f m (%.4f m left), base tilt %.3f rad\n",
-                r.name.c_str(), r.impulse.norm(), r.start, r.peak_com_speed, r.max_excursion,
-                r.recovery_time, r.max_sole_slide, r.residual_sole_slide, r.max_tilt);
+    std::printf(
+        "push %-9s %5.1f N·s at %4.1f s: peak CoM speed %.3f m/s, CoM excursion %.4f m, "
+        "recovered in %.2f s, sole slip %.4f m (%.4f m left), base tilt %.3f rad\n",
+        r.name.c_str(), r.impulse.norm(), r.start, r.peak_com_speed, r.max_excursion,
+        r.recovery_time, r.max_sole_slide, r.residual_sole_slide, r.max_tilt);
   }
-  std::printf("base height error max %.4f m, base tilt max %.4f rad, sole slide max %.5f m "
-              "(%.5f m at the end), sole lift max %.5f m, QP failures %d, max QP iterations %d%s\n",
-              run.max_base_height_error(), run.loop().max_tilt,
-              run.max_sole_slide(), run.final_sole_slide(), run.max_sole_lift(), run.loop().failures,
-              run.loop().max_iterations, run.fell() ? ", FELL" : "");
+  std::printf(
+      "base height error max %.4f m, base tilt max %.4f rad, sole slide max %.5f m "
+      "(%.5f m at the end), sole lift max %.5f m, QP failures %d, max QP iterations %d%s\n",
+      run.max_base_height_error(), run.loop().max_tilt, run.max_sole_slide(),
+      run.final_sole_slide(), run.max_sole_lift(), run.loop().failures, run.loop().max_iterations,
+      run.fell() ? ", FELL" : "");
 }
 
 // A single push in `direction` of size `impulse` at t = 2 s; survived when the robot does not fall,
@@ -179,11 +184,11 @@ bool survives(const Eigen::Vector3d& direction, double impulse, PushResponse* ou
   const bool standing = run.run_until(2.0 + kPushDuration + 3.0);
   const PushResponse& r = run.responses().front();
   *out = r;
-  *why = !standing                        ? "fell at " + std::to_string(run.fall_time()) + " s"
-         : run.loop().failures > 0        ? std::to_string(run.loop().failures) + " QP failures"
-         : run.max_sole_slide() >= 0.02   ? "a sole slid"
-         : r.recovery_time < 0.0          ? "CoM not back within 3 s"
-                                          : "";
+  *why = !standing                      ? "fell at " + std::to_string(run.fall_time()) + " s"
+         : run.loop().failures > 0      ? std::to_string(run.loop().failures) + " QP failures"
+         : run.max_sole_slide() >= 0.02 ? "a sole slid"
+         : r.recovery_time < 0.0        ? "CoM not back within 3 s"
+                                        : "";
   return why->empty();
 }
 
@@ -245,10 +250,11 @@ TEST(PushStandingTest, DISABLED_LargestSurvivableImpulse) {
       PushResponse r;
       std::string why;
       const bool ok = survives(dir, mid, &r, &why);
-      std::printf("  %s %.2f N·s: %s%s (peak CoM speed %.3f m/s, excursion %.4f m, recovery %.2f s, "
-                  "sole slide %.4f m, tilt %.3f rad)\n",
-                  name, mid, ok ? "survived" : "failed: ", why.c_str(), r.peak_com_speed, r.max_excursion,
-                  r.recovery_time, r.max_sole_slide, r.max_tilt);
+      std::printf(
+          "  %s %.2f N·s: %s%s (peak CoM speed %.3f m/s, excursion %.4f m, recovery %.2f s, "
+          "sole slide %.4f m, tilt %.3f rad)\n",
+          name, mid, ok ? "survived" : "failed: ", why.c_str(), r.peak_com_speed, r.max_excursion,
+          r.recovery_time, r.max_sole_slide, r.max_tilt);
       std::fflush(stdout);
       (ok ? lo : hi) = mid;
     }

@@ -9,8 +9,8 @@ QpTermFixture::QpTermFixture(const std::string& scene_name, unsigned seed, doubl
       scene(robot::load_scene(
           mindstep::test::source_dir() / "models/scenes" / (scene_name + ".yaml"), robot)),
       model(robot),
-      state(
-          dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(robot.actuated_joints.size()))),
+      state(dynamics::FloatingBaseState::zero(
+          static_cast<Eigen::Index>(robot.actuated_joints.size()))),
       dynamics(model.num_velocities()),
       rng(seed) {
   state.base_position = scene.base_pose.translation();

@@ -22,7 +22,8 @@ TEST(SecondOrderReference, SpeedsUpAtTheAccelerationLimitAndDoesNotOvershoot) {
   for (int k = 0; k < 5000; ++k) {
     r.step(target, omega, max_speed, max_acceleration, dt);
     const Eigen::Vector3d a = (r.velocity() - v_before) / dt;
-    if (a.dot(r.velocity()) > 0.0) max_seen_acceleration = std::max(max_seen_acceleration, a.norm());
+    if (a.dot(r.velocity()) > 0.0)
+      max_seen_acceleration = std::max(max_seen_acceleration, a.norm());
     v_before = r.velocity();
     max_seen_speed = std::max(max_seen_speed, r.velocity().norm());
     max_progress = std::max(max_progress, r.position().dot(direction));

@@ -147,7 +147,8 @@ TEST(SceneCollisionDampersAllocation, TheJacobianRowQueryAllocatesNothing) {
     for (int k = 0; k < 20; ++k) {
       w.robot.frame_jacobian_row(link, Eigen::Vector3d(0.01, 0.0, -0.1), Eigen::Vector3d::UnitZ(),
                                  row);
-      w.robot.frame_jacobian_row(link, Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX(), C.row(2));
+      w.robot.frame_jacobian_row(link, Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX(),
+                                 C.row(2));
     }
     allocations = counter.count();
   }

@@ -30,7 +30,8 @@ robot::RobotModel load_hrp2() {
   return robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
 }
 
-dynamics::FloatingBaseState initial_state(const robot::RobotModel& model, const robot::Scene& scene) {
+dynamics::FloatingBaseState initial_state(const robot::RobotModel& model,
+                                          const robot::Scene& scene) {
   dynamics::FloatingBaseState s =
       dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(model.actuated_joints.size()));
   s.base_position = scene.base_pose.translation();
@@ -44,8 +45,8 @@ dynamics::FloatingBaseState initial_state(const robot::RobotModel& model, const 
 
 // The state reached from `s` after moving with constant generalized velocity nu for time h
 // (world-frame base angular velocity: orientation ← exp(ω h) · orientation).
-dynamics::FloatingBaseState advanced(const dynamics::FloatingBaseState& s, const Eigen::VectorXd& nu,
-                                  double h) {
+dynamics::FloatingBaseState advanced(const dynamics::FloatingBaseState& s,
+                                     const Eigen::VectorXd& nu, double h) {
   dynamics::FloatingBaseState out = s;
   out.base_position += h * nu.head<3>();
   const Eigen::Vector3d w = nu.segment<3>(3);

@@ -41,8 +41,8 @@ TEST(StairClimbTest, ClimbsTheStairWithTheDefaultWaypoint) {
   double done_time = 0.0, tracking = 0.0;
   run_plan(loop, 40.0, done_time, tracking);
 
-  ASSERT_EQ(loop.out.fsm.phase, FsmPhase::Done) << "stopped in " << fsm_phase_name(loop.out.fsm.phase)
-                                               << " at t = " << loop.sim.state().time;
+  ASSERT_EQ(loop.out.fsm.phase, FsmPhase::Done)
+      << "stopped in " << fsm_phase_name(loop.out.fsm.phase) << " at t = " << loop.sim.state().time;
   EXPECT_EQ(loop.failures, 0);
   // Both soles on the step top: at its height, flat, loaded, inside its rectangle.
   const Eigen::Isometry3d step_top = loop.scene.surface_in_world("step_top");
@@ -72,7 +72,8 @@ TEST(StairClimbTest, ClimbsTheStairWithTheDefaultWaypoint) {
   // The step carries the robot: the soles' normal forces balance the weight (quasi-static).
   const double weight = loop.sim.robot().total_mass() * 9.81;
   EXPECT_NEAR(total_normal, weight, 0.05 * weight);
-  // CoM over the support rectangle of the two soles (shrunk by 1.5 cm from the 0.23 x 0.14 m soles).
+  // CoM over the support rectangle of the two soles (shrunk by 1.5 cm from the 0.23 x 0.14 m
+  // soles).
   const Eigen::Vector3d com = loop.sim.robot().center_of_mass();
   EXPECT_GT(com.x(), support_min_x);
   EXPECT_LT(com.x(), support_max_x);
@@ -83,10 +84,11 @@ TEST(StairClimbTest, ClimbsTheStairWithTheDefaultWaypoint) {
   EXPECT_LT(loop.max_penetration, 0.015);
   // The swing sole follows its shaped way-point reference within 4 cm ("to way-point").
   EXPECT_LT(tracking, 0.04);
-  std::printf("stair climb: done at %.2f s, max penetration %.4f m, max base tilt %.3f rad, "
-              "way-point tracking error max %.4f m, max QP iterations %d, max tick %.0f us\n",
-              done_time, loop.max_penetration, loop.max_tilt, tracking, loop.max_iterations,
-              loop.max_tick_time * 1e6);
+  std::printf(
+      "stair climb: done at %.2f s, max penetration %.4f m, max base tilt %.3f rad, "
+      "way-point tracking error max %.4f m, max QP iterations %d, max tick %.0f us\n",
+      done_time, loop.max_penetration, loop.max_tilt, tracking, loop.max_iterations,
+      loop.max_tick_time * 1e6);
 }
 
 TEST(StairClimbTest, APlanThatDoesNotStartWhereTheRobotIsIsRefused) {

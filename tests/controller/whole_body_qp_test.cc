@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "plant/plant_simulation.h"
 #include "dynamics/simbody_robot.h"
+#include "plant/plant_simulation.h"
 #include "support/shared_data.h"
 
 namespace mindstep::controller {
@@ -39,8 +39,8 @@ struct World {
     return -1;
   }
   dynamics::FloatingBaseState initial_state() const {
-    dynamics::FloatingBaseState s = dynamics::FloatingBaseState::zero(
-        static_cast<Eigen::Index>(robot.actuated_joints.size()));
+    dynamics::FloatingBaseState s =
+        dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(robot.actuated_joints.size()));
     s.base_position = scene.base_pose.translation();
     s.base_orientation = Eigen::Quaterniond(scene.base_pose.linear());
     for (const auto& [joint, value] : scene.posture) {
@@ -50,7 +50,8 @@ struct World {
   }
 };
 
-Eigen::Isometry3d surface_pose(const dynamics::SimbodyRobot& model, const robot::ContactSurface& s) {
+Eigen::Isometry3d surface_pose(const dynamics::SimbodyRobot& model,
+                               const robot::ContactSurface& s) {
   return model.link_pose(model.link_index(s.frame)) * s.pose;
 }
 
@@ -89,8 +90,9 @@ FsmOutput standing_targets(const World& w, const dynamics::SimbodyRobot& model) 
 // Checks the solution of one tick against an independent model: full equations of motion through
 // Simbody's inverse dynamics and per-corner Jacobians, the contact acceleration constraint, the
 // friction cones and the torque limits.
-void expect_consistent(const World& w, const WholeBodyQp& wbc, const dynamics::FloatingBaseState& state,
-                       const FsmOutput& targets, const WholeBodyQpOutput& out) {
+void expect_consistent(const World& w, const WholeBodyQp& wbc,
+                       const dynamics::FloatingBaseState& state, const FsmOutput& targets,
+                       const WholeBodyQpOutput& out) {
   ASSERT_EQ(out.status, WbcStatus::kOk) << qp::to_string(out.qp_status);
   dynamics::SimbodyRobot ref(w.robot);
   ref.set_state(state);
@@ -124,7 +126,8 @@ void expect_consistent(const World& w, const WholeBodyQp& wbc, const dynamics::F
     }
     // Non-sliding: J a + Jdot nu = -damping J nu at the surface origin.
     ref.frame_jacobian(link, s.pose.translation(), J);
-    const Eigen::Matrix<double, 6, 1> bias = ref.frame_bias_acceleration(link, s.pose.translation());
+    const Eigen::Matrix<double, 6, 1> bias =
+        ref.frame_bias_acceleration(link, s.pose.translation());
     const Eigen::Matrix<double, 6, 1> contact_residual =
         J * out.acceleration + bias + wbc.config().contact_damping * (J * nu);
     EXPECT_LT(contact_residual.norm(), 1e-8 * (1.0 + bias.norm() + (J * nu).norm()))
@@ -299,7 +302,8 @@ TEST(WholeBodyQpTest, ClosedLoopLiftsTheLeftFootInSingleSupport) {
     targets.com_target = com0 + smoothstep(t / 2.0) * (goal - com0);
     if (k == 2500) release_contact(targets, left, Eigen::Quaterniond(left0.linear()));
     if (k >= 2500) {
-      targets.moving_target_position = left0.translation() + smoothstep(t - 2.5) * (lift - left0.translation());
+      targets.moving_target_position =
+          left0.translation() + smoothstep(t - 2.5) * (lift - left0.translation());
     }
     wbc.update(sim.state().robot, targets, out);
     if (out.status != WbcStatus::kOk) ++failures;
@@ -355,7 +359,8 @@ double min_leg_distance_driving_the_left_foot_into_the_right_leg(bool avoidance)
     targets.com_target = com0 + smoothstep(t / 2.0) * (goal - com0);
     if (k == 2500) release_contact(targets, left, Eigen::Quaterniond(left0.linear()));
     if (k >= 2500) {
-      targets.moving_target_position = left0.translation() + smoothstep(t - 2.5) * (lift - left0.translation()) +
+      targets.moving_target_position = left0.translation() +
+                                       smoothstep(t - 2.5) * (lift - left0.translation()) +
                                        smoothstep(t - 3.5) * (inside - lift);
     }
     wbc.update(sim.state().robot, targets, out);

@@ -1,10 +1,10 @@
 #include "decoder/bandpass_filter.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace mindstep::decoder {
 namespace {

@@ -1,8 +1,8 @@
 #include "decoder/covariance_dataset.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "decoder/covariance_recursion.h"
 #include "decoder/symmetric_features.h"
@@ -20,7 +20,7 @@ eeg::Recording small_recording() {
   std::normal_distribution<double> g(0, 20);
   r.samples.resize(256 * 30, 4);
   for (Eigen::Index i = 0; i < r.samples.size(); ++i) r.samples.data()[i] = g(rng);
-  r.annotations = {{1.0, 4.0, "T0"}, {5.0, 4.0, "T1"}, {12.0, 0.0, "T2"},
+  r.annotations = {{1.0, 4.0, "T0"},  {5.0, 4.0, "T1"},  {12.0, 0.0, "T2"},
                    {14.0, 3.0, "T0"}, {20.0, 4.0, "T1"}, {28.5, 4.0, "T2"}};
   return r;
 }
@@ -83,10 +83,12 @@ TEST(CovarianceDataset, SamplesAreTheOnlineRecursionAtEpochSteps) {
     }
     EXPECT_LT((ds.trial_mean_cov.row(static_cast<Eigen::Index>(k)).transpose() - mean).norm(),
               1e-9 * mean.norm());
-    EXPECT_LT((ds.trial_epoch_cov.row(static_cast<Eigen::Index>(k)).transpose() - svec(outer)).norm(),
-              1e-9 * outer.norm());
+    EXPECT_LT(
+        (ds.trial_epoch_cov.row(static_cast<Eigen::Index>(k)).transpose() - svec(outer)).norm(),
+        1e-9 * outer.norm());
     EXPECT_LT((ds.trial_end_cov.row(static_cast<Eigen::Index>(k)).transpose() -
-               all[static_cast<std::size_t>(span.end_step - 1)]).norm(),
+               all[static_cast<std::size_t>(span.end_step - 1)])
+                  .norm(),
               1e-9 * mean.norm());
   }
 }

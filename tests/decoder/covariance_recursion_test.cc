@@ -1,8 +1,8 @@
 #include "decoder/covariance_recursion.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "decoder/logistic_output.h"
 

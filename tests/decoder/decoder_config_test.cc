@@ -35,8 +35,8 @@ TEST(DecoderConfig, TheBmiDemoFileReadsAsWritten) {
 }
 
 TEST(DecoderConfig, TheOnlineModelIsNextToTheFile) {
-  auto root = common::ConfigNode::load_string("decoder: {model: m.yaml, training: {band_low_hz: 8}}",
-                                              "deploy/x/decoder.yaml");
+  auto root = common::ConfigNode::load_string(
+      "decoder: {model: m.yaml, training: {band_low_hz: 8}}", "deploy/x/decoder.yaml");
   const auto c = read_decoder_config(root);
   EXPECT_EQ(c.model, std::filesystem::path("deploy/x/m.yaml"));
   EXPECT_EQ(c.trainer.preprocessing.band.low_hz, 8.0);
@@ -45,18 +45,23 @@ TEST(DecoderConfig, TheOnlineModelIsNextToTheFile) {
 
 TEST(DecoderConfig, MisspeltKeysAndBadValuesNameTheirPath) {
   EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {p_thres: 0.7}}")
-                .find("decoder.yaml: decoder.hysteresis.p_thres: unknown key (expected one of: p_thresh, plus_command)"),
+                .find("decoder.yaml: decoder.hysteresis.p_thres: unknown key (expected one of: "
+                      "p_thresh, plus_command)"),
             0u);
-  EXPECT_EQ(error_of("decoder: {model: m, training: {lamda: 3}}").find("decoder.yaml: decoder.training.lamda: unknown key"),
+  EXPECT_EQ(error_of("decoder: {model: m, training: {lamda: 3}}")
+                .find("decoder.yaml: decoder.training.lamda: unknown key"),
             0u);
   // NaN passed the old `stale_after_s <= 0` check.
   EXPECT_EQ(error_of("decoder: {model: m, stale_after_s: .nan}"),
             "decoder.yaml: decoder.stale_after_s: '.nan': expected > 0");
   EXPECT_EQ(error_of("decoder: {model: m, mode: offline}"),
             "decoder.yaml: decoder.mode: 'offline': expected online or calibrate_then_online");
-  EXPECT_EQ(error_of("decoder: {stream_id: eeg}"), "decoder.yaml: decoder.model: online mode needs a trained model file");
+  EXPECT_EQ(error_of("decoder: {stream_id: eeg}"),
+            "decoder.yaml: decoder.model: online mode needs a trained model file");
   EXPECT_EQ(error_of("decoder: {stream_id: eeg}", /*model_required=*/false), "(no error)");
-  EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {p_thresh: 0.4}}").find("decoder.yaml: decoder.hysteresis: "), 0u);
+  EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {p_thresh: 0.4}}")
+                .find("decoder.yaml: decoder.hysteresis: "),
+            0u);
   EXPECT_EQ(error_of("decoder: {model: m, training: {sample_stride: -2}}"),
             "decoder.yaml: decoder.training.sample_stride: '-2': expected >= 0");
 }
@@ -70,7 +75,8 @@ TEST(DecoderConfig, TheDumpReadsBackToTheSameConfiguration) {
   EXPECT_EQ(common::to_yaml_text(dump_decoder_config(r)), text);
   EXPECT_EQ(r.trainer.labels.plus_texts, c.trainer.labels.plus_texts);
   EXPECT_EQ(r.mode, c.mode);
-  EXPECT_NE(decoder_config_keys().find("  decoder.training.plus_labels = [left, T1] "), std::string::npos)
+  EXPECT_NE(decoder_config_keys().find("  decoder.training.plus_labels = [left, T1] "),
+            std::string::npos)
       << decoder_config_keys();
 }
 

@@ -1,12 +1,11 @@
 #include "decoder/decoder_model.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
-
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 namespace mindstep::decoder {
 namespace {

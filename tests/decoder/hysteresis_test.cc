@@ -1,8 +1,8 @@
 #include "decoder/hysteresis.h"
 
-#include <vector>
-
 #include <gtest/gtest.h>
+
+#include <vector>
 
 namespace mindstep::decoder {
 namespace {

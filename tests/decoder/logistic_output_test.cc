@@ -1,9 +1,9 @@
 #include "decoder/logistic_output.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 namespace mindstep::decoder {
 namespace {

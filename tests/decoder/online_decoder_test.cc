@@ -1,13 +1,13 @@
 #include "decoder/online_decoder.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <new>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "eeg/montage.h"
 
@@ -77,7 +77,8 @@ TEST(OnlineDecoder, OutputRateIsExactly128HzFor2048And160HzInput) {
       }
       n_in += chunk.rows();
     }
-    const auto expected = static_cast<std::int64_t>(std::ceil(static_cast<double>(n_in) * 128.0 / fs));
+    const auto expected =
+        static_cast<std::int64_t>(std::ceil(static_cast<double>(n_in) * 128.0 / fs));
     EXPECT_EQ(n_out, expected) << "fs=" << fs;
     EXPECT_EQ(static_cast<std::int64_t>(dec.outputs_emitted()), n_out);
   }

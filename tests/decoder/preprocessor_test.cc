@@ -1,11 +1,11 @@
 #include "decoder/preprocessor.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace mindstep::decoder {
 namespace {

@@ -1,10 +1,10 @@
 // Acceptance on real EEG: PhysioNet eegmmidb S001-S006, left vs right fist, within-subject
 // 5-fold CV over trials, epochs 0-3 s after the cue (the MOABB protocol).
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "decoder/evaluation.h"
 #include "eeg/eeg_file_reader.h"
@@ -50,7 +50,8 @@ std::vector<SubjectResult> evaluate_runs(const std::vector<std::string>& runs) {
     std::snprintf(subject, sizeof subject, "S%03d", s);
     std::vector<eeg::Recording> recs;
     for (const auto& run : runs) {
-      const auto path = test::shared_path("data/eeg/eegmmidb/" + std::string(subject) + run + ".edf");
+      const auto path =
+          test::shared_path("data/eeg/eegmmidb/" + std::string(subject) + run + ".edf");
       if (path.empty()) return {};
       recs.push_back(eeg::read_recording(path));
     }
@@ -62,7 +63,9 @@ std::vector<SubjectResult> evaluate_runs(const std::vector<std::string>& runs) {
 double report_and_mean(const std::vector<SubjectResult>& results, const char* what) {
   double sum = 0;
   std::printf("%s (asserted score: epoch covariance; AUC = mean over the 5 test folds)\n", what);
-  std::printf("subject trials  AUC(mean a_t) AUC(end a_t) AUC(epoch C)  acc   sample-acc  cmd/min  wrong\n");
+  std::printf(
+      "subject trials  AUC(mean a_t) AUC(end a_t) AUC(epoch C)  acc   sample-acc  cmd/min  "
+      "wrong\n");
   for (const auto& r : results) {
     const auto& e = r.report;
     std::printf("%s   %3zu     %.3f         %.3f        %.3f       %.3f   %.3f     %6.1f   %.3f\n",

@@ -1,13 +1,13 @@
 #include "decoder/resampler.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace mindstep::decoder {
 namespace {
@@ -47,8 +47,8 @@ TEST(Resampler, TenHertzSineMatchesAnalyticAtOutputTimes) {
       }
     }
     EXPECT_LT(max_err, 2e-3) << "fs=" << fs << " delay=" << delay;
-    std::printf("fs=%g Hz: %zu taps, delay %.2f ms, max error %.2e\n", fs, rs.n_taps(),
-                1e3 * delay, max_err);
+    std::printf("fs=%g Hz: %zu taps, delay %.2f ms, max error %.2e\n", fs, rs.n_taps(), 1e3 * delay,
+                max_err);
   }
 }
 

@@ -1,8 +1,8 @@
 #include "decoder/spatial_filter.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "eeg/montage.h"
 

@@ -1,8 +1,8 @@
 #include "decoder/stop_check.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "decoder/preprocessor.h"
 #include "decoder/symmetric_features.h"

@@ -1,8 +1,8 @@
 #include "decoder/symmetric_features.h"
 
-#include <random>
-
 #include <gtest/gtest.h>
+
+#include <random>
 
 namespace mindstep::decoder {
 namespace {

@@ -1,11 +1,11 @@
 // Acceptance on synthetic motor-imagery EEG (eeg::SyntheticEeg, default subject, 2048 Hz, 64
 // channels): calibration -> training -> held-out trials -> online decoding of an intent script.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "decoder/evaluation.h"
 #include "decoder/online_decoder.h"
@@ -90,9 +90,9 @@ TEST(DecoderSynthetic, HeldOutTrialsAndOnlineIntentScript) {
   // Online: an intent script decoded chunk by chunk (16 samples = one 128-Hz period at 2048 Hz).
   OnlineDecoder dec(model, gen.montage().labels(), gen.sample_rate_hz());
   const std::vector<eeg::Intent> script = {
-      eeg::Intent::Rest, eeg::Intent::Left, eeg::Intent::Rest, eeg::Intent::Right,
+      eeg::Intent::Rest, eeg::Intent::Left,  eeg::Intent::Rest, eeg::Intent::Right,
       eeg::Intent::Rest, eeg::Intent::Right, eeg::Intent::Rest, eeg::Intent::Left,
-      eeg::Intent::Rest, eeg::Intent::Left, eeg::Intent::Rest, eeg::Intent::Right};
+      eeg::Intent::Rest, eeg::Intent::Left,  eeg::Intent::Rest, eeg::Intent::Right};
   const double block_s = 5.0;
   const double settle_s = 1.5;  // ERD onset + recursion time constant + filter delays
   Eigen::MatrixXd chunk(16, static_cast<Eigen::Index>(gen.n_channels()));
@@ -122,8 +122,8 @@ TEST(DecoderSynthetic, HeldOutTrialsAndOnlineIntentScript) {
                               << " in block at " << block_start << " s";
     }
   }
-  std::printf("online script: %d wrong-direction commands, %d commands during rest blocks\n",
-              wrong, rest_commands);
+  std::printf("online script: %d wrong-direction commands, %d commands during rest blocks\n", wrong,
+              rest_commands);
   EXPECT_EQ(wrong, 0);
 }
 

@@ -1,9 +1,9 @@
 #include "decoder/trainer.h"
 
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/SVD>
-#include <gtest/gtest.h>
+#include <random>
 
 #include "decoder/logistic_output.h"
 #include "decoder/symmetric_features.h"
@@ -111,7 +111,8 @@ TEST(Trainer, ZeroLambdaSeparatesAndLargeLambdaGivesZeroW) {
   const Problem p = make_problem(n, 80, 3.0, 5);
   SolverConfig cfg;
   cfg.max_iterations = 3000;
-  const SolverResult free = solve_spectral_logistic(p.features, p.labels, p.weights, n, 0.0, 1.0, cfg);
+  const SolverResult free =
+      solve_spectral_logistic(p.features, p.labels, p.weights, n, 0.0, 1.0, cfg);
   int correct = 0;
   for (Eigen::Index t = 0; t < p.labels.size(); ++t) {
     const double a = (free.w.transpose() * p.c[static_cast<std::size_t>(t)]).trace() + free.b;
@@ -142,8 +143,8 @@ TEST(Trainer, RankDropsAsLambdaGrows) {
   cfg.max_iterations = 10000;
   std::vector<int> ranks;
   for (const double lambda : {0.01, 0.3, 1.0, 3.0, 6.0}) {
-    ranks.push_back(rank_of(
-        solve_spectral_logistic(p.features, p.labels, p.weights, n, lambda, 1.0, cfg).w));
+    ranks.push_back(
+        rank_of(solve_spectral_logistic(p.features, p.labels, p.weights, n, lambda, 1.0, cfg).w));
   }
   for (std::size_t i = 1; i < ranks.size(); ++i) EXPECT_LE(ranks[i], ranks[i - 1]) << i;
   EXPECT_GT(ranks.front(), ranks.back());

@@ -4,10 +4,9 @@
 
 #include "dynamics/codec/robot_state_codec.h"
 
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <cmath>
 #include <limits>

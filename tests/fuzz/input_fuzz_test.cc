@@ -92,7 +92,8 @@ class Watchdog {
     while (!stop_) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       std::lock_guard lock(mutex_);
-      if (running_ && std::chrono::steady_clock::now() - started_ > std::chrono::duration<double>(kHangS)) {
+      if (running_ &&
+          std::chrono::steady_clock::now() - started_ > std::chrono::duration<double>(kHangS)) {
         std::fprintf(stderr, "input fuzz: HANG (> %g s) on %s\n", kHangS, what_.c_str());
         std::abort();
       }
@@ -112,7 +113,8 @@ struct Tally {
 
 // Runs one input through a loader; returns true if it loaded. Failures of the property are
 // reported with the case's description (enough to replay it: file, seed, mutation).
-bool run_case(Watchdog& dog, const std::string& what, const std::function<void()>& load, Tally& tally) {
+bool run_case(Watchdog& dog, const std::string& what, const std::function<void()>& load,
+              Tally& tally) {
   dog.start(what);
   bool ok = false;
   try {
@@ -153,8 +155,8 @@ void check_recording(const eeg::Recording& r, const std::string& what) {
   }
 }
 
-void fuzz_eeg_file(const std::vector<char>& original, const std::string& name, const fs::path& scratch,
-                   std::uint64_t seed0, Watchdog& dog, Tally& tally) {
+void fuzz_eeg_file(const std::vector<char>& original, const std::string& name,
+                   const fs::path& scratch, std::uint64_t seed0, Watchdog& dog, Tally& tally) {
   const std::vector<HeaderField> fields = edf_header_fields(original);
   std::size_t header_bytes = 256;
   if (original.size() >= 256) {
@@ -168,7 +170,8 @@ void fuzz_eeg_file(const std::vector<char>& original, const std::string& name, c
     Mutation mu;
     test::write_file(file, m.mutate_binary(original, fields, header_bytes, mu));
     const std::string what = name + " seed " + std::to_string(seed) + ": " + mu.description;
-    run_case(dog, what, [&] { check_recording(eeg::read_recording(file), what); }, tally);
+    run_case(
+        dog, what, [&] { check_recording(eeg::read_recording(file), what); }, tally);
   }
   fs::remove(file);
 }
@@ -191,10 +194,13 @@ TEST(InputFuzz, SelfWrittenEdf) {
   Tally tally;
   // The unmutated file loads: the mutations start from an accepted input.
   test::write_file(dir / "plain.edf", original);
-  ASSERT_TRUE(run_case(dog, "plain.edf", [&] { check_recording(eeg::read_recording(dir / "plain.edf"), "plain"); }, tally));
+  ASSERT_TRUE(run_case(
+      dog, "plain.edf", [&] { check_recording(eeg::read_recording(dir / "plain.edf"), "plain"); },
+      tally));
   fuzz_eeg_file(original, "self-written.edf", dir, 1, dog, tally);
   RecordProperty("loaded", tally.loaded);
-  std::printf("self-written EDF: %d mutations loaded, %d rejected\n", tally.loaded - 1, tally.rejected);
+  std::printf("self-written EDF: %d mutations loaded, %d rejected\n", tally.loaded - 1,
+              tally.rejected);
   // Both outcomes occur: mutations neither all fail the first check nor all miss the header.
   EXPECT_GT(tally.loaded, 1);
   EXPECT_GT(tally.rejected, iterations() / 4);
@@ -205,9 +211,10 @@ TEST(InputFuzz, RealEegFiles) {
   MINDSTEP_REQUIRE_SHARED(eeg_dir, "data/eeg");
   // The fixtures (BDF, BDF+, stim channel, a CR-LF-damaged EDF+) and one PhysioNet EDF+ run: one
   // file per layout the reader handles, so the test stays within seconds.
-  const std::vector<std::string> files = {"fixtures/Newtest17-256.bdf", "fixtures/test_bdf_stim_channel.bdf",
-                                          "fixtures/test_generator_2.bdf", "fixtures/corrupted_crlf_S001R04.edf",
-                                          "eegmmidb/S001R04.edf"};
+  const std::vector<std::string> files = {
+      "fixtures/Newtest17-256.bdf", "fixtures/test_bdf_stim_channel.bdf",
+      "fixtures/test_generator_2.bdf", "fixtures/corrupted_crlf_S001R04.edf",
+      "eegmmidb/S001R04.edf"};
   const fs::path dir = scratch_dir("real");
   Watchdog dog;
   Tally tally;
@@ -275,7 +282,6 @@ std::map<std::string, Loader> config_loaders() {
   return l;
 }
 
-
 std::string top_level_key(const std::string& text) {
   std::istringstream s(text);
   for (std::string l; std::getline(s, l);) {
@@ -318,22 +324,25 @@ TEST(InputFuzz, DeployConfigFiles) {
       (void)common::ConfigNode::load_file(p);
     };
     if (it == loaders.end()) without_loader.push_back(rel.string() + " (" + section + ")");
-    EXPECT_TRUE(run_case(dog, rel.string() + " as shipped", [&] { load(copy); }, tally))
+    EXPECT_TRUE(run_case(
+        dog, rel.string() + " as shipped", [&] { load(copy); }, tally))
         << rel << " as shipped does not load";
     for (int i = 0; i < iterations(); ++i, ++seed) {
       Mutator m(seed);
       Mutation mu;
       const std::string text = m.mutate_text(original, mu);
       test::write_file(copy, std::vector<char>(text.begin(), text.end()));
-      const std::string what = rel.string() + " seed " + std::to_string(seed) + ": " + mu.description;
-      const bool loaded = run_case(dog, what, [&] { load(copy); }, tally);
+      const std::string what =
+          rel.string() + " seed " + std::to_string(seed) + ": " + mu.description;
+      const bool loaded = run_case(
+          dog, what, [&] { load(copy); }, tally);
       // Only a process's own loader validates values; the bare YAML reader has no field types.
       if (loaded && mu.numeric_value_made_nan && it != loaders.end()) {
         // Every reader rejects NaN (common/config_archive); the decoder.stale_after_s,
         // plant.duration_s and plant.torque_timeout_s, and deployment.max_duration_s that this
         // test found, used to pass.
-        ADD_FAILURE() << what << ": NaN accepted for " << section << "." << key_of(mu.edited_line) << " ("
-                      << mu.edited_line << ")";
+        ADD_FAILURE() << what << ": NaN accepted for " << section << "." << key_of(mu.edited_line)
+                      << " (" << mu.edited_line << ")";
       }
     }
     test::write_file(copy, bytes);
@@ -342,8 +351,8 @@ TEST(InputFuzz, DeployConfigFiles) {
   for (const auto& f : without_loader) {
     std::printf("no loader in this build (only the YAML reader fuzzed): %s\n", f.c_str());
   }
-  std::printf("configuration files: %d files, %d mutations loaded, %d rejected\n", files, tally.loaded,
-              tally.rejected);
+  std::printf("configuration files: %d files, %d mutations loaded, %d rejected\n", files,
+              tally.loaded, tally.rejected);
   fs::remove_all(dir);
 }
 

@@ -15,12 +15,43 @@ std::size_t ascii_size(const std::vector<char>& b, std::size_t offset, std::size
 }
 
 // Values that have broken readers: bounds, overflow, NaN, signs, types.
-const std::vector<std::string> kHostile = {
-    "0",     "-1",       "1",       "1e9",     "1e-9",   "nan",      ".nan",    "NaN",
-    "inf",   "-inf",     ".inf",    "-.inf",   "1e308",  "-1e308",   "1e12",    "99999999",
-    "-99999999", "9223372036854775807", "18446744073709551616", "4294967296", "65536",
-    "0.5",   "1e-300",   "2147483648", "",      "abc",    "~",        "[]",      "{}",
-    "\"\"",  "true",     "0x10",    "1,5",     "-0",     "4097",     "100001",  "1e5"};
+const std::vector<std::string> kHostile = {"0",
+                                           "-1",
+                                           "1",
+                                           "1e9",
+                                           "1e-9",
+                                           "nan",
+                                           ".nan",
+                                           "NaN",
+                                           "inf",
+                                           "-inf",
+                                           ".inf",
+                                           "-.inf",
+                                           "1e308",
+                                           "-1e308",
+                                           "1e12",
+                                           "99999999",
+                                           "-99999999",
+                                           "9223372036854775807",
+                                           "18446744073709551616",
+                                           "4294967296",
+                                           "65536",
+                                           "0.5",
+                                           "1e-300",
+                                           "2147483648",
+                                           "",
+                                           "abc",
+                                           "~",
+                                           "[]",
+                                           "{}",
+                                           "\"\"",
+                                           "true",
+                                           "0x10",
+                                           "1,5",
+                                           "-0",
+                                           "4097",
+                                           "100001",
+                                           "1e5"};
 
 bool is_number(const std::string& s) {
   if (s.empty()) return false;
@@ -47,13 +78,18 @@ std::vector<HeaderField> edf_header_fields(const std::vector<char>& bytes) {
                                 {252, 4, "number of signals"},
                                 {192, 44, "reserved (EDF+C/D)"}};
   const std::size_t ns = ascii_size(bytes, 252, 4);
-  if (ns == 0 || 256 * (ns + 1) > bytes.size()) return bytes.size() >= 256 ? f : std::vector<HeaderField>{};
+  if (ns == 0 || 256 * (ns + 1) > bytes.size())
+    return bytes.size() >= 256 ? f : std::vector<HeaderField>{};
   // Per-signal fields: (offset of the block in units of ns, width).
   const struct {
     std::size_t block, width;
     const char* name;
-  } sig[] = {{0, 16, "label"},           {96, 8, "physical dimension"}, {104, 8, "physical minimum"},
-             {112, 8, "physical maximum"}, {120, 8, "digital minimum"},    {128, 8, "digital maximum"},
+  } sig[] = {{0, 16, "label"},
+             {96, 8, "physical dimension"},
+             {104, 8, "physical minimum"},
+             {112, 8, "physical maximum"},
+             {120, 8, "digital minimum"},
+             {128, 8, "digital maximum"},
              {216, 8, "samples per record"}};
   for (std::size_t s = 0; s < ns; ++s) {
     for (const auto& g : sig) {
@@ -95,7 +131,8 @@ std::vector<char> Mutator::mutate_binary(const std::vector<char>& in,
         d << "bit flip at " << at << "; ";
       } else {
         out[at] = static_cast<char>(below(256));
-        d << "byte at " << at << " := " << static_cast<int>(static_cast<unsigned char>(out[at])) << "; ";
+        d << "byte at " << at << " := " << static_cast<int>(static_cast<unsigned char>(out[at]))
+          << "; ";
       }
     }
   } else {
@@ -130,7 +167,8 @@ std::string Mutator::mutate_text(const std::string& in, Mutation& what) {
       const std::size_t i = candidates[below(candidates.size())];
       const auto colon = lines[i].find(": ");
       std::string old_value = trim(lines[i].substr(colon + 2));
-      if (const auto hash = old_value.find(" #"); hash != std::string::npos) old_value = trim(old_value.substr(0, hash));
+      if (const auto hash = old_value.find(" #"); hash != std::string::npos)
+        old_value = trim(old_value.substr(0, hash));
       const std::string v = hostile_value();
       lines[i] = lines[i].substr(0, colon + 2) + v;
       what.numeric_value_made_nan = is_number(old_value) && is_nan_text(v);

@@ -36,15 +36,18 @@ class Mutator {
 
   /// Binary input: flips bits or sets bytes (mostly inside the first `header_bytes`), truncates,
   /// or writes a hostile value (huge, negative, zero, NaN, text) into one of `fields`.
-  std::vector<char> mutate_binary(const std::vector<char>& in, const std::vector<HeaderField>& fields,
-                                  std::size_t header_bytes, Mutation& what);
+  std::vector<char> mutate_binary(const std::vector<char>& in,
+                                  const std::vector<HeaderField>& fields, std::size_t header_bytes,
+                                  Mutation& what);
 
   /// YAML text: replaces a scalar value (NaN, infinities, huge, negative, zero, wrong types),
   /// duplicates or deletes a line, breaks indentation, flips bytes or truncates.
   std::string mutate_text(const std::string& in, Mutation& what);
 
  private:
-  std::size_t below(std::size_t n) { return n == 0 ? 0 : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_); }
+  std::size_t below(std::size_t n) {
+    return n == 0 ? 0 : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng_);
+  }
   const std::string& hostile_value();
 
   std::mt19937_64 rng_;

@@ -1,9 +1,8 @@
 // Every IDL type survives CDR serialization and deserialization unchanged, including bounded
 // sequences filled to their bound where that is cheap, and keyed types give stable keys.
 
-#include <gtest/gtest.h>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <gtest/gtest.h>
 
 #include <limits>
 

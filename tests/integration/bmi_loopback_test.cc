@@ -46,7 +46,8 @@ struct Observed {
 
 TEST(BmiLoopback, RateGapsAndSourceLoss) {
   const std::string qos = (test::source_dir() / "deploy/qos/mindstep_qos.xml").string();
-  const std::string model = (std::filesystem::temp_directory_path() / "mindstep_loopback_model.yaml").string();
+  const std::string model =
+      (std::filesystem::temp_directory_path() / "mindstep_loopback_model.yaml").string();
   // Short calibration streamed fast, then rest in real time, endless.
   const auto source_cal = write_file("source_cal.yaml", R"(
 source:
@@ -64,7 +65,8 @@ source:
   synthetic:
     subject: {seed: 4}
 )");
-  const auto decoder_cfg = write_file("decoder.yaml", "decoder:\n  mode: calibrate_then_online\n  model: " + model + "\n");
+  const auto decoder_cfg = write_file(
+      "decoder.yaml", "decoder:\n  mode: calibrate_then_online\n  model: " + model + "\n");
 
   runtime::DdsSettings s;
   s.domain_id = kDomain;
@@ -82,18 +84,22 @@ source:
        {}});
 
   const std::string dom = std::to_string(kDomain);
-  pid_t decoder = spawn({MINDSTEP_DECODER_EXE, "--config", decoder_cfg, "--domain", dom, "--qos", qos, "--log-level", "warn"});
-  pid_t source = spawn({MINDSTEP_SOURCE_EXE, "--config", source_cal, "--domain", dom, "--qos", qos, "--log-level", "warn"});
+  pid_t decoder = spawn({MINDSTEP_DECODER_EXE, "--config", decoder_cfg, "--domain", dom, "--qos",
+                         qos, "--log-level", "warn"});
+  pid_t source = spawn({MINDSTEP_SOURCE_EXE, "--config", source_cal, "--domain", dom, "--qos", qos,
+                        "--log-level", "warn"});
   Reaper reap_decoder{decoder}, reap_source{source};
 
   // Wait for the decoder to go online (first OK output).
   const auto deadline = std::chrono::steady_clock::now() + 150s;
   auto online = [&] {
     std::lock_guard l(m);
-    for (const auto& o : seen) if (o.status == msg::DECODER_OK) return true;
+    for (const auto& o : seen)
+      if (o.status == msg::DECODER_OK) return true;
     return false;
   };
-  while (!online() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(100ms);
+  while (!online() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(100ms);
   ASSERT_TRUE(online()) << "decoder never produced an output";
 
   // 60 s of real-time decoding: count, rate and gaps.
@@ -147,7 +153,8 @@ source:
     std::lock_guard l(m);
     at_restart = seen.size();
   }
-  source = spawn({MINDSTEP_SOURCE_EXE, "--config", source_rt, "--domain", dom, "--qos", qos, "--log-level", "warn"});
+  source = spawn({MINDSTEP_SOURCE_EXE, "--config", source_rt, "--domain", dom, "--qos", qos,
+                  "--log-level", "warn"});
   std::this_thread::sleep_for(5s);
   {
     std::lock_guard l(m);

@@ -19,8 +19,9 @@ TEST(DecoderCli, TrainWritesALoadableModelFromRecordings) {
   MINDSTEP_REQUIRE_SHARED(r08, "data/eeg/eegmmidb/S001R08.edf");
   const auto model = std::filesystem::temp_directory_path() / "mindstep_cli_s001.yaml";
   std::filesystem::remove(model);
-  pid_t p = test::spawn({MINDSTEP_DECODER_EXE, "train", r04.string(), r08.string(), "-o", model.string(),
-                         "--set", "decoder.training.lambda=3", "--log-level", "warn"});
+  pid_t p =
+      test::spawn({MINDSTEP_DECODER_EXE, "train", r04.string(), r08.string(), "-o", model.string(),
+                   "--set", "decoder.training.lambda=3", "--log-level", "warn"});
   ASSERT_EQ(test::stop(p, 0), 0);
   const auto m = decoder::load_model(model);
   EXPECT_EQ(m.channels.size(), 64u);
@@ -35,7 +36,8 @@ TEST(DecoderCli, DamagedRecordingAndUnknownKeyAreRefused) {
   MINDSTEP_REQUIRE_SHARED(bad, "data/eeg/fixtures/corrupted_crlf_S001R04.edf");
   const auto out = std::filesystem::temp_directory_path() / "mindstep_cli_bad.yaml";
   std::filesystem::remove(out);
-  pid_t p = test::spawn({MINDSTEP_DECODER_EXE, "train", bad.string(), "-o", out.string(), "--log-level", "off"});
+  pid_t p = test::spawn(
+      {MINDSTEP_DECODER_EXE, "train", bad.string(), "-o", out.string(), "--log-level", "off"});
   EXPECT_EQ(test::stop(p, 0), 1);  // runtime failure: the file, not the configuration
   EXPECT_FALSE(std::filesystem::exists(out));
   pid_t q = test::spawn({MINDSTEP_DECODER_EXE, "train", bad.string(), "-o", out.string(), "--set",
@@ -63,7 +65,8 @@ TEST(DecoderCli, EvaluateRefusesOneSampleAtOneGigahertz) {
 // stopped 0.13-0.14 s after the signal, in preprocessing and in the solver alike; the 10-s bound
 // only tells a hang from a stop on a loaded machine.
 TEST(DecoderCli, EvaluateStopsOnSigterm) {
-  std::vector<std::string> args{MINDSTEP_DECODER_EXE, "evaluate", "--folds", "10", "--log-level", "off"};
+  std::vector<std::string> args{MINDSTEP_DECODER_EXE, "evaluate", "--folds", "10",
+                                "--log-level",        "off"};
   for (const char* run : {"S001R04", "S001R08", "S001R12", "S002R04", "S002R08", "S002R12"}) {
     MINDSTEP_REQUIRE_SHARED(f, std::string("data/eeg/eegmmidb/") + run + ".edf");
     args.push_back(f.string());

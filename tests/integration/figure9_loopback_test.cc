@@ -74,8 +74,8 @@ Figure9Run run_figure9(int domain, const std::string& tag, bool with_decoder,
 
   pid_t plant = mindstep::test::spawn({MINDSTEP_PLANT_EXE, "--config", cfg + "/plant_kerb.yaml",
                                        "--set", "plant.final_state_file=" + state_file.string(),
-                                       "--set", "plant.mode=" + mode,
-                                       "--domain", dom, "--qos", qos, "--log-level", "warn"});
+                                       "--set", "plant.mode=" + mode, "--domain", dom, "--qos", qos,
+                                       "--log-level", "warn"});
   mindstep::test::Reaper reap_plant{plant};
   pid_t decoder = -1;
   mindstep::test::Reaper reap_decoder{decoder};
@@ -134,8 +134,8 @@ TEST(Figure9Loopback, WithoutCommandsTheFootStallsAgainstTheKerb) {
   // scripted run), and the foot, sliding a little against the face, may report again later.
   double distance = NAN, stall_time = NAN;
   const char* text = stall.c_str() + (stall.front() == '"' ? 1 : 0);  // the summary quotes it
-  ASSERT_EQ(std::sscanf(text, "moving link stalled %lf m from its way-point at t = %lf s", &distance,
-                        &stall_time),
+  ASSERT_EQ(std::sscanf(text, "moving link stalled %lf m from its way-point at t = %lf s",
+                        &distance, &stall_time),
             2)
       << stall;
   EXPECT_GT(stall_time, 3.0) << stall;
@@ -209,8 +209,8 @@ TEST(Figure9Loopback, RealTimeScriptedUpCommandsCompleteTheClimbInOneOfThreeRuns
   for (int attempt = 0; attempt < 3; ++attempt) {
     r = run_figure9(187 + 10 * attempt, "cmd_rt" + std::to_string(attempt), true,
                     {"controller.use_decoder=true", "controller.give_up_after_s=40"}, "realtime");
-    const bool done = r.controller_exit == 0 && r.summary.count("outcome") &&
-                      r.summary.at("outcome") == "done";
+    const bool done =
+        r.controller_exit == 0 && r.summary.count("outcome") && r.summary.at("outcome") == "done";
     std::printf("real-time Figure 9, run %d: %s\n", attempt + 1,
                 done ? "done" : ("controller exit " + std::to_string(r.controller_exit)).c_str());
     if (done) break;

@@ -16,19 +16,23 @@
 namespace {
 
 // Runs plant + hold; returns the plant's final-state file lines keyed by their first word.
-std::map<std::string, std::string> run(const std::string& mode, double duration, int domain, const std::string& tag) {
+std::map<std::string, std::string> run(const std::string& mode, double duration, int domain,
+                                       const std::string& tag) {
   const auto root = mindstep::test::source_dir();
   const std::string cfg = (root / "deploy/config").string();
   const std::string qos = (root / "deploy/qos/mindstep_qos.xml").string();
-  const std::string out = (std::filesystem::temp_directory_path() / ("mindstep_plant_" + tag + ".txt")).string();
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("mindstep_plant_" + tag + ".txt")).string();
   std::filesystem::remove(out);
   const std::string dom = std::to_string(domain);
-  pid_t hold = mindstep::test::spawn({MINDSTEP_HOLD_EXE, "--config", cfg + "/hold_hrp2.yaml", "--set", "hold.mode=" + mode,
-                     "--domain", dom, "--qos", qos, "--log-level", "warn"});
+  pid_t hold = mindstep::test::spawn({MINDSTEP_HOLD_EXE, "--config", cfg + "/hold_hrp2.yaml",
+                                      "--set", "hold.mode=" + mode, "--domain", dom, "--qos", qos,
+                                      "--log-level", "warn"});
   mindstep::test::Reaper reap_hold{hold};
-  pid_t plant = mindstep::test::spawn({MINDSTEP_PLANT_EXE, "--config", cfg + "/plant_flat_ground.yaml", "--set",
-                             "plant.mode=" + mode, "--set", "plant.duration_s=" + std::to_string(duration), "--set",
-                             "plant.final_state_file=" + out, "--domain", dom, "--qos", qos, "--log-level", "warn"});
+  pid_t plant = mindstep::test::spawn(
+      {MINDSTEP_PLANT_EXE, "--config", cfg + "/plant_flat_ground.yaml", "--set",
+       "plant.mode=" + mode, "--set", "plant.duration_s=" + std::to_string(duration), "--set",
+       "plant.final_state_file=" + out, "--domain", dom, "--qos", qos, "--log-level", "warn"});
   EXPECT_EQ(mindstep::test::stop(plant, 0), 0);
   EXPECT_EQ(mindstep::test::stop(hold), 0);
   std::map<std::string, std::string> lines;
@@ -78,7 +82,8 @@ TEST(PlantLoopback, LockstepIsBitReproducible) {
   const auto a = run("lockstep", 5.0, 162, "ls_a");
   const auto b = run("lockstep", 5.0, 163, "ls_b");
   ASSERT_TRUE(a.count("joint_position") && b.count("joint_position"));
-  for (const char* key : {"step", "time", "base_position", "base_orientation", "joint_position", "joint_velocity"}) {
+  for (const char* key :
+       {"step", "time", "base_position", "base_orientation", "joint_position", "joint_velocity"}) {
     EXPECT_EQ(a.at(key), b.at(key)) << key;
   }
   EXPECT_EQ(field(a.at("stats"), "missing"), 0);

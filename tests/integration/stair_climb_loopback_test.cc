@@ -54,14 +54,26 @@ ClimbRun climb(const std::string& mode, int domain, const std::string& tag,
   std::filesystem::remove(state_file);
   std::filesystem::remove(summary_file);
   const std::string dom = std::to_string(domain);
-  pid_t plant = mindstep::test::spawn({MINDSTEP_PLANT_EXE, "--config", cfg + "/plant_stair.yaml", "--set",
-                                       "plant.mode=" + mode, "--set", "plant.final_state_file=" + state_file,
-                                       "--domain", dom, "--qos", qos, "--log-level", "warn"});
+  pid_t plant =
+      mindstep::test::spawn({MINDSTEP_PLANT_EXE, "--config", cfg + "/plant_stair.yaml", "--set",
+                             "plant.mode=" + mode, "--set", "plant.final_state_file=" + state_file,
+                             "--domain", dom, "--qos", qos, "--log-level", "warn"});
   mindstep::test::Reaper reap_plant{plant};
-  std::vector<std::string> args{MINDSTEP_CONTROLLER_EXE, "--config", cfg + "/controller_stair.yaml", "--set",
-                                "controller.mode=" + mode, "--set", "controller.use_decoder=false", "--set",
-                                "controller.summary_file=" + summary_file, "--domain", dom, "--qos", qos,
-                                "--log-level", "warn"};
+  std::vector<std::string> args{MINDSTEP_CONTROLLER_EXE,
+                                "--config",
+                                cfg + "/controller_stair.yaml",
+                                "--set",
+                                "controller.mode=" + mode,
+                                "--set",
+                                "controller.use_decoder=false",
+                                "--set",
+                                "controller.summary_file=" + summary_file,
+                                "--domain",
+                                dom,
+                                "--qos",
+                                qos,
+                                "--log-level",
+                                "warn"};
   for (const std::string& set : controller_sets) {
     args.push_back("--set");
     args.push_back(set);
@@ -112,7 +124,8 @@ TEST(StairClimbLoopback, LockstepClimbsAndIsBitReproducible) {
   const ClimbRun b = climb("lockstep", 172, "ls_b");
   expect_on_the_step(b);
   ASSERT_TRUE(a.plant.count("joint_position") && b.plant.count("joint_position"));
-  for (const char* key : {"step", "time", "base_position", "base_orientation", "joint_position", "joint_velocity"}) {
+  for (const char* key :
+       {"step", "time", "base_position", "base_orientation", "joint_position", "joint_velocity"}) {
     EXPECT_EQ(a.plant.at(key), b.plant.at(key)) << key;
   }
   EXPECT_EQ(a.summary.at("done_time"), b.summary.at("done_time"));
@@ -125,25 +138,26 @@ TEST(StairClimbLoopback, LockstepClimbsAndIsBitReproducible) {
 // misses some plant steps (1-6 % of them on this machine), for which the plant holds the last
 // torque. Real-time runs are not reproducible, and the climb does not succeed every time: 8 of
 // 10 by hand on an idle machine and 3 of 3 beside a busy core with this controller (the two
-// falls in the second weight transfer). The test therefore asks for one climb in at most two runs, which a controller that
-// climbs 85 % of the time fails about 2 % of the time, and one that climbs half the time fails
-// 25 % of the time; the closing note of the controller issue has the rates.
+// falls in the second weight transfer). The test therefore asks for one climb in at most two runs,
+// which a controller that climbs 85 % of the time fails about 2 % of the time, and one that climbs
+// half the time fails 25 % of the time; the closing note of the controller issue has the rates.
 TEST(StairClimbLoopback, RealTimeClimbsInOneOfTwoRuns) {
   ClimbRun r;
   for (int attempt = 0; attempt < 2; ++attempt) {
     r = climb("realtime", 174 + attempt, "rtc" + std::to_string(attempt));
-    const bool done = r.controller_exit == 0 && r.summary.count("outcome") &&
-                      r.summary.at("outcome") == "done";
+    const bool done =
+        r.controller_exit == 0 && r.summary.count("outcome") && r.summary.at("outcome") == "done";
     std::printf("real-time climb, run %d: %s\n", attempt + 1,
                 done ? "done" : ("controller exit " + std::to_string(r.controller_exit)).c_str());
     if (done) break;
   }
   expect_on_the_step(r);
   ASSERT_TRUE(r.plant.count("stats")) << "the plant wrote no final state";
-  std::printf("real-time climb: done at %s s, %s controller ticks, tick mean %s us, max %s us; plant %s\n",
-              r.summary.at("done_time").c_str(), r.summary.at("ticks").c_str(),
-              r.summary.at("tick_mean_us").c_str(), r.summary.at("tick_max_us").c_str(),
-              r.plant.at("stats").c_str());
+  std::printf(
+      "real-time climb: done at %s s, %s controller ticks, tick mean %s us, max %s us; plant %s\n",
+      r.summary.at("done_time").c_str(), r.summary.at("ticks").c_str(),
+      r.summary.at("tick_mean_us").c_str(), r.summary.at("tick_max_us").c_str(),
+      r.plant.at("stats").c_str());
 }
 
 // Real time: the plant paced at 1 kHz by the wall clock and the controller answering the latest
@@ -151,7 +165,8 @@ TEST(StairClimbLoopback, RealTimeClimbsInOneOfTwoRuns) {
 // soles or the CoM over a time much longer than a climb.
 TEST(StairClimbLoopback, RealTimeStandsTwentySeconds) {
   const auto plan = (mindstep::test::source_dir() / "models/plans/stair_stand.yaml").string();
-  const ClimbRun r = climb("realtime", 173, "rt", {"controller.plan_file=" + plan, "controller.exit_after_done_s=20"});
+  const ClimbRun r = climb("realtime", 173, "rt",
+                           {"controller.plan_file=" + plan, "controller.exit_after_done_s=20"});
   ASSERT_EQ(r.controller_exit, 0);
   ASSERT_TRUE(r.summary.count("outcome")) << "the controller wrote no summary";
   EXPECT_EQ(r.summary.at("outcome"), "done");
@@ -189,13 +204,14 @@ TEST(StairClimbLoopback, APlanWithAnUnknownSurfaceIsAConfigurationError) {
   std::stringstream text;
   text << in.rdbuf();
   std::string plan = text.str();
-  for (std::size_t at = plan.find("step_top"); at != std::string::npos; at = plan.find("step_top", at + 1)) {
+  for (std::size_t at = plan.find("step_top"); at != std::string::npos;
+       at = plan.find("step_top", at + 1)) {
     plan.replace(at, 8, "stair_top");
   }
   const auto file = std::filesystem::temp_directory_path() / "mindstep_bad_plan.yaml";
   std::ofstream(file) << plan;
   pid_t controller = mindstep::test::spawn(
-      {MINDSTEP_CONTROLLER_EXE, "--config", (root / "deploy/config/controller_stair.yaml").string(), "--set",
-       "controller.plan_file=" + file.string(), "--domain", "174", "--log-level", "warn"});
+      {MINDSTEP_CONTROLLER_EXE, "--config", (root / "deploy/config/controller_stair.yaml").string(),
+       "--set", "controller.plan_file=" + file.string(), "--domain", "174", "--log-level", "warn"});
   EXPECT_EQ(mindstep::test::stop(controller, 0), 2);
 }

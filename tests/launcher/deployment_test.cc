@@ -50,17 +50,23 @@ TEST(Deployment, ErrorsNameFileAndKey) {
   EXPECT_NE(error_of("deployment: {name: t, components: [{name: a, executable: x, requird: true}]}")
                 .find("deployment.components[0].requird: unknown key"),
             std::string::npos);
-  EXPECT_NE(error_of("deployment: {name: t, components: []}").find("expected at least one component"),
-            std::string::npos);
-  EXPECT_NE(error_of("deployment: {name: t, components: [{name: a, executable: x}, {name: a, executable: y}]}")
-                .find("duplicate component name 'a'"),
-            std::string::npos);
-  EXPECT_NE(error_of("deployment: {name: t, components: [{name: a, executable: x, config: nothere.yaml}]}")
-                .find("nothere.yaml does not exist"),
-            std::string::npos);
-  EXPECT_NE(error_of("deployment: {name: t, domain_id: 300, components: [{name: a, executable: x}]}")
-                .find("deployment.domain_id: '300': expected 0..232"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("deployment: {name: t, components: []}").find("expected at least one component"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "deployment: {name: t, components: [{name: a, executable: x}, {name: a, executable: y}]}")
+          .find("duplicate component name 'a'"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "deployment: {name: t, components: [{name: a, executable: x, config: nothere.yaml}]}")
+          .find("nothere.yaml does not exist"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("deployment: {name: t, domain_id: 300, components: [{name: a, executable: x}]}")
+          .find("deployment.domain_id: '300': expected 0..232"),
+      std::string::npos);
 }
 
 TEST(Deployment, EveryShippedDeploymentLoadsAndMisspeltKeysNameTheirPath) {
@@ -80,10 +86,13 @@ TEST(Deployment, EveryShippedDeploymentLoadsAndMisspeltKeysNameTheirPath) {
   EXPECT_EQ(fig9.components[2].executable, "mindstep-controller");
   EXPECT_EQ(fig9.components[2].start_delay_s, 0.5);
   EXPECT_TRUE(fig9.components[2].ends_run);
-  EXPECT_NE(error_of("deployment: {name: t, stop_timeout: 3, components: [{name: a, executable: x}]}")
-                .find("d.yaml: deployment.stop_timeout: unknown key (expected one of: "),
-            std::string::npos);
-  EXPECT_NE(error_of("deployment: {name: t, stop_timeout_s: .nan, components: [{name: a, executable: x}]}")
-                .find("d.yaml: deployment.stop_timeout_s: '.nan': expected > 0"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("deployment: {name: t, stop_timeout: 3, components: [{name: a, executable: x}]}")
+          .find("d.yaml: deployment.stop_timeout: unknown key (expected one of: "),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          "deployment: {name: t, stop_timeout_s: .nan, components: [{name: a, executable: x}]}")
+          .find("d.yaml: deployment.stop_timeout_s: '.nan': expected > 0"),
+      std::string::npos);
 }

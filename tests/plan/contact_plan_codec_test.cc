@@ -4,10 +4,9 @@
 
 #include "plan/codec/contact_plan_codec.h"
 
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <cstring>
 #include <string>
@@ -87,7 +86,8 @@ TEST_P(CommittedPlan, SurvivesTheTopicBitForBit) {
   expect_identical(plan, plan_from_message(through_cdr(m)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Plans, CommittedPlan, ::testing::Values("stair", "stair_kerb", "stair_close"));
+INSTANTIATE_TEST_SUITE_P(Plans, CommittedPlan,
+                         ::testing::Values("stair", "stair_kerb", "stair_close"));
 
 ContactPlan two_state_plan() {
   ContactPlan p;
@@ -129,7 +129,8 @@ TEST(ContactPlanCodec, AJointCountThatDiffersFromTheNamesIsRefused) {
     plan_from_message(m);
     FAIL() << "a state with 3 joint values for 2 names was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), AllOf(HasSubstr("states[0].joint_position"), HasSubstr("3 values for 2")));
+    EXPECT_THAT(e.what(),
+                AllOf(HasSubstr("states[0].joint_position"), HasSubstr("3 values for 2")));
   }
 }
 

@@ -1,8 +1,8 @@
-// The committed plans models/plans/stair.yaml, stair_close.yaml and stair_kerb.yaml (Figure 5 sequence): valid for
-// their scene, and every posture statically plausible by forward kinematics alone: the soles in
-// contact sit on their planned placements, the stored CoM is the posture's CoM, and the CoM lies
-// over the support polygon of the state's contacts (and, for an adding state, over the support of
-// the previous state, which carries the robot while the link moves).
+// The committed plans models/plans/stair.yaml, stair_close.yaml and stair_kerb.yaml (Figure 5
+// sequence): valid for their scene, and every posture statically plausible by forward kinematics
+// alone: the soles in contact sit on their planned placements, the stored CoM is the posture's CoM,
+// and the CoM lies over the support polygon of the state's contacts (and, for an adding state, over
+// the support of the previous state, which carries the robot while the link moves).
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "robot/fcl_geometry.h"
 #include "plan/contact_plan.h"
 #include "robot/collision_geometry.h"
+#include "robot/fcl_geometry.h"
 #include "robot/kinematics.h"
 #include "support/shared_data.h"
 
@@ -76,7 +76,6 @@ Polygon support(const robot::RobotModel& robot, const robot::Scene& scene, const
   }
   return convex_hull(pts);
 }
-
 
 bool collide(fcl::CollisionObjectd& a, fcl::CollisionObjectd& b) {
   fcl::CollisionRequestd request;

@@ -61,8 +61,8 @@ TEST(ChainJacobianTest, PointsRotationsAndComMatchFiniteDifferences) {
   std::mt19937_64 rng(20261213);
   std::uniform_real_distribution<double> u(-0.1, 0.1);
   std::vector<Eigen::Isometry3d> poses(tree.num_links()), plus(poses), minus(poses);
-  const std::vector<std::string> links{"LLEG_LINK5", "RLEG_LINK5", "LARM_LINK5", "RARM_LINK5",
-                                       "HEAD_LINK1", model.root_link()};
+  const std::vector<std::string> links{"LLEG_LINK5", "RLEG_LINK5", "LARM_LINK5",
+                                       "RARM_LINK5", "HEAD_LINK1", model.root_link()};
   const double h = 1e-6;
   double worst_point = 0.0, worst_angular = 0.0, worst_com = 0.0;
   for (int trial = 0; trial < 10; ++trial) {
@@ -100,8 +100,8 @@ TEST(ChainJacobianTest, PointsRotationsAndComMatchFiniteDifferences) {
     }
     worst_com = std::max(worst_com, relative_error(jc, fc));
   }
-  std::cout << "relative errors: point " << worst_point << ", angular " << worst_angular
-            << ", com " << worst_com << "\n";
+  std::cout << "relative errors: point " << worst_point << ", angular " << worst_angular << ", com "
+            << worst_com << "\n";
   EXPECT_LT(worst_point, 1e-6);
   EXPECT_LT(worst_angular, 1e-6);
   EXPECT_LT(worst_com, 1e-6);
@@ -114,8 +114,9 @@ TEST(ChainJacobianTest, LeftJacobianAndItsInverse) {
     // Includes tiny angles, where the closed forms switch to their series.
     const double scale = trial < 5 ? 1e-6 : 1.0;
     const Eigen::Vector3d r = scale * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    EXPECT_LT((so3_left_jacobian(r) * so3_left_jacobian_inverse(r) -
-               Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_LT(
+        (so3_left_jacobian(r) * so3_left_jacobian_inverse(r) - Eigen::Matrix3d::Identity()).norm(),
+        1e-12);
     // exp(r + d) exp(r)^T = exp(Jl(r) d) to first order.
     const Eigen::Matrix3d er = base_from((Eigen::VectorXd(6) << 0, 0, 0, r).finished()).linear();
     const double h = 1e-6;
@@ -127,7 +128,8 @@ TEST(ChainJacobianTest, LeftJacobianAndItsInverse) {
       xp[3 + c] += h;
       xm[3 + c] -= h;
       fd.col(c) = (log_map(base_from(xp).linear() * er.transpose()) -
-                   log_map(base_from(xm).linear() * er.transpose())) / (2.0 * h);
+                   log_map(base_from(xm).linear() * er.transpose())) /
+                  (2.0 * h);
     }
     EXPECT_LT((so3_left_jacobian(r) - fd).cwiseAbs().maxCoeff(), 1e-8) << r.transpose();
   }

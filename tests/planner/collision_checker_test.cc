@@ -11,8 +11,10 @@ namespace {
 
 class CollisionCheckerTest : public ::testing::Test {
  protected:
-  robot::RobotModel model = robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
-  robot::Scene scene = robot::load_scene(mindstep::test::source_dir() / "models/scenes/flat_ground.yaml", model);
+  robot::RobotModel model =
+      robot::load_robot(mindstep::test::source_dir() / "models/hrp2/robot.yaml");
+  robot::Scene scene =
+      robot::load_scene(mindstep::test::source_dir() / "models/scenes/flat_ground.yaml", model);
   robot::KinematicTree tree{model};
 
   std::size_t pair(const std::string& link, const std::string& other, const CollisionChecker& c) {
@@ -63,8 +65,8 @@ TEST_F(CollisionCheckerTest, HalfSittingIsFreeOfSelfCollision) {
   for (std::size_t i = 0; i < checker.pairs().size(); ++i) {
     if (checker.pairs()[i].self) {
       ++self;
-      EXPECT_GT(checker.distance(i, poses), 0.0) << checker.pairs()[i].link << " / "
-                                                 << checker.pairs()[i].other_name;
+      EXPECT_GT(checker.distance(i, poses), 0.0)
+          << checker.pairs()[i].link << " / " << checker.pairs()[i].other_name;
     }
   }
   EXPECT_GE(self, model.self_collision_pairs.size());

@@ -69,8 +69,8 @@ double inside_hull_margin(std::vector<Eigen::Vector2d> points, const Eigen::Vect
 /// contacts hold the robot alone (expect_valid_plan's NNLS uses only the state's contacts); and
 /// the CoM projects at least `com_margin` inside their support polygon. Returns that margin.
 double expect_executable_remove(const robot::RobotModel& model, const robot::Scene& scene,
-                                const plans::PlanState& parent,
-                                const plans::PlanState& s, double com_margin) {
+                                const plans::PlanState& parent, const plans::PlanState& s,
+                                double com_margin) {
   const plans::ContactPlacement* freed = parent.find_contact(s.moved_surface);
   EXPECT_NE(freed, nullptr);
   if (freed == nullptr) return 0.0;
@@ -142,8 +142,8 @@ void expect_valid_plan(const PlanningResult& result, const robot::RobotModel& mo
       ASSERT_GT(i, 0u);
       const double margin =
           expect_executable_remove(model, scene, plan.states[i - 1], s, kComMargin);
-      std::cout << "remove " << s.moved_surface << ": CoM " << s.com.transpose()
-                << ", " << margin << " m inside the remaining support\n";
+      std::cout << "remove " << s.moved_surface << ": CoM " << s.com.transpose() << ", " << margin
+                << " m inside the remaining support\n";
     }
   }
 }
@@ -169,10 +169,10 @@ TEST_F(ContactPlannerTest, StairFollowsFigure5) {
   expect_valid_plan(r, model, scene);
   // Figure 5: weight onto one foot (remove), that foot... the free foot onto the step (add),
   // weight onto it (remove the other), the other foot onto the step (add).
-  const std::vector<plans::TransitionType> figure5{plans::TransitionType::Initial, plans::TransitionType::RemoveContact,
-                                            plans::TransitionType::AddContact,
-                                            plans::TransitionType::RemoveContact,
-                                            plans::TransitionType::AddContact};
+  const std::vector<plans::TransitionType> figure5{
+      plans::TransitionType::Initial, plans::TransitionType::RemoveContact,
+      plans::TransitionType::AddContact, plans::TransitionType::RemoveContact,
+      plans::TransitionType::AddContact};
   EXPECT_EQ(transitions(r.plan), figure5);
   ASSERT_EQ(r.plan.states.size(), 5u);
   // The foot lifted first is the one put on the step, then the other follows.
@@ -195,8 +195,7 @@ TEST_F(ContactPlannerTest, StairFollowsFigure5) {
     const robot::ContactSurface& sole = model.surface(c->robot_surface);
     EXPECT_NEAR(c->x - sole.half_x, -step.half_x + cfg.edge_margin, 1e-6) << "state " << i;
     // Beside the floor placement it left (same lateral position).
-    const plans::ContactPlacement* before =
-        r.plan.states[i - 2].find_contact(c->robot_surface);
+    const plans::ContactPlacement* before = r.plan.states[i - 2].find_contact(c->robot_surface);
     ASSERT_NE(before, nullptr);
     EXPECT_NEAR(c->y, before->y, 1e-6) << "state " << i;
   }
@@ -243,8 +242,8 @@ TEST_F(ContactPlannerTest, HandrailStepWithTheHandOnTheRail) {
   ContactState goal = planner.scene_goal();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   goal.contacts.push_back({"LeftPalm", "rail_top", {nan, nan}, nan});
-  const PlanningResult r = planner.plan(planner.scene_initial_state(), planner.scene_posture(), goal,
-                                        "handrail");
+  const PlanningResult r =
+      planner.plan(planner.scene_initial_state(), planner.scene_posture(), goal, "handrail");
   std::cout << r.plan.report << "\n";
   for (const std::string& line : r.trace) std::cout << line << "\n";
   ASSERT_TRUE(r.plan.complete) << r.plan.report;
@@ -257,7 +256,8 @@ TEST_F(ContactPlannerTest, HandrailStepWithTheHandOnTheRail) {
   // The palm is added by an "add" transition of its own, onto the rail.
   bool palm_added = false;
   for (const plans::PlanState& s : r.plan.states) {
-    palm_added |= s.transition == plans::TransitionType::AddContact && s.moved_surface == "LeftPalm";
+    palm_added |=
+        s.transition == plans::TransitionType::AddContact && s.moved_surface == "LeftPalm";
   }
   EXPECT_TRUE(palm_added);
 }
@@ -378,7 +378,8 @@ TEST_F(ContactPlannerTest, InvalidGoalsAreErrors) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
   };
-  expect_error({{{"LeftSole", "no_such_top", {0.0, 0.0}, 0.0}}}, "unknown scene surface 'no_such_top'");
+  expect_error({{{"LeftSole", "no_such_top", {0.0, 0.0}, 0.0}}},
+               "unknown scene surface 'no_such_top'");
   expect_error({{{"LeftFoot", "step_top", {0.0, 0.0}, 0.0}}}, "unknown robot surface 'LeftFoot'");
   expect_error({{{"LeftSole", "step_top", {0.9, 0.0}, 0.0}}}, "outside the surface");
   expect_error({}, "no contact");
@@ -394,8 +395,8 @@ TEST_F(ContactPlannerTest, InvalidGoalsAreErrors) {
 // posture bent at one knee, or a CoM moved off the support, is flagged.
 TEST_F(ContactPlannerTest, CheckerFlagsBrokenPostures) {
   const robot::Scene scene = load("stair", model);
-  const plans::ContactPlan plan = plans::load_contact_plan(
-      mindstep::test::source_dir() / "models/plans/stair.yaml");
+  const plans::ContactPlan plan =
+      plans::load_contact_plan(mindstep::test::source_dir() / "models/plans/stair.yaml");
   plans::PlanState s = plan.states[1];  // right foot only, CoM over it
   const std::vector<bool> loaded(s.contacts.size(), true);
   const test::PostureCheck ok = test::check_state_posture(model, scene, s, loaded);
@@ -416,7 +417,8 @@ TEST_F(ContactPlannerTest, CheckerFlagsBrokenPostures) {
   EXPECT_LT(both.nnls_moment, 0.5);
   EXPECT_LT(right_only.nnls_moment, 0.5);
   const plans::PlanState lean = plan.states[4];  // both feet on the step, CoM over the left one
-  const test::PostureCheck lean_right = test::check_state_posture(model, scene, lean, {false, true});
+  const test::PostureCheck lean_right =
+      test::check_state_posture(model, scene, lean, {false, true});
   EXPECT_GT(lean_right.nnls_moment, 5.0) << "CoM over the left sole cannot be held by the right";
 }
 

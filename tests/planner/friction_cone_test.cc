@@ -10,7 +10,8 @@ namespace {
 
 TEST(FrictionCone, EdgesLieOnTheConeOfATiltedSurface) {
   Eigen::Isometry3d surface = Eigen::Isometry3d::Identity();
-  surface.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  surface.linear() =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   surface.translation() = Eigen::Vector3d(0.3, -0.2, 0.8);
   const double mu = 0.6;
   const Eigen::Vector3d n = surface.linear().col(2);
@@ -25,7 +26,8 @@ TEST(FrictionCone, EdgesLieOnTheConeOfATiltedSurface) {
   std::uniform_real_distribution<double> w(0.0, 100.0);
   const auto edges = friction_pyramid(surface, mu);
   for (int i = 0; i < 100; ++i) {
-    const Eigen::Vector3d f = w(rng) * edges[0] + w(rng) * edges[1] + w(rng) * edges[2] + w(rng) * edges[3];
+    const Eigen::Vector3d f =
+        w(rng) * edges[0] + w(rng) * edges[1] + w(rng) * edges[2] + w(rng) * edges[3];
     EXPECT_LE(friction_cone_violation(f, n, mu), 1e-9);
   }
 }

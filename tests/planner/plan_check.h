@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "plan/contact_plan.h"
 #include "nnls.h"
+#include "plan/contact_plan.h"
 #include "robot/collision_geometry.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
@@ -33,7 +33,7 @@ struct PostureCheck {
   double nnls_moment = 0.0;   ///< N·m
   double min_distance = 1e9;  ///< m, robot vs scene bodies (not touched) and self pairs
   std::string closest;
-  double joint_limit = 0.0;   ///< worst excess over a joint limit
+  double joint_limit = 0.0;  ///< worst excess over a joint limit
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
 };
 
@@ -73,8 +73,7 @@ inline PostureCheck check_state_posture(const robot::RobotModel& model, const ro
   std::vector<Eigen::Vector3d> columns_f, columns_m;
   std::set<std::pair<std::string, std::string>> touching;
   for (const robot::GoalContact& h : held) {
-    touching.insert({model.surface(h.robot_surface).frame,
-                     scene.surface(h.scene_surface).frame});
+    touching.insert({model.surface(h.robot_surface).frame, scene.surface(h.scene_surface).frame});
   }
   for (std::size_t i = 0; i < state.contacts.size(); ++i) {
     const plans::ContactPlacement& k = state.contacts[i];
@@ -87,9 +86,8 @@ inline PostureCheck check_state_posture(const robot::RobotModel& model, const ro
     c.position = std::max(c.position, (surface.translation() - target).norm());
     c.normal_dot = std::max(c.normal_dot, surface.linear().col(2).dot(sf.linear().col(2)));
     const Eigen::Vector3d x_in_scene = sf.linear().transpose() * surface.linear().col(0);
-    c.yaw = std::max(c.yaw, std::abs(std::remainder(std::atan2(x_in_scene.y(), x_in_scene.x()) -
-                                                        k.yaw,
-                                                    2.0 * M_PI)));
+    c.yaw = std::max(c.yaw, std::abs(std::remainder(
+                                std::atan2(x_in_scene.y(), x_in_scene.x()) - k.yaw, 2.0 * M_PI)));
     touching.insert({rs.frame, body.name});
     if (!loaded[i]) {
       continue;

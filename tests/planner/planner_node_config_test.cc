@@ -31,12 +31,14 @@ TEST(PlannerNodeConfig, TheStairDeploymentReadsAsWritten) {
   EXPECT_EQ(c.search.max_posture_calls, 60);
   EXPECT_EQ(c.search.max_expansions, 100);
   EXPECT_EQ(c.search.seed, 1u);
-  EXPECT_EQ(c.search.robot_surfaces, (std::vector<std::string>{"LeftSole", "RightSole", "LeftPalm", "RightPalm"}));
+  EXPECT_EQ(c.search.robot_surfaces,
+            (std::vector<std::string>{"LeftSole", "RightSole", "LeftPalm", "RightPalm"}));
   EXPECT_EQ(c.search.posture.support_margin, 0.015);
   EXPECT_EQ(c.search.posture.collision_margin, 0.02);
   EXPECT_EQ(c.search.com_lead, 0.04);
   // Untouched: the search's own posture defaults, not the generator's.
-  EXPECT_EQ(c.search.posture.weight_position, ContactPlannerConfig::search_posture_defaults().weight_position);
+  EXPECT_EQ(c.search.posture.weight_position,
+            ContactPlannerConfig::search_posture_defaults().weight_position);
 }
 
 TEST(PlannerNodeConfig, DefaultsWithoutTheSection) {
@@ -47,18 +49,23 @@ TEST(PlannerNodeConfig, DefaultsWithoutTheSection) {
 }
 
 TEST(PlannerNodeConfig, MisspeltKeysAndBadValuesNameTheirPath) {
-  EXPECT_EQ(error_of("planner: {search: {max_posture_cals: 3}}")
-                .find("planner.yaml: planner.search.max_posture_cals: unknown key (expected one of: "),
-            0u);
-  EXPECT_EQ(error_of("planner: {search: {seed: -1}}"), "planner.yaml: planner.search.seed: '-1': expected >= 0");
-  EXPECT_EQ(error_of("planner: {ack_timeout_s: .nan}"), "planner.yaml: planner.ack_timeout_s: '.nan': expected >= 0");
+  EXPECT_EQ(
+      error_of("planner: {search: {max_posture_cals: 3}}")
+          .find("planner.yaml: planner.search.max_posture_cals: unknown key (expected one of: "),
+      0u);
+  EXPECT_EQ(error_of("planner: {search: {seed: -1}}"),
+            "planner.yaml: planner.search.seed: '-1': expected >= 0");
+  EXPECT_EQ(error_of("planner: {ack_timeout_s: .nan}"),
+            "planner.yaml: planner.ack_timeout_s: '.nan': expected >= 0");
   EXPECT_EQ(error_of("planner: {search: {max_contacts: three}}"),
             "planner.yaml: planner.search.max_contacts: cannot convert 'three' to an integer");
-  EXPECT_EQ(error_of("planner: {search: {max_contacts: 0}}").find("planner.yaml: planner.search: "), 0u);
+  EXPECT_EQ(error_of("planner: {search: {max_contacts: 0}}").find("planner.yaml: planner.search: "),
+            0u);
 }
 
 TEST(PlannerNodeConfig, TheDumpReadsBackToTheSameConfiguration) {
-  auto root = common::ConfigNode::load_file(test::source_dir() / "deploy/config/planner_stair.yaml");
+  auto root =
+      common::ConfigNode::load_file(test::source_dir() / "deploy/config/planner_stair.yaml");
   const auto c = read_planner_node_config(root);
   const std::string text = common::to_yaml_text(dump_planner_node_config(c));
   auto again = common::ConfigNode::load_string(text, "<dump>");

@@ -11,8 +11,8 @@
 #include <limits>
 #include <thread>
 
-#include "plan/contact_plan.h"
 #include "mindstep/msg/ContactPlanPubSubTypes.h"
+#include "plan/contact_plan.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 #include "runtime/participant.h"
@@ -39,9 +39,9 @@ std::filesystem::path temp(const std::string& name) {
 TEST(PlannerProcess, OfflinePlanOfTheStair) {
   const auto out = temp("mindstep_planner_offline_stair.yaml");
   std::filesystem::remove(out);
-  pid_t p = test::spawn({MINDSTEP_PLANNER_EXE, "plan", "--scene", src("models/scenes/stair.yaml"), "-o",
-                         out.string(), "--set", "planner.robot=" + src("models/hrp2/robot.yaml"),
-                         "--log-level", "warn"});
+  pid_t p = test::spawn({MINDSTEP_PLANNER_EXE, "plan", "--scene", src("models/scenes/stair.yaml"),
+                         "-o", out.string(), "--set",
+                         "planner.robot=" + src("models/hrp2/robot.yaml"), "--log-level", "warn"});
   test::Reaper reaper{p};
   ASSERT_EQ(test::stop(p, 0), 0);
   const auto model = robot::load_robot(src("models/hrp2/robot.yaml"));
@@ -51,16 +51,17 @@ TEST(PlannerProcess, OfflinePlanOfTheStair) {
   EXPECT_TRUE(plan.complete);
   ASSERT_EQ(plan.states.size(), 5u);
   using T = plans::TransitionType;
-  const T expected[] = {T::Initial, T::RemoveContact, T::AddContact, T::RemoveContact, T::AddContact};
+  const T expected[] = {T::Initial, T::RemoveContact, T::AddContact, T::RemoveContact,
+                        T::AddContact};
   for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(plan.states[i].transition, expected[i]) << i;
 }
 
 TEST(PlannerProcess, OfflineSceneWithoutGoalIsAConfigurationError) {
   const auto out = temp("mindstep_planner_offline_nogoal.yaml");
   std::filesystem::remove(out);
-  pid_t p = test::spawn({MINDSTEP_PLANNER_EXE, "plan", "--scene", src("models/scenes/flat_ground.yaml"),
-                         "-o", out.string(), "--set", "planner.robot=" + src("models/hrp2/robot.yaml"),
-                         "--log-level", "off"});
+  pid_t p = test::spawn({MINDSTEP_PLANNER_EXE, "plan", "--scene",
+                         src("models/scenes/flat_ground.yaml"), "-o", out.string(), "--set",
+                         "planner.robot=" + src("models/hrp2/robot.yaml"), "--log-level", "off"});
   test::Reaper reaper{p};
   EXPECT_EQ(test::stop(p, 0), 2);
   EXPECT_FALSE(std::filesystem::exists(out));

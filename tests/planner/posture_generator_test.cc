@@ -71,8 +71,7 @@ Check check(const robot::RobotModel& model, const robot::Scene& scene,
     const robot::ContactSurface& rs = model.surface(k.robot_surface);
     const Eigen::Isometry3d surface = poses[tree.link_index(rs.frame)] * rs.pose;
     const Eigen::Isometry3d sf = scene.surface_in_world(k.scene_surface);
-    const Eigen::Vector3d target =
-        sf * Eigen::Vector3d(k.position.x(), k.position.y(), 0.0);
+    const Eigen::Vector3d target = sf * Eigen::Vector3d(k.position.x(), k.position.y(), 0.0);
     c.position = std::max(c.position, (surface.translation() - target).norm());
     c.normal_dot = std::max(c.normal_dot, surface.linear().col(2).dot(sf.linear().col(2)));
     // In-plane yaw: the robot x axis in the scene frame, against the requested yaw.
@@ -109,10 +108,10 @@ Check check(const robot::RobotModel& model, const robot::Scene& scene,
       if (touching.count({s.link, body.name}) != 0) {
         continue;
       }
-      c.min_distance = std::min(
-          c.min_distance,
-          fcl_distance(geometry(s), ps, std::make_shared<fcl::Boxd>(2.0 * body.half_extents),
-                       body.pose));
+      c.min_distance =
+          std::min(c.min_distance,
+                   fcl_distance(geometry(s), ps,
+                                std::make_shared<fcl::Boxd>(2.0 * body.half_extents), body.pose));
     }
     for (const auto& [la, lb] : model.self_collision_pairs) {
       if (s.link != la) {
@@ -120,9 +119,9 @@ Check check(const robot::RobotModel& model, const robot::Scene& scene,
       }
       for (const robot::CollisionShape& o : shapes) {
         if (o.link == lb) {
-          c.min_distance = std::min(
-              c.min_distance, fcl_distance(geometry(s), ps, geometry(o),
-                                           poses[tree.link_index(o.link)] * o.origin));
+          c.min_distance =
+              std::min(c.min_distance, fcl_distance(geometry(s), ps, geometry(o),
+                                                    poses[tree.link_index(o.link)] * o.origin));
         }
       }
     }
@@ -156,7 +155,8 @@ class PostureGeneratorTest : public ::testing::Test {
  protected:
   robot::RobotModel model = load_hrp2();
   robot::Scene scene(const std::string& name) {
-    return robot::load_scene(mindstep::test::source_dir() / ("models/scenes/" + name + ".yaml"), model);
+    return robot::load_scene(mindstep::test::source_dir() / ("models/scenes/" + name + ".yaml"),
+                             model);
   }
 };
 
@@ -218,7 +218,7 @@ TEST_F(PostureGeneratorTest, WeightShiftOntoTheStepKeepsTheRearFootDown) {
   const PostureResult r = gen.solve({front, rear}, both.posture, {true, false}, true);
   std::cout << r.solver_report << "\n";
   const Check kinematic = check(model, s, {front, rear}, r.posture);  // both feet in place
-  const Check statics = check(model, s, {front}, r.posture);         // the front one holds
+  const Check statics = check(model, s, {front}, r.posture);          // the front one holds
   EXPECT_TRUE(r.feasible) << r.solver_report;
   EXPECT_LT(kinematic.position, 1e-3);
   EXPECT_LT(kinematic.normal_dot, -0.9999);
@@ -238,7 +238,8 @@ TEST_F(PostureGeneratorTest, WeightShiftOntoTheStepKeepsTheRearFootDown) {
   tree.forward(r.posture.base, r.posture.joints, poses);
   const Eigen::Vector3d com = tree.center_of_mass(poses);
   std::cout << "CoM " << com.transpose() << "\n";
-  const double margin = std::min({com.x() - 0.415, 0.645 - com.x(), com.y() - 0.025, 0.165 - com.y()});
+  const double margin =
+      std::min({com.x() - 0.415, 0.645 - com.x(), com.y() - 0.025, 0.165 - com.y()});
   EXPECT_GT(margin, 0.01) << com.transpose();
 }
 
@@ -310,9 +311,9 @@ TEST_F(PostureGeneratorTest, RejectsBadContactStates) {
   EXPECT_THROW(gen.solve({}), std::invalid_argument);
   EXPECT_THROW(gen.solve({{"NoSuchSurface", "floor_top", {0, 0}, 0}}), std::invalid_argument);
   EXPECT_THROW(gen.solve({{"LeftSole", "no_such_top", {0, 0}, 0}}), std::invalid_argument);
-  EXPECT_THROW(gen.solve({{"LeftSole", "floor_top", {0, 0}, 0},
-                          {"LeftSole", "floor_top", {0, 0.2}, 0}}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      gen.solve({{"LeftSole", "floor_top", {0, 0}, 0}, {"LeftSole", "floor_top", {0, 0.2}, 0}}),
+      std::invalid_argument);
   Posture bad = gen.reference();
   bad.joints.resize(3);
   EXPECT_THROW(gen.solve({{"LeftSole", "floor_top", {0, 0}, 0}}, bad), std::invalid_argument);

@@ -21,13 +21,15 @@ TEST(StaticTorques, MatchesVirtualWorkOfGravityAndContactForces) {
   for (int trial = 0; trial < 5; ++trial) {
     Eigen::VectorXd q = model.half_sitting_vector();
     for (Eigen::Index j = 0; j < q.size(); ++j) {
-      const robot::JointInfo& info = model.joint(model.actuated_joints[static_cast<std::size_t>(j)]);
+      const robot::JointInfo& info =
+          model.joint(model.actuated_joints[static_cast<std::size_t>(j)]);
       q[j] = std::clamp(q[j] + 0.3 * unit(rng), info.lower, info.upper);
     }
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     base.translation() = Eigen::Vector3d(0.1 * unit(rng), 0.1 * unit(rng), 0.65);
-    base.linear() = Eigen::AngleAxisd(0.2 * unit(rng), Eigen::Vector3d(unit(rng), unit(rng), 1.0).normalized())
-                        .toRotationMatrix();
+    base.linear() =
+        Eigen::AngleAxisd(0.2 * unit(rng), Eigen::Vector3d(unit(rng), unit(rng), 1.0).normalized())
+            .toRotationMatrix();
     // Forces at fixed points of three links (feet and a hand), in link coordinates.
     struct Applied {
       std::size_t link;
@@ -43,7 +45,8 @@ TEST(StaticTorques, MatchesVirtualWorkOfGravityAndContactForces) {
       potential = tree.total_mass() * 9.81 * tree.center_of_mass(poses).z();
       points.resize(static_cast<Eigen::Index>(3 * applied.size()));
       for (std::size_t i = 0; i < applied.size(); ++i) {
-        points.segment<3>(static_cast<Eigen::Index>(3 * i)) = poses[applied[i].link] * applied[i].local;
+        points.segment<3>(static_cast<Eigen::Index>(3 * i)) =
+            poses[applied[i].link] * applied[i].local;
       }
     };
     double v0 = 0.0;
@@ -51,7 +54,8 @@ TEST(StaticTorques, MatchesVirtualWorkOfGravityAndContactForces) {
     evaluate(q, v0, p0);
     std::vector<PointForce> forces;
     for (std::size_t i = 0; i < applied.size(); ++i) {
-      forces.push_back({applied[i].link, p0.segment<3>(static_cast<Eigen::Index>(3 * i)), applied[i].force});
+      forces.push_back(
+          {applied[i].link, p0.segment<3>(static_cast<Eigen::Index>(3 * i)), applied[i].force});
     }
     Eigen::VectorXd tau(q.size());
     torques.compute(poses, forces, tau);

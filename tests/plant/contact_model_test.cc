@@ -4,11 +4,11 @@
 
 #include "plant/contact_model.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "plant/plant_simulation.h"
 #include "plant_fixtures.h"
@@ -24,8 +24,8 @@ TEST(ContactModelTest, SurfaceWrenchEqualsHuntCrossleySumOverItsPoints) {
   for (std::size_t s = 0; s < sim.state().contacts.size(); ++s) {
     const SurfaceContactState& contact = sim.state().contacts[s];
     const robot::ContactSurface& surface = model.surface(contact.name);
-    const Eigen::Isometry3d X = sim.robot().link_pose(sim.robot().link_index(surface.frame)) *
-                                surface.pose;
+    const Eigen::Isometry3d X =
+        sim.robot().link_pose(sim.robot().link_index(surface.frame)) * surface.pose;
     // Grid points recomputed here from the surface rectangle (at rest: no damping, and fresh
     // anchors carry no tangential force).
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();

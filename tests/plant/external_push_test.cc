@@ -5,13 +5,13 @@
 
 #include "plant/external_push.h"
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 
 #include "plant/plant_simulation.h"
 #include "plant_fixtures.h"
@@ -78,7 +78,8 @@ LinearRun linear_run(const robot::RobotModel& model, const Eigen::Vector3d& forc
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sim.robot().num_joints());
   LinearRun run;
   const int steps = static_cast<int>(std::lround(0.2 / h));
-  const int first = static_cast<int>(std::lround(0.05 / h)), end = static_cast<int>(std::lround(0.15 / h));
+  const int first = static_cast<int>(std::lround(0.05 / h)),
+            end = static_cast<int>(std::lround(0.15 / h));
   for (int k = 0; k < steps; ++k) {
     EXPECT_EQ(sim.step(zero), StepStatus::Ok);
     if (sim.state().push_force.norm() > 0.0) {
@@ -129,8 +130,8 @@ TEST(ExternalPushTest, APushOffTheCentreOfMassGivesItsMomentAsAngularMomentum) {
   const robot::RobotModel model = test::hrp2_model();
   const Eigen::Vector3d force(0.0, 30.0, -10.0);
   const Eigen::Vector3d point(0.05, 0.1, 0.2);
-  PlantSimulation sim = free_robot(model, Eigen::Vector3d::Zero(),
-                                   {push("CHEST_LINK1", 0.02, 0.05, force, point)});
+  PlantSimulation sim =
+      free_robot(model, Eigen::Vector3d::Zero(), {push("CHEST_LINK1", 0.02, 0.05, force, point)});
   const int link = sim.robot().link_index("CHEST_LINK1");
   const Eigen::Vector3d com0 = sim.robot().center_of_mass();
   const Momentum p0 = momentum(sim);
@@ -161,8 +162,8 @@ TEST(ExternalPushTest, APushOutsideItsWindowAppliesNothing) {
   const robot::RobotModel model = test::hrp2_model();
   const Eigen::Vector3d g(0, 0, -9.81);
   PlantSimulation plain = free_robot(model, g);
-  PlantSimulation later = free_robot(model, g, {push("WAIST", 0.3, 0.1, {100, 0, 0}),
-                                                push("WAIST", 0.1, 0.0, {0, 100, 0})});
+  PlantSimulation later = free_robot(
+      model, g, {push("WAIST", 0.3, 0.1, {100, 0, 0}), push("WAIST", 0.1, 0.0, {0, 100, 0})});
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(plain.robot().num_joints());
   for (int k = 0; k < 300; ++k) {  // ends at t = 0.3 s, the start of the first window
     plain.step(zero);
@@ -205,8 +206,8 @@ TEST(ExternalPushTest, WindowsAreRoundedToWholeStepsAndOverlappingPushesAdd) {
 
 TEST(ExternalPushTest, BadSchedulesAreRefusedWithTheFieldAndValue) {
   const robot::RobotModel model = test::hrp2_model();
-  PlantSimulation sim = free_robot(model, Eigen::Vector3d::Zero(),
-                                   {push("WAIST", 0.0, 0.1, {1, 0, 0})});
+  PlantSimulation sim =
+      free_robot(model, Eigen::Vector3d::Zero(), {push("WAIST", 0.0, 0.1, {1, 0, 0})});
   const auto message = [&](const ExternalPush& p) -> std::string {
     try {
       sim.set_pushes({push("WAIST", 1.0, 0.1, {0, 1, 0}), p});
@@ -219,11 +220,14 @@ TEST(ExternalPushTest, BadSchedulesAreRefusedWithTheFieldAndValue) {
   EXPECT_THAT(unknown, HasSubstr("pushes[1].link: 'BODY' is not a link of robot 'hrp2'"));
   EXPECT_THAT(unknown, HasSubstr("WAIST, CHEST_LINK0, CHEST_LINK1"));
   EXPECT_THAT(unknown, HasSubstr("RLEG_LINK5"));
-  EXPECT_THAT(message(push("WAIST", 1.0, -0.1, {1, 0, 0})), HasSubstr("pushes[1].duration_s: -0.1"));
+  EXPECT_THAT(message(push("WAIST", 1.0, -0.1, {1, 0, 0})),
+              HasSubstr("pushes[1].duration_s: -0.1"));
   EXPECT_THAT(message(push("WAIST", -1.0, 0.1, {1, 0, 0})), HasSubstr("pushes[1].start_s: -1"));
   EXPECT_THAT(message(push("WAIST", NAN, 0.1, {1, 0, 0})), HasSubstr("pushes[1].start_s: nan"));
-  EXPECT_THAT(message(push("WAIST", 1.0, INFINITY, {1, 0, 0})), HasSubstr("pushes[1].duration_s: inf"));
-  EXPECT_THAT(message(push("WAIST", 1.0, 0.1, {1, NAN, 0})), HasSubstr("pushes[1].force_n: [1, nan, 0]"));
+  EXPECT_THAT(message(push("WAIST", 1.0, INFINITY, {1, 0, 0})),
+              HasSubstr("pushes[1].duration_s: inf"));
+  EXPECT_THAT(message(push("WAIST", 1.0, 0.1, {1, NAN, 0})),
+              HasSubstr("pushes[1].force_n: [1, nan, 0]"));
   EXPECT_THAT(message(push("WAIST", 1.0, 0.1, {1, 0, 0}, {0, 0, INFINITY})),
               HasSubstr("pushes[1].point: [0, 0, inf]"));
   EXPECT_THAT(message(push("", 1.0, 0.1, {1, 0, 0})), HasSubstr("pushes[1].link: empty"));

@@ -1,12 +1,11 @@
 #include "plant_fixtures.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
-
-#include <Eigen/Cholesky>
 
 #include "support/shared_data.h"
 
@@ -30,7 +29,8 @@ robot::ContactSurface read_rsdf_sole(const std::filesystem::path& file, const st
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
-  const std::regex surface_re(R"re(<planar_surface name="[^"]*" link="([^"]+)">([\s\S]*?)</planar_surface>)re");
+  const std::regex surface_re(
+      R"re(<planar_surface name="[^"]*" link="([^"]+)">([\s\S]*?)</planar_surface>)re");
   std::smatch m;
   if (!std::regex_search(text, m, surface_re)) {
     throw std::runtime_error(file.string() + ": no <planar_surface>");
@@ -72,13 +72,11 @@ robot::ContactSurface read_rsdf_sole(const std::filesystem::path& file, const st
 }  // namespace
 
 std::optional<robot::RobotModel> jvrc1_model() {
-  const std::filesystem::path urdf =
-      mindstep::test::shared_path("models/jvrc1/urdf/jvrc1.urdf");
+  const std::filesystem::path urdf = mindstep::test::shared_path("models/jvrc1/urdf/jvrc1.urdf");
   if (urdf.empty()) return std::nullopt;
   const std::filesystem::path rsdf = urdf.parent_path().parent_path() / "rsdf/jvrc1";
-  std::vector<robot::ContactSurface> soles{
-      read_rsdf_sole(rsdf / "L_ANKLE_P_S.rsdf", "LeftSole"),
-      read_rsdf_sole(rsdf / "R_ANKLE_P_S.rsdf", "RightSole")};
+  std::vector<robot::ContactSurface> soles{read_rsdf_sole(rsdf / "L_ANKLE_P_S.rsdf", "LeftSole"),
+                                           read_rsdf_sole(rsdf / "R_ANKLE_P_S.rsdf", "RightSole")};
   return robot::load_robot_urdf(urdf, soles);
 }
 
@@ -128,8 +126,8 @@ robot::Scene empty_scene(const Eigen::Isometry3d& base,
   return scene;
 }
 
-dynamics::FloatingBaseState random_state(const dynamics::SimbodyRobot& robot, std::mt19937& rng, double vmax,
-                               double margin) {
+dynamics::FloatingBaseState random_state(const dynamics::SimbodyRobot& robot, std::mt19937& rng,
+                                         double vmax, double margin) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> vel(-vmax, vmax);
   std::normal_distribution<double> normal(0.0, 1.0);

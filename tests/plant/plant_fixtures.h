@@ -3,17 +3,16 @@
 // built in code, random states, and a standing controller (PD + static gravity compensation with
 // the contact wrenches distributed over the soles) written on top of SimbodyRobot's queries.
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "dynamics/simbody_robot.h"
 #include "plant/plant_simulation.h"
 #include "plant/standing_controller.h"
-#include "dynamics/simbody_robot.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -40,8 +39,8 @@ robot::Scene empty_scene(const Eigen::Isometry3d& base,
 
 /// A random state: joints uniform within their limits shrunk by `margin` (rad), random base pose
 /// and velocities uniform in [-vmax, vmax].
-dynamics::FloatingBaseState random_state(const dynamics::SimbodyRobot& robot, std::mt19937& rng, double vmax,
-                               double margin = 0.1);
+dynamics::FloatingBaseState random_state(const dynamics::SimbodyRobot& robot, std::mt19937& rng,
+                                         double vmax, double margin = 0.1);
 
 using ::mindstep::plant::StandingController;
 

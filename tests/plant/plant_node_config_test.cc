@@ -10,7 +10,9 @@
 namespace mindstep::plant {
 namespace {
 
-std::filesystem::path deploy(const std::string& name) { return test::source_dir() / "deploy/config" / name; }
+std::filesystem::path deploy(const std::string& name) {
+  return test::source_dir() / "deploy/config" / name;
+}
 
 PlantNodeConfig read_file(const std::string& name, const std::string& section) {
   auto root = common::ConfigNode::load_file(deploy(name));
@@ -52,15 +54,21 @@ TEST(PlantNodeConfig, TheDeploymentFilesReadAsWritten) {
   EXPECT_EQ(hold.hold_kp_max, 2000.0);
   EXPECT_TRUE(hold.scene.empty());
 
-  for (const char* f : {"plant_flat_ground.yaml", "plant_kerb.yaml"}) EXPECT_NO_THROW(read_file(f, "plant")) << f;
+  for (const char* f : {"plant_flat_ground.yaml", "plant_kerb.yaml"})
+    EXPECT_NO_THROW(read_file(f, "plant")) << f;
 }
 
 TEST(PlantNodeConfig, MisspeltKeysNameTheirPath) {
-  EXPECT_EQ(error_of("plant: {robot: r, scene: s, duration: 3}").find("plant.yaml: plant.duration: unknown key"), 0u);
+  EXPECT_EQ(error_of("plant: {robot: r, scene: s, duration: 3}")
+                .find("plant.yaml: plant.duration: unknown key"),
+            0u);
   // A hold section has no scene.
-  EXPECT_EQ(error_of("hold: {robot: r, scene: s}", "hold").find("plant.yaml: hold.scene: unknown key"), 0u);
+  EXPECT_EQ(
+      error_of("hold: {robot: r, scene: s}", "hold").find("plant.yaml: hold.scene: unknown key"),
+      0u);
   // A misspelt push field is reported as such, not as the missing force_n.
-  EXPECT_EQ(error_of("plant: {robot: r, scene: s, pushes: [{link: W, start_s: 0, duration_s: 1, force: [1, 0, 0]}]}")
+  EXPECT_EQ(error_of("plant: {robot: r, scene: s, pushes: [{link: W, start_s: 0, duration_s: 1, "
+                     "force: [1, 0, 0]}]}")
                 .find("plant.yaml: plant.pushes[0].force: unknown key"),
             0u);
   EXPECT_EQ(error_of("plant: {robot: r, scene: s, pushes: [{link: W, start_s: 0, duration_s: 1}]}"),
@@ -75,12 +83,16 @@ TEST(PlantNodeConfig, NonFiniteAndOutOfRangeValuesAreErrors) {
             "plant.yaml: plant.torque_timeout_s: '.nan': expected > 0");
   EXPECT_EQ(error_of("plant: {robot: r, scene: s, record_every: 0}"),
             "plant.yaml: plant.record_every: '0': expected >= 1");
-  EXPECT_EQ(error_of("plant: {robot: r, scene: s, pushes: [{link: W, start_s: -1, duration_s: 1, force_n: [1, 0, 0]}]}")
+  EXPECT_EQ(error_of("plant: {robot: r, scene: s, pushes: [{link: W, start_s: -1, duration_s: 1, "
+                     "force_n: [1, 0, 0]}]}")
                 .find("plant.yaml: plant.pushes[0]"),
             0u);
-  EXPECT_EQ(error_of("plant: {robot: r, scene: s, pushes: [{link: W, start_s: 0, duration_s: 1, force_n: [1, 0]}]}"),
-            "plant.yaml: plant.pushes[0].force_n: expected a sequence of 3 numbers, got 2 elements");
-  EXPECT_EQ(error_of("hold: {robot: r, kp_max: 0}", "hold"), "plant.yaml: hold.kp_max: '0': expected > 0");
+  EXPECT_EQ(
+      error_of("plant: {robot: r, scene: s, pushes: [{link: W, start_s: 0, duration_s: 1, force_n: "
+               "[1, 0]}]}"),
+      "plant.yaml: plant.pushes[0].force_n: expected a sequence of 3 numbers, got 2 elements");
+  EXPECT_EQ(error_of("hold: {robot: r, kp_max: 0}", "hold"),
+            "plant.yaml: hold.kp_max: '0': expected > 0");
 }
 
 TEST(PlantNodeConfig, TheDumpReadsBackToTheSameConfiguration) {

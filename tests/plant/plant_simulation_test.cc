@@ -3,10 +3,10 @@
 
 #include "plant/plant_simulation.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "plant_fixtures.h"
 #include "support/shared_data.h"
@@ -65,7 +65,8 @@ EnergyRun energy_drift(const robot::RobotModel& model, const Eigen::Vector3d& gr
     EXPECT_EQ(sim.step(zero), StepStatus::Ok);
     const double e = sim.robot().kinetic_energy() + sim.robot().potential_energy();
     run.max_error = std::max(run.max_error, std::abs(e - e0));
-    run.max_speed_z = std::max(run.max_speed_z, std::abs(sim.state().robot.base_linear_velocity.z()));
+    run.max_speed_z =
+        std::max(run.max_speed_z, std::abs(sim.state().robot.base_linear_velocity.z()));
   }
   return run;
 }
@@ -92,10 +93,10 @@ TEST(PlantSimulationTest, EnergyIsConservedFreeFloatingWithAndWithoutGravity) {
 // Runs the standing controller on a plant; returns the max base displacement from the start.
 struct StandResult {
   double max_base_drift = 0.0;
-  double max_tilt = 0.0;       // rad
+  double max_tilt = 0.0;  // rad
   double max_penetration = 0.0;
-  double final_normal = 0.0;   // N, mean over the last 0.5 s
-  double final_speed = 0.0;    // |nu| at the end
+  double final_normal = 0.0;  // N, mean over the last 0.5 s
+  double final_speed = 0.0;   // |nu| at the end
   bool all_ok = true;
 };
 

@@ -18,40 +18,40 @@ ReferenceDynamics::ReferenceDynamics(const robot::RobotModel& model, bool lock_m
   std::map<std::string, std::vector<const JointInfo*>> children;
   for (const JointInfo& j : model.joints) children[j.parent_link].push_back(&j);
 
-  std::function<void(const std::string&, int, const JointInfo*)> add =
-      [&](const std::string& name, int parent, const JointInfo* joint) {
-        Link link;
-        link.parent = parent;
-        link.joint = joint;
-        if (joint && joint->type != JointInfo::Type::Fixed) {
-          if (joint->mimic) {
-            link.actuated = actuated.at(joint->mimic->joint);
-            link.multiplier = joint->mimic->multiplier;
-            link.offset = joint->mimic->offset;
-            link.moving = !lock_mimic;
-          } else {
-            link.actuated = actuated.at(joint->name);
-            link.moving = true;
-          }
-        }
-        const auto ulink = model.urdf->getLink(name);
-        if (ulink->inertial) {
-          const urdf::Inertial& in = *ulink->inertial;
-          double x, y, z, w;
-          in.origin.rotation.getQuaternion(x, y, z, w);
-          const Eigen::Matrix3d R = Eigen::Quaterniond(w, x, y, z).toRotationMatrix();
-          Eigen::Matrix3d I;
-          I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-          link.mass = in.mass;
-          link.com = Eigen::Vector3d(in.origin.position.x, in.origin.position.y,
-                                     in.origin.position.z);
-          link.inertia = R * I * R.transpose();
-        }
-        links_.push_back(link);
-        names_.push_back(name);
-        const int self = static_cast<int>(links_.size()) - 1;
-        for (const JointInfo* j : children[name]) add(j->child_link, self, j);
-      };
+  std::function<void(const std::string&, int, const JointInfo*)> add = [&](const std::string& name,
+                                                                           int parent,
+                                                                           const JointInfo* joint) {
+    Link link;
+    link.parent = parent;
+    link.joint = joint;
+    if (joint && joint->type != JointInfo::Type::Fixed) {
+      if (joint->mimic) {
+        link.actuated = actuated.at(joint->mimic->joint);
+        link.multiplier = joint->mimic->multiplier;
+        link.offset = joint->mimic->offset;
+        link.moving = !lock_mimic;
+      } else {
+        link.actuated = actuated.at(joint->name);
+        link.moving = true;
+      }
+    }
+    const auto ulink = model.urdf->getLink(name);
+    if (ulink->inertial) {
+      const urdf::Inertial& in = *ulink->inertial;
+      double x, y, z, w;
+      in.origin.rotation.getQuaternion(x, y, z, w);
+      const Eigen::Matrix3d R = Eigen::Quaterniond(w, x, y, z).toRotationMatrix();
+      Eigen::Matrix3d I;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      link.mass = in.mass;
+      link.com = Eigen::Vector3d(in.origin.position.x, in.origin.position.y, in.origin.position.z);
+      link.inertia = R * I * R.transpose();
+    }
+    links_.push_back(link);
+    names_.push_back(name);
+    const int self = static_cast<int>(links_.size()) - 1;
+    for (const JointInfo* j : children[name]) add(j->child_link, self, j);
+  };
   add(model.root_link(), -1, nullptr);
 }
 
@@ -61,7 +61,8 @@ double ReferenceDynamics::total_mass() const {
   return m;
 }
 
-ReferenceDynamics::Kinematics ReferenceDynamics::forward(const dynamics::FloatingBaseState& s) const {
+ReferenceDynamics::Kinematics ReferenceDynamics::forward(
+    const dynamics::FloatingBaseState& s) const {
   Kinematics k;
   k.R.resize(links_.size());
   k.o.resize(links_.size());
@@ -74,8 +75,8 @@ ReferenceDynamics::Kinematics ReferenceDynamics::forward(const dynamics::Floatin
     }
     const JointInfo& j = *l.joint;
     double q = 0.0;
-    if (l.actuated >= 0) q = l.moving ? l.multiplier * s.joint_positions[l.actuated] + l.offset
-                                      : l.offset;
+    if (l.actuated >= 0)
+      q = l.moving ? l.multiplier * s.joint_positions[l.actuated] + l.offset : l.offset;
     Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
     if (j.type == JointInfo::Type::Prismatic) {
       motion.translation() = j.axis * q;
@@ -89,7 +90,8 @@ ReferenceDynamics::Kinematics ReferenceDynamics::forward(const dynamics::Floatin
   return k;
 }
 
-std::vector<Eigen::Isometry3d> ReferenceDynamics::link_poses(const dynamics::FloatingBaseState& s) const {
+std::vector<Eigen::Isometry3d> ReferenceDynamics::link_poses(
+    const dynamics::FloatingBaseState& s) const {
   const Kinematics k = forward(s);
   std::vector<Eigen::Isometry3d> out(links_.size(), Eigen::Isometry3d::Identity());
   for (std::size_t i = 0; i < links_.size(); ++i) {
@@ -162,8 +164,8 @@ Eigen::VectorXd ReferenceDynamics::inverse_dynamics(const dynamics::FloatingBase
       continue;
     }
     if (l.moving) {
-      const double t = l.joint->type == JointInfo::Type::Prismatic ? axis[ii].dot(f[ii])
-                                                                   : axis[ii].dot(n[ii]);
+      const double t =
+          l.joint->type == JointInfo::Type::Prismatic ? axis[ii].dot(f[ii]) : axis[ii].dot(n[ii]);
       tau[6 + l.actuated] += l.multiplier * t;
     }
     const int p = l.parent;

@@ -3,10 +3,9 @@
 // URDF link tree of a RobotModel, in the world frame, every URDF link a separate body (nothing is
 // merged), mimic joints expanded by hand. Shares no code with the Simbody model builder.
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "dynamics/floating_base_state.h"
 #include "robot/robot_model.h"
@@ -20,7 +19,8 @@ class ReferenceDynamics {
 
   /// Generalized forces M nudot + h for a wire-order state and acceleration (6 + n), with the
   /// gravity vector g (world, m/s²).
-  Eigen::VectorXd inverse_dynamics(const dynamics::FloatingBaseState& state, const Eigen::VectorXd& nudot,
+  Eigen::VectorXd inverse_dynamics(const dynamics::FloatingBaseState& state,
+                                   const Eigen::VectorXd& nudot,
                                    const Eigen::Vector3d& gravity) const;
   /// Mass matrix by columns of inverse dynamics at zero velocity and zero gravity.
   Eigen::MatrixXd mass_matrix(const dynamics::FloatingBaseState& state) const;
@@ -35,8 +35,8 @@ class ReferenceDynamics {
   struct Link {
     int parent = -1;
     const robot::JointInfo* joint = nullptr;
-    int actuated = -1;       // index of the joint (or of its master when mimic)
-    double multiplier = 1.0; // mimic
+    int actuated = -1;        // index of the joint (or of its master when mimic)
+    double multiplier = 1.0;  // mimic
     double offset = 0.0;
     bool moving = false;
     double mass = 0.0;

@@ -3,16 +3,16 @@
 
 #include "dynamics/simbody_robot.h"
 
+#include <gtest/gtest.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
-#include <urdf_parser/urdf_parser.h>
 
 #include "plant_fixtures.h"
 #include "reference_dynamics.h"
@@ -28,7 +28,8 @@ double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 // M, h, g and inverse dynamics of the Simbody model against the reference at random states.
-void check_against_reference(const robot::RobotModel& model, dynamics::MimicMode mode, int expected_nv) {
+void check_against_reference(const robot::RobotModel& model, dynamics::MimicMode mode,
+                             int expected_nv) {
   dynamics::SimbodyRobotOptions options;
   options.mimic_mode = mode;
   dynamics::SimbodyRobot robot(model, options);
@@ -110,7 +111,9 @@ TEST(SimbodyRobotTest, Jvrc1MergesMasslessFixedLinksIntoTheirParents) {
   EXPECT_EQ(robot.num_joints(), 34);
   EXPECT_TRUE(robot.has_constraints());
   // The massless root and the sensor links ride on their parents' bodies.
-  const auto body_of = [&](const char* link) { return robot.link_frame(robot.link_index(link)).body; };
+  const auto body_of = [&](const char* link) {
+    return robot.link_frame(robot.link_index(link)).body;
+  };
   EXPECT_EQ(body_of("base_link"), body_of("PELVIS_S"));
   EXPECT_EQ(body_of("gsensor"), body_of("PELVIS_S"));
   EXPECT_EQ(body_of("r_wrist"), body_of("R_WRIST_Y_S"));
@@ -297,14 +300,16 @@ TEST(SimbodyRobotTest, BadInertiaAndEffortAndOptionsAreErrorsNamingThem) {
       "<robot name='ze'>" + link("base") + link("arm") +
       "<joint name='shoulder' type='revolute'><parent link='base'/><child link='arm'/>"
       "<axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='0' velocity='1'/></joint></robot>";
-  const std::string msg2 = expect_error(
-      [&] { dynamics::SimbodyRobot r(robot::load_robot_urdf(write_file("ze.urdf", zero_effort))); });
+  const std::string msg2 = expect_error([&] {
+    dynamics::SimbodyRobot r(robot::load_robot_urdf(write_file("ze.urdf", zero_effort)));
+  });
   EXPECT_NE(msg2.find("'shoulder'"), std::string::npos) << msg2;
   EXPECT_NE(msg2.find("effort"), std::string::npos) << msg2;
 
   dynamics::SimbodyRobotOptions options;
   options.time_step = 0.0;
-  const std::string msg3 = expect_error([&] { dynamics::SimbodyRobot r(test::hrp2_model(), options); });
+  const std::string msg3 =
+      expect_error([&] { dynamics::SimbodyRobot r(test::hrp2_model(), options); });
   EXPECT_NE(msg3.find("time_step"), std::string::npos) << msg3;
 
   // A damping far too high for the explicit 1-ms step.
@@ -313,8 +318,8 @@ TEST(SimbodyRobotTest, BadInertiaAndEffortAndOptionsAreErrorsNamingThem) {
       "<joint name='elbow' type='revolute'><parent link='base'/><child link='arm'/>"
       "<origin xyz='0 0 0'/><axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='10' "
       "velocity='1'/><dynamics damping='1000'/></joint></robot>";
-  const std::string msg4 =
-      expect_error([&] { dynamics::SimbodyRobot r(robot::load_robot_urdf(write_file("sd.urdf", stiff))); });
+  const std::string msg4 = expect_error(
+      [&] { dynamics::SimbodyRobot r(robot::load_robot_urdf(write_file("sd.urdf", stiff))); });
   EXPECT_NE(msg4.find("'elbow'"), std::string::npos) << msg4;
   EXPECT_NE(msg4.find("damping"), std::string::npos) << msg4;
 }
@@ -345,7 +350,8 @@ void check_jacobian_rows(const robot::RobotModel& model, const std::vector<std::
       const double scale = expected.cwiseAbs().maxCoeff();
       ASSERT_GT(scale, 0.0) << link;
       robot.frame_jacobian_row(l, point, d, row);
-      EXPECT_LT((row - expected).cwiseAbs().maxCoeff(), 1e-12 * scale) << link << " trial " << trial;
+      EXPECT_LT((row - expected).cwiseAbs().maxCoeff(), 1e-12 * scale)
+          << link << " trial " << trial;
       rows.setConstant(7.0);
       robot.frame_jacobian_row(l, point, d, rows.row(1));
       EXPECT_LT((rows.row(1) - expected).cwiseAbs().maxCoeff(), 1e-12 * scale) << link;
@@ -357,7 +363,8 @@ void check_jacobian_rows(const robot::RobotModel& model, const std::vector<std::
       // A second call on another link sees no force left over from the first.
       robot.frame_jacobian_row(robot.link_index(links.front()), point, d, row);
       robot.frame_jacobian(robot.link_index(links.front()), point, J);
-      EXPECT_LT((row - d.transpose() * J.topRows<3>()).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + scale));
+      EXPECT_LT((row - d.transpose() * J.topRows<3>()).cwiseAbs().maxCoeff(),
+                1e-12 * (1.0 + scale));
     }
   }
   Eigen::RowVectorXd wrong(nv - 1);
@@ -378,7 +385,8 @@ TEST(SimbodyRobotTest, JacobianRowEqualsTheDirectionTimesTheLinearJacobian) {
 TEST(SimbodyRobotTest, JacobianRowWithCoupledMimicJoints) {
   const auto model = test::jvrc1_model();
   if (!model) GTEST_SKIP() << "shared data missing: models/jvrc1 (set MINDSTEP_SHARED_DIR)";
-  check_jacobian_rows(*model, dynamics::SimbodyRobot(*model).link_names());  // mimic-driven links included
+  check_jacobian_rows(*model,
+                      dynamics::SimbodyRobot(*model).link_names());  // mimic-driven links included
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 #include "qp/dense_kernels.h"
 
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Core>
-#include <gtest/gtest.h>
+#include <random>
 
 namespace mindstep::qp {
 namespace {
@@ -31,7 +31,8 @@ TEST(DenseKernels, MatchEigenOnStridedBlocks) {
 
       Eigen::VectorXd y(cols);
       kernels::gemv_t(rows, cols, storage.data(), lda, x_rows.data(), y.data());
-      EXPECT_LE((y - A.transpose() * x_rows).lpNorm<Eigen::Infinity>(), 1e-13) << rows << "x" << cols;
+      EXPECT_LE((y - A.transpose() * x_rows).lpNorm<Eigen::Infinity>(), 1e-13)
+          << rows << "x" << cols;
 
       Eigen::VectorXd z = Eigen::VectorXd::Constant(rows, 7.0);  // must be overwritten
       kernels::gemv_n(rows, cols, storage.data(), lda, x_cols.data(), z.data());
@@ -51,7 +52,8 @@ TEST(DenseKernels, RotationIsOrthogonal) {
   const Eigen::MatrixXd ab = random_matrix(rng, 37, 2);
   Eigen::MatrixXd rotated = ab;
   const double angle = 0.7;
-  kernels::rotate(37, rotated.col(0).data(), rotated.col(1).data(), std::cos(angle), std::sin(angle));
+  kernels::rotate(37, rotated.col(0).data(), rotated.col(1).data(), std::cos(angle),
+                  std::sin(angle));
   Eigen::Matrix2d G;
   G << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
   EXPECT_LE((rotated - ab * G).lpNorm<Eigen::Infinity>(), 1e-15);

@@ -1,15 +1,15 @@
 #include "qp/dense_qp_solver.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "qp_test_problems.h"
 #include "reference_qp_solvers.h"
@@ -29,9 +29,9 @@ QpDimensions dims_for(const DenseQp& qp) {
 }
 
 void expect_kkt(const DenseQp& qp, const QpResult& r, double tol) {
-  const test::KktResiduals k = test::kkt_residuals(qp, r.x(), r.lambda_eq(), r.lambda_in(),
-                                                   qp.x_lower.size() ? Eigen::VectorXd(r.lambda_bound())
-                                                                     : Eigen::VectorXd());
+  const test::KktResiduals k = test::kkt_residuals(
+      qp, r.x(), r.lambda_eq(), r.lambda_in(),
+      qp.x_lower.size() ? Eigen::VectorXd(r.lambda_bound()) : Eigen::VectorXd());
   const double scale = 1.0 + qp.g.lpNorm<Eigen::Infinity>();
   EXPECT_LE(k.stationarity, tol * scale);
   EXPECT_LE(k.primal, tol);
@@ -47,11 +47,13 @@ void expect_active_set_consistent(const DenseQp& qp, const QpResult& r) {
   for (const ConstraintRef& c : r.active_set()) {
     if (c.kind == ConstraintKind::kInequality) {
       listed_in[c.index] = 1.0;
-      const double target = c.side == ConstraintSide::kLower ? qp.c_lower[c.index] : qp.c_upper[c.index];
+      const double target =
+          c.side == ConstraintSide::kLower ? qp.c_lower[c.index] : qp.c_upper[c.index];
       EXPECT_NEAR(qp.C.row(c.index).dot(r.x()), target, 1e-8);
     } else if (c.kind == ConstraintKind::kBound) {
       listed_bound[c.index] = 1.0;
-      const double target = c.side == ConstraintSide::kLower ? qp.x_lower[c.index] : qp.x_upper[c.index];
+      const double target =
+          c.side == ConstraintSide::kLower ? qp.x_lower[c.index] : qp.x_upper[c.index];
       EXPECT_NEAR(r.x()[c.index], target, 1e-8);
     }
   }
@@ -103,7 +105,9 @@ TEST(DenseQpSolver, ReferenceSolversAgreeOnSmallProblems) {
   std::mt19937 rng(3);
   int compared = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    RandomQpShape shape{.n = 2 + trial % 4, .m_eq = trial % 3 == 0 ? 1 : 0, .m_in = 2 + trial % 5,
+    RandomQpShape shape{.n = 2 + trial % 4,
+                        .m_eq = trial % 3 == 0 ? 1 : 0,
+                        .m_in = 2 + trial % 5,
                         .bounds = trial % 2 == 0};
     if (shape.bounds) shape.m_in = std::min(shape.m_in, 3);
     const DenseQp qp = test::random_feasible_qp(rng, shape);
@@ -121,8 +125,10 @@ TEST(DenseQpSolver, SmallRandomProblemsMatchActiveSetEnumeration) {
   std::mt19937 rng(4);
   int with_active = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    RandomQpShape shape{.n = 2 + trial % 5, .m_eq = trial % 4 == 0 ? 1 + trial % 2 : 0,
-                        .m_in = 1 + trial % 7, .bounds = trial % 3 == 0};
+    RandomQpShape shape{.n = 2 + trial % 5,
+                        .m_eq = trial % 4 == 0 ? 1 + trial % 2 : 0,
+                        .m_in = 1 + trial % 7,
+                        .bounds = trial % 3 == 0};
     if (shape.bounds) shape.m_in = std::min(shape.m_in, 3);
     shape.m_eq = std::min(shape.m_eq, shape.n - 1);
     const DenseQp qp = test::random_feasible_qp(rng, shape);
@@ -163,8 +169,8 @@ TEST(DenseQpSolver, WholeBodySizedProblemsSatisfyKktAndMatchInteriorPoint) {
     EXPECT_GT(r.active_set().size(), static_cast<std::size_t>(shape.m_eq)) << "trial " << trial;
     std::cout << "n=" << shape.n << " m_eq=" << shape.m_eq << " m_in=" << shape.m_in
               << " bounds=" << shape.bounds << ": " << r.iterations() << " iterations, "
-              << r.active_set().size() << " active, |x-x_ipm|="
-              << (r.x() - reference->x).lpNorm<Eigen::Infinity>() << "\n";
+              << r.active_set().size()
+              << " active, |x-x_ipm|=" << (r.x() - reference->x).lpNorm<Eigen::Infinity>() << "\n";
   }
 }
 
@@ -204,7 +210,8 @@ TEST(DenseQpSolver, RedundantEqualitiesAreSkippedWhenConsistent) {
   EXPECT_LE((r.x() - expected).lpNorm<Eigen::Infinity>(), 1e-9);
   expect_kkt(qp, r, 1e-9);
   int listed_equalities = 0;
-  for (const ConstraintRef& c : r.active_set()) listed_equalities += c.kind == ConstraintKind::kEquality;
+  for (const ConstraintRef& c : r.active_set())
+    listed_equalities += c.kind == ConstraintKind::kEquality;
   EXPECT_EQ(listed_equalities, 5);
 }
 
@@ -251,8 +258,8 @@ TEST(DenseQpSolver, RandomProblemsWithManyWeaklyActiveRows) {
   // weakly active; the solver must still satisfy the KKT conditions.
   std::mt19937 rng(9);
   for (int trial = 0; trial < 20; ++trial) {
-    DenseQp qp = test::random_feasible_qp(rng, RandomQpShape{.n = 12, .m_eq = 2, .m_in = 15,
-                                                             .zero_slack_probability = 0.5});
+    DenseQp qp = test::random_feasible_qp(
+        rng, RandomQpShape{.n = 12, .m_eq = 2, .m_in = 15, .zero_slack_probability = 0.5});
     DenseQpSolver solver(dims_for(qp));
     const Eigen::VectorXd first = solver.solve(qp.view()).x();
     ASSERT_EQ(solver.result().status(), QpStatus::kOptimal);
@@ -281,7 +288,8 @@ TEST(DenseQpSolver, ContradictoryBoundsAreInfeasible) {
   EXPECT_EQ(r.blocking_constraint().kind, ConstraintKind::kInequality);
   EXPECT_EQ(r.blocking_constraint().index, 1);
 
-  DenseQp bounded = test::unconstrained_qp(Eigen::MatrixXd::Identity(3, 3), Eigen::Vector3d(1, 2, 3));
+  DenseQp bounded =
+      test::unconstrained_qp(Eigen::MatrixXd::Identity(3, 3), Eigen::Vector3d(1, 2, 3));
   bounded.x_lower = Eigen::Vector3d(0, 0, 5);
   bounded.x_upper = Eigen::Vector3d(1, 1, 4);
   DenseQpSolver bounded_solver(dims_for(bounded));
@@ -347,7 +355,8 @@ TEST(DenseQpSolver, IndefiniteHessianIsReported) {
   EXPECT_EQ(r.status(), QpStatus::kNotPositiveDefinite);
   EXPECT_NE(r.message().find("pivot 2"), std::string_view::npos) << r.message();
   // A positive definite H afterwards works (the failed factor is not reused).
-  const DenseQp good = test::unconstrained_qp(Eigen::Matrix3d::Identity(), Eigen::Vector3d(1, 1, 1));
+  const DenseQp good =
+      test::unconstrained_qp(Eigen::Matrix3d::Identity(), Eigen::Vector3d(1, 1, 1));
   EXPECT_EQ(solver.solve(good.view()).status(), QpStatus::kOptimal);
   EXPECT_FALSE(solver.result().factorization_reused());
 }
@@ -358,15 +367,26 @@ TEST(DenseQpSolver, InvalidInputNamesBothSizes) {
   DenseQpSolver solver(dims_for(qp));
 
   const Eigen::VectorXd short_g = qp.g.head(5);
-  const QpResult& r1 = solver.solve(QpProblem{.H = qp.H, .g = short_g, .A_eq = qp.A_eq,
-                                              .b_eq = qp.b_eq, .C = qp.C, .c_lower = qp.c_lower,
+  const QpResult& r1 = solver.solve(QpProblem{.H = qp.H,
+                                              .g = short_g,
+                                              .A_eq = qp.A_eq,
+                                              .b_eq = qp.b_eq,
+                                              .C = qp.C,
+                                              .c_lower = qp.c_lower,
                                               .c_upper = qp.c_upper});
   EXPECT_EQ(r1.status(), QpStatus::kInvalidInput);
-  EXPECT_NE(r1.message().find("g has 5 entries, expected 6"), std::string_view::npos) << r1.message();
+  EXPECT_NE(r1.message().find("g has 5 entries, expected 6"), std::string_view::npos)
+      << r1.message();
 
   const Eigen::VectorXd short_b = qp.b_eq.head(1);
-  EXPECT_EQ(solver.solve(QpProblem{.H = qp.H, .g = qp.g, .A_eq = qp.A_eq, .b_eq = short_b,
-                                   .C = qp.C, .c_lower = qp.c_lower, .c_upper = qp.c_upper})
+  EXPECT_EQ(solver
+                .solve(QpProblem{.H = qp.H,
+                                 .g = qp.g,
+                                 .A_eq = qp.A_eq,
+                                 .b_eq = short_b,
+                                 .C = qp.C,
+                                 .c_lower = qp.c_lower,
+                                 .c_upper = qp.c_upper})
                 .status(),
             QpStatus::kInvalidInput);
   EXPECT_NE(solver.result().message().find("b_eq has 1 entries, A_eq has 2 rows"),
@@ -376,8 +396,9 @@ TEST(DenseQpSolver, InvalidInputNamesBothSizes) {
   DenseQp too_many = qp;
   test::add_inequality(&too_many, Eigen::RowVectorXd::Ones(6), 0.0, 1.0);
   EXPECT_EQ(solver.solve(too_many.view()).status(), QpStatus::kInvalidInput);
-  EXPECT_NE(solver.result().message().find("C has 5 rows, more than QpDimensions.max_inequalities = 4"),
-            std::string_view::npos)
+  EXPECT_NE(
+      solver.result().message().find("C has 5 rows, more than QpDimensions.max_inequalities = 4"),
+      std::string_view::npos)
       << solver.result().message();
 
   DenseQp nan_qp = qp;
@@ -414,10 +435,12 @@ TEST(DenseQpSolver, ConstructionRejectsBadSettings) {
 
 TEST(DenseQpSolver, FewerRowsThanTheMaximumAndChangingCounts) {
   std::mt19937 rng(13);
-  DenseQpSolver solver(QpDimensions{.num_variables = 30, .max_equalities = 10, .max_inequalities = 60});
+  DenseQpSolver solver(
+      QpDimensions{.num_variables = 30, .max_equalities = 10, .max_inequalities = 60});
   for (int trial = 0; trial < 10; ++trial) {
     const DenseQp qp = test::random_feasible_qp(
-        rng, RandomQpShape{.n = 30, .m_eq = trial % 11, .m_in = 60 - 5 * trial, .bounds = trial % 2 == 1});
+        rng, RandomQpShape{
+                 .n = 30, .m_eq = trial % 11, .m_in = 60 - 5 * trial, .bounds = trial % 2 == 1});
     const QpResult& r = solver.solve(qp.view());
     ASSERT_EQ(r.status(), QpStatus::kOptimal) << r.message();
     EXPECT_EQ(r.lambda_eq().size(), qp.A_eq.rows());
@@ -432,8 +455,8 @@ TEST(DenseQpSolver, FewerRowsThanTheMaximumAndChangingCounts) {
 // A sequence of slowly varying whole-body-sized problems (a controller's consecutive ticks): the
 // matrices drift, and a drifting feasible point keeps every tick feasible.
 std::vector<DenseQp> slowly_varying_sequence(std::mt19937& rng, int ticks, bool vary_hessian) {
-  const RandomQpShape shape{.n = 60, .m_eq = 36, .m_in = 100, .bounds = true,
-                            .target_offset = 0.3, .max_slack = 5.0};
+  const RandomQpShape shape{
+      .n = 60, .m_eq = 36, .m_in = 100, .bounds = true, .target_offset = 0.3, .max_slack = 5.0};
   const DenseQp base = test::random_feasible_qp(rng, shape);
   const Eigen::VectorXd& x0 = base.feasible_point;
   std::vector<DenseQp> sequence;
@@ -487,10 +510,10 @@ TEST(DenseQpSolver, WarmStartMatchesColdStartWithFewerIterations) {
       reused += rw.factorization_reused() ? 1 : 0;
       EXPECT_FALSE(rc.factorization_reused());
     }
-    std::cout << (vary_hessian ? "H varying" : "H constant") << ": over "
-              << sequence.size() - 1 << " warm ticks, warm " << warm_iterations
-              << " iterations (" << kept << " constraints kept from the previous tick), cold "
-              << cold_iterations << " iterations; factor reused " << reused << " times\n";
+    std::cout << (vary_hessian ? "H varying" : "H constant") << ": over " << sequence.size() - 1
+              << " warm ticks, warm " << warm_iterations << " iterations (" << kept
+              << " constraints kept from the previous tick), cold " << cold_iterations
+              << " iterations; factor reused " << reused << " times\n";
     EXPECT_LT(warm_iterations * 3, cold_iterations);
     EXPECT_EQ(reused, vary_hessian ? 0 : static_cast<int>(sequence.size()) - 1);
     ::testing::Test::RecordProperty(vary_hessian ? "warm_iterations_h_varying" : "warm_iterations",
@@ -503,13 +526,16 @@ TEST(DenseQpSolver, WarmStartMatchesColdStartWithFewerIterations) {
 TEST(DenseQpSolver, WarmStartSurvivesChangedConstraintSets) {
   // The previous active set refers to rows that vanish, turn one-sided or become redundant.
   std::mt19937 rng(15);
-  DenseQpSolver warm(QpDimensions{.num_variables = 25, .max_equalities = 5, .max_inequalities = 80});
+  DenseQpSolver warm(
+      QpDimensions{.num_variables = 25, .max_equalities = 5, .max_inequalities = 80});
   DenseQpSolver cold(QpDimensions{.num_variables = 25, .max_equalities = 5, .max_inequalities = 80},
                      QpSettings{.warm_start = false});
   for (int trial = 0; trial < 30; ++trial) {
-    DenseQp qp = test::random_feasible_qp(
-        rng, RandomQpShape{.n = 25, .m_eq = trial % 6, .m_in = 80 - 2 * (trial % 20),
-                           .bounds = trial % 3 != 0, .target_offset = 0.5});
+    DenseQp qp = test::random_feasible_qp(rng, RandomQpShape{.n = 25,
+                                                             .m_eq = trial % 6,
+                                                             .m_in = 80 - 2 * (trial % 20),
+                                                             .bounds = trial % 3 != 0,
+                                                             .target_offset = 0.5});
     if (trial % 4 == 1) qp.c_upper.setConstant(kInf);
     const QpResult& rw = warm.solve(qp.view());
     const QpResult& rc = cold.solve(qp.view());

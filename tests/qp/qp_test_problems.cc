@@ -118,10 +118,12 @@ KktResiduals kkt_residuals(const DenseQp& qp, const Eigen::VectorXd& x,
     k.primal = std::max({k.primal, lower - value, value - upper});
     if (lambda > 0.0) {
       k.dual = std::max(k.dual, std::isfinite(lower) ? 0.0 : lambda);
-      if (std::isfinite(lower)) k.complementarity = std::max(k.complementarity, lambda * std::abs(value - lower));
+      if (std::isfinite(lower))
+        k.complementarity = std::max(k.complementarity, lambda * std::abs(value - lower));
     } else if (lambda < 0.0) {
       k.dual = std::max(k.dual, std::isfinite(upper) ? 0.0 : -lambda);
-      if (std::isfinite(upper)) k.complementarity = std::max(k.complementarity, -lambda * std::abs(upper - value));
+      if (std::isfinite(upper))
+        k.complementarity = std::max(k.complementarity, -lambda * std::abs(upper - value));
     }
   };
   if (qp.A_eq.rows() > 0) {

@@ -2,9 +2,8 @@
 // Owning QP instances for the tests: seeded random generators of feasible problems and the KKT
 // residuals of a candidate primal-dual pair, computed independently of the solver.
 
-#include <random>
-
 #include <Eigen/Core>
+#include <random>
 
 #include "qp/qp_types.h"
 
@@ -45,9 +44,9 @@ struct RandomQpShape {
   /// The unconstrained minimum is x0 + target_offset·N(0, I), x0 the feasible point: larger →
   /// more constraints active at the optimum.
   double target_offset = 1.0;
-  double hessian_ridge = 0.1;    ///< H = MᵀM/n + ridge·I
+  double hessian_ridge = 0.1;           ///< H = MᵀM/n + ridge·I
   double zero_slack_probability = 0.1;  ///< rows that pass exactly through the feasible x0
-  double max_slack = 2.0;  ///< other rows leave x0 a slack uniform in [0, max_slack]
+  double max_slack = 2.0;               ///< other rows leave x0 a slack uniform in [0, max_slack]
 };
 
 /// A random strictly convex QP that is feasible by construction (a random x0 satisfies every

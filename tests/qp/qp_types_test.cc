@@ -1,8 +1,8 @@
 #include "qp/qp_types.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace mindstep::qp {
 namespace {

@@ -1,19 +1,19 @@
 #include "reference_qp_solvers.h"
 
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
-
-#include <Eigen/LU>
-#include <Eigen/QR>
 
 namespace mindstep::qp::test {
 namespace {
 
 Eigen::MatrixXd stack_rows(const std::vector<Eigen::VectorXd>& rows, int n) {
   Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), n);
-  for (std::size_t k = 0; k < rows.size(); ++k) m.row(static_cast<Eigen::Index>(k)) = rows[k].transpose();
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    m.row(static_cast<Eigen::Index>(k)) = rows[k].transpose();
   return m;
 }
 
@@ -49,9 +49,11 @@ void one_sided_form(const DenseQp& qp, Eigen::MatrixXd* G, Eigen::VectorXd* h,
       row_of_side->push_back(row);
     }
   };
-  for (int i = 0; i < qp.C.rows(); ++i) add(qp.C.row(i).transpose(), qp.c_lower[i], qp.c_upper[i], i);
+  for (int i = 0; i < qp.C.rows(); ++i)
+    add(qp.C.row(i).transpose(), qp.c_lower[i], qp.c_upper[i], i);
   for (int i = 0; i < qp.x_lower.size(); ++i) {
-    add(Eigen::VectorXd::Unit(n, i), qp.x_lower[i], qp.x_upper[i], static_cast<int>(qp.C.rows()) + i);
+    add(Eigen::VectorXd::Unit(n, i), qp.x_lower[i], qp.x_upper[i],
+        static_cast<int>(qp.C.rows()) + i);
   }
   *G = stack_rows(rows, n);
   *h = Eigen::Map<const Eigen::VectorXd>(rhs.data(), static_cast<Eigen::Index>(rhs.size()));
@@ -140,9 +142,9 @@ std::optional<InteriorPointSolution> solve_by_interior_point(const DenseQp& qp, 
   Eigen::VectorXd y = Eigen::VectorXd::Zero(m_eq);
   Eigen::VectorXd s = (G * x - h).cwiseMax(1.0);
   Eigen::VectorXd z = Eigen::VectorXd::Ones(m);
-  const double scale = 1.0 + std::max({qp.g.lpNorm<Eigen::Infinity>(),
-                                       m_eq > 0 ? b.lpNorm<Eigen::Infinity>() : 0.0,
-                                       m > 0 ? h.lpNorm<Eigen::Infinity>() : 0.0});
+  const double scale =
+      1.0 + std::max({qp.g.lpNorm<Eigen::Infinity>(), m_eq > 0 ? b.lpNorm<Eigen::Infinity>() : 0.0,
+                      m > 0 ? h.lpNorm<Eigen::Infinity>() : 0.0});
 
   auto max_step = [](const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
     double alpha = 1.0;
@@ -161,11 +163,10 @@ std::optional<InteriorPointSolution> solve_by_interior_point(const DenseQp& qp, 
     const Eigen::VectorXd r_p = A * x - b;
     const Eigen::VectorXd r_g = G * x - s - h;
     const double mu = m > 0 ? s.dot(z) / m : 0.0;
-    const double residual =
-        std::max({r_d.size() ? r_d.lpNorm<Eigen::Infinity>() : 0.0,
-                  r_p.size() ? r_p.lpNorm<Eigen::Infinity>() : 0.0,
-                  r_g.size() ? r_g.lpNorm<Eigen::Infinity>() : 0.0, mu}) /
-        scale;
+    const double residual = std::max({r_d.size() ? r_d.lpNorm<Eigen::Infinity>() : 0.0,
+                                      r_p.size() ? r_p.lpNorm<Eigen::Infinity>() : 0.0,
+                                      r_g.size() ? r_g.lpNorm<Eigen::Infinity>() : 0.0, mu}) /
+                            scale;
     if (residual < best.residual) {
       best = InteriorPointSolution{x, it, residual, false};
       best_s = s;

@@ -2,9 +2,8 @@
 // Independent QP solvers used only to cross-check the Goldfarb–Idnani solver: they share no code
 // and no algorithm with it.
 
-#include <optional>
-
 #include <Eigen/Core>
+#include <optional>
 
 #include "qp_test_problems.h"
 

@@ -22,8 +22,9 @@ Image pattern(int w, int h) {
   Image image(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      image.set(x, y, {static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 13),
-                       static_cast<std::uint8_t>((x + y) % 256)});
+      image.set(x, y,
+                {static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 13),
+                 static_cast<std::uint8_t>((x + y) % 256)});
     }
   }
   return image;

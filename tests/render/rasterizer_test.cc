@@ -31,7 +31,9 @@ Eigen::Isometry3d at(const Eigen::Vector3d& p) {
   return pose;
 }
 
-std::size_t covered(const Image& image) { return image.size_in_pixels() - image.count(to_rgb8(kBackground)); }
+std::size_t covered(const Image& image) {
+  return image.size_in_pixels() - image.count(to_rgb8(kBackground));
+}
 
 TEST(Rasterizer, UnitBoxSeenFrontallyCoversItsProjectedArea) {
   const Camera camera(axis_camera());
@@ -70,10 +72,12 @@ TEST(Rasterizer, OffAxisBoxLandsWhereItProjects) {
   const Eigen::Vector3d centre(6.0, -1.0, 0.8);  // right of and above the axis
   box.add_box(at(centre), {0.1, 0.1, 0.1}, {1, 1, 1});
   raster.draw(box, Light{});
-  const Eigen::Vector2d p = camera.project_camera(camera.to_camera(centre - Eigen::Vector3d(0.1, 0, 0)));
+  const Eigen::Vector2d p =
+      camera.project_camera(camera.to_camera(centre - Eigen::Vector3d(0.1, 0, 0)));
   EXPECT_GT(p.x(), 0.5 * camera.width());   // -y world is image right
   EXPECT_LT(p.y(), 0.5 * camera.height());  // +z world is image up
-  EXPECT_FALSE(raster.image().at(static_cast<int>(p.x()), static_cast<int>(p.y())) == to_rgb8(kBackground));
+  EXPECT_FALSE(raster.image().at(static_cast<int>(p.x()), static_cast<int>(p.y())) ==
+               to_rgb8(kBackground));
   EXPECT_TRUE(raster.image().at(camera.width() / 2, camera.height() / 2) == to_rgb8(kBackground));
 }
 
@@ -112,13 +116,14 @@ TEST(Rasterizer, ClipsTrianglesBehindTheCameraAtTheNearPlane) {
   raster.draw(floor, Light{});
   const Rgb8 bg = to_rgb8(kBackground);
   for (int x = 0; x < camera.width(); ++x) {
-    EXPECT_EQ(raster.image().at(x, 10), bg);                      // sky
+    EXPECT_EQ(raster.image().at(x, 10), bg);                        // sky
     EXPECT_FALSE(raster.image().at(x, camera.height() - 1) == bg);  // floor under the camera
   }
   // The bottom row looks down at angle atan((h/2 - 0.5) / f) and meets the floor at depth 1 / tan.
   const double angle = std::atan((0.5 * camera.height() - 0.5) / camera.focal_px());
   const double expected_depth = 1.0 / std::tan(angle);
-  EXPECT_NEAR(raster.depth_at(camera.width() / 2, camera.height() - 1), expected_depth, 1e-3 * expected_depth);
+  EXPECT_NEAR(raster.depth_at(camera.width() / 2, camera.height() - 1), expected_depth,
+              1e-3 * expected_depth);
 }
 
 TEST(Rasterizer, LambertShadingFollowsTheLightAngle) {

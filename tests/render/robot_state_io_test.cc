@@ -22,7 +22,8 @@ class RobotStateIo : public ::testing::Test {
     scene_ = robot::load_scene(root / "models/scenes/stair.yaml", robot_);
     tree_ = std::make_unique<robot::KinematicTree>(robot_);
     dir_ = std::filesystem::temp_directory_path() /
-           ("mindstep_render_state_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("mindstep_render_state_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::create_directories(dir_);
   }
 
@@ -33,12 +34,14 @@ class RobotStateIo : public ::testing::Test {
   }
 
   // One CSV row: t, base xyz, quaternion wxyz, joints (q_i = 0.01 * i + offset).
-  std::string row(double t, double offset, const Eigen::Quaterniond& quat = Eigen::Quaterniond::Identity()) const {
+  std::string row(double t, double offset,
+                  const Eigen::Quaterniond& quat = Eigen::Quaterniond::Identity()) const {
     std::ostringstream out;
     out.precision(17);
-    out << t << ", 0.1, 0.2, " << 0.6 + offset << ", " << quat.w() << ", " << quat.x() << ", " << quat.y() << ", "
-        << quat.z();
-    for (std::size_t i = 0; i < robot_.actuated_joints.size(); ++i) out << ", " << 0.01 * static_cast<double>(i) + offset;
+    out << t << ", 0.1, 0.2, " << 0.6 + offset << ", " << quat.w() << ", " << quat.x() << ", "
+        << quat.y() << ", " << quat.z();
+    for (std::size_t i = 0; i < robot_.actuated_joints.size(); ++i)
+      out << ", " << 0.01 * static_cast<double>(i) + offset;
     return out.str();
   }
 
@@ -75,8 +78,8 @@ TEST_F(RobotStateIo, InitialStateIsTheScenes) {
 
 TEST_F(RobotStateIo, RunCsvWithHeaderParsesEveryRow) {
   const Eigen::Quaterniond turned(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
-  const auto file = write("run.csv", header() + "\n# comment\n" + row(0.0, 0.0) + "\n\n" + row(0.01, 0.05, turned) +
-                                         "\n" + row(0.02, 0.1) + "\n");
+  const auto file = write("run.csv", header() + "\n# comment\n" + row(0.0, 0.0) + "\n\n" +
+                                         row(0.01, 0.05, turned) + "\n" + row(0.02, 0.1) + "\n");
   const std::vector<RobotState> states = load_run_csv(file, robot_);
   ASSERT_EQ(states.size(), 3u);
   EXPECT_DOUBLE_EQ(states[1].t, 0.01);
@@ -88,7 +91,8 @@ TEST_F(RobotStateIo, RunCsvWithHeaderParsesEveryRow) {
 
 TEST_F(RobotStateIo, RunCsvErrorsNameFileLineAndProblem) {
   std::string bad_header = header();
-  bad_header.replace(bad_header.find(robot_.actuated_joints[1]), robot_.actuated_joints[1].size(), "ELBOW");
+  bad_header.replace(bad_header.find(robot_.actuated_joints[1]), robot_.actuated_joints[1].size(),
+                     "ELBOW");
   expect_error(write("header.csv", bad_header + "\n" + row(0, 0) + "\n"), "column 10 is 'ELBOW'");
   expect_error(write("short.csv", row(0, 0) + "\n0, 1, 2\n"), ":2: 3 columns, expected");
   expect_error(write("quat.csv", row(0, 0, Eigen::Quaterniond(2, 0, 0, 0)) + "\n"), "norm 2");
@@ -116,7 +120,8 @@ TEST_F(RobotStateIo, StateYamlOverridesJointsOnTopOfThePosture) {
 
 TEST_F(RobotStateIo, StateYamlErrorsNameFileAndElement) {
   const RobotState fallback = initial_state(scene_, *tree_);
-  auto expect_yaml_error = [&](const std::string& name, const std::string& text, const std::string& fragment) {
+  auto expect_yaml_error = [&](const std::string& name, const std::string& text,
+                               const std::string& fragment) {
     const auto file = write(name, text);
     try {
       load_state_yaml(file, robot_, *tree_, fallback);
@@ -128,7 +133,8 @@ TEST_F(RobotStateIo, StateYamlErrorsNameFileAndElement) {
     }
   };
   expect_yaml_error("unknown_key.yaml", "base: {xyz: [0, 0, 1]}\n", "base");
-  expect_yaml_error("unknown_joint.yaml", "joints: {KNEE: 0.1}\n", "'KNEE' is not an actuated joint");
+  expect_yaml_error("unknown_joint.yaml", "joints: {KNEE: 0.1}\n",
+                    "'KNEE' is not an actuated joint");
   expect_yaml_error("limit.yaml", "joints: {LLEG_JOINT3: 3.0}\n", "joints.LLEG_JOINT3");
   expect_yaml_error("partial.yaml", "posture: {LLEG_JOINT3: 0.5}\n", "missing actuated joint");
   expect_yaml_error("name.yaml", "posture: kneeling\n", "unknown posture 'kneeling'");

@@ -42,7 +42,8 @@ RenderOptions plain_options(const CameraConfig& camera) {
 
 // The flat colour the rasterizer gives a face with this outward normal (two-sided: the normal is
 // turned toward the camera).
-Rgb8 shaded(const Eigen::Vector3d& rgb, Eigen::Vector3d normal, const Light& light, const Eigen::Vector3d& to_eye) {
+Rgb8 shaded(const Eigen::Vector3d& rgb, Eigen::Vector3d normal, const Light& light,
+            const Eigen::Vector3d& to_eye) {
   if (normal.dot(to_eye) < 0.0) normal = -normal;
   const double lambert = std::max(0.0, -normal.dot(light.direction.normalized()));
   return to_rgb8(rgb * (light.ambient + light.diffuse * lambert));
@@ -80,7 +81,8 @@ TEST(SceneRenderer, HalfSittingRobotOnFlatGroundIsCentredWithGroundBelow) {
   ASSERT_GT(n, 2000u) << "robot barely visible";
   EXPECT_NEAR(sum_x / n, 0.5 * config.width, 0.15 * config.width);
   EXPECT_NEAR(sum_y / n, 0.5 * config.height, 0.15 * config.height);
-  EXPECT_FALSE(with_robot.at(config.width / 2, config.height / 2) == scene_only.at(config.width / 2, config.height / 2))
+  EXPECT_FALSE(with_robot.at(config.width / 2, config.height / 2) ==
+               scene_only.at(config.width / 2, config.height / 2))
       << "image centre is not robot";
 
   // The topmost robot pixel row matches the analytic projection of the robot's vertices.
@@ -88,7 +90,8 @@ TEST(SceneRenderer, HalfSittingRobotOnFlatGroundIsCentredWithGroundBelow) {
   renderer.robot_mesh(state.base_pose, state.q, robot_mesh);
   double min_v = 1e9;
   for (const Triangle& t : robot_mesh.triangles()) {
-    for (const Eigen::Vector3d* p : {&t.a, &t.b, &t.c}) min_v = std::min(min_v, camera.project_camera(camera.to_camera(*p)).y());
+    for (const Eigen::Vector3d* p : {&t.a, &t.b, &t.c})
+      min_v = std::min(min_v, camera.project_camera(camera.to_camera(*p)).y());
   }
   EXPECT_NEAR(top, min_v, 2.0);
 
@@ -108,15 +111,18 @@ TEST(SceneRenderer, StairSceneShowsTheStairColour) {
     const RobotState state = initial_state(w->scene, renderer.tree());
     // Same camera for both scenes: the stair scene's default framing.
     const SceneRenderer stair_renderer(stair.robot, stair.scene);
-    const CameraConfig config = stair_renderer.default_camera(state.base_pose, state.q, 400, 300, 40.0);
+    const CameraConfig config =
+        stair_renderer.default_camera(state.base_pose, state.q, 400, 300, 40.0);
     const RenderOptions options = plain_options(config);
     const Image image = renderer.render(state.base_pose, state.q, options);
     std::size_t step_pixels = 0;
     const Eigen::Vector3d to_eye = config.eye - w->scene.base_pose.translation();
-    for (const Eigen::Vector3d n : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()}) {
+    for (const Eigen::Vector3d n :
+         {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()}) {
       for (const Eigen::Vector3d& s : {n, Eigen::Vector3d(-n)}) {
         // Only faces turned toward the camera are visible; their shade is unique per face.
-        if (s.dot(to_eye) > 0.0) step_pixels += image.count(shaded(step_rgb, s, options.light, to_eye));
+        if (s.dot(to_eye) > 0.0)
+          step_pixels += image.count(shaded(step_rgb, s, options.light, to_eye));
       }
     }
     if (w == &stair) {

@@ -60,8 +60,10 @@ TEST(TriangleMesh, SphereApproachesAnalyticVolume) {
 
 TEST(TriangleMesh, RejectsBadSizes) {
   TriangleMesh mesh;
-  EXPECT_THROW(mesh.add_box(Eigen::Isometry3d::Identity(), {0.1, 0.0, 0.1}, {1, 1, 1}), std::invalid_argument);
-  EXPECT_THROW(mesh.add_cylinder(Eigen::Isometry3d::Identity(), -0.1, 0.2, {1, 1, 1}), std::invalid_argument);
+  EXPECT_THROW(mesh.add_box(Eigen::Isometry3d::Identity(), {0.1, 0.0, 0.1}, {1, 1, 1}),
+               std::invalid_argument);
+  EXPECT_THROW(mesh.add_cylinder(Eigen::Isometry3d::Identity(), -0.1, 0.2, {1, 1, 1}),
+               std::invalid_argument);
   EXPECT_THROW(mesh.add_sphere({0, 0, 0}, 0.1, {1, 1, 1}, 2), std::invalid_argument);
   EXPECT_EQ(mesh.size(), 0u);
 }

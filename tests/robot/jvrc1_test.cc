@@ -6,10 +6,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/config.h"
 #include "robot/collision_geometry.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
-#include "common/config.h"
 #include "support/shared_data.h"
 
 namespace mindstep::robot {

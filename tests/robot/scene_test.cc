@@ -22,8 +22,9 @@ RobotModel hrp2() { return load_robot(mindstep::test::source_dir() / "models/hrp
 std::filesystem::path scene_file(const std::string& name) {
   return mindstep::test::source_dir() / "models/scenes" / (name + ".yaml");
 }
-const std::vector<std::string> kScenes = {"flat_ground", "stair", "stair_close", "stair_kerb",
-                                          "three_stairs", "handrail_step", "handrail_high_step"};
+const std::vector<std::string> kScenes = {"flat_ground",       "stair",        "stair_close",
+                                          "stair_kerb",        "three_stairs", "handrail_step",
+                                          "handrail_high_step"};
 
 struct Placed {
   RobotModel robot;

@@ -39,14 +39,13 @@ TEST(PubSub, ReliableSamplesArriveInOrder) {
   Participant a(settings(202), "a"), b(settings(202), "b");
   std::vector<std::uint64_t> got;
   std::mutex m;
-  Reader<msg::DecoderOutputPubSubType> reader(
-      b, topics::kDecoderOutput,
-      {[&](const msg::DecoderOutput& s, const auto&) {
-         std::lock_guard l(m);
-         got.push_back(s.sequence_number());
-       },
-       {},
-       {}});
+  Reader<msg::DecoderOutputPubSubType> reader(b, topics::kDecoderOutput,
+                                              {[&](const msg::DecoderOutput& s, const auto&) {
+                                                 std::lock_guard l(m);
+                                                 got.push_back(s.sequence_number());
+                                               },
+                                               {},
+                                               {}});
   Writer<msg::DecoderOutputPubSubType> writer(a, topics::kDecoderOutput);
   ASSERT_TRUE(eventually([&] { return writer.matched() == 1 && reader.matched() == 1; }));
   for (std::uint64_t i = 0; i < 200; ++i) {

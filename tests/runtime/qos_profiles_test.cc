@@ -1,17 +1,17 @@
 // Every topic has writer and reader profiles in deploy/qos, they load, each pair is compatible,
 // and the properties the design relies on hold (reliability, durability, history, deadlines).
 
+#include "runtime/qos_profiles.h"
+
 #include <gtest/gtest.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-
 #include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
 
 #include "runtime/participant.h"
-#include "runtime/qos_profiles.h"
 #include "runtime/topics.h"
 #include "support/shared_data.h"
 
@@ -20,7 +20,9 @@ using namespace mindstep::runtime;
 
 namespace {
 
-std::filesystem::path qos_file() { return mindstep::test::source_dir() / "deploy/qos/mindstep_qos.xml"; }
+std::filesystem::path qos_file() {
+  return mindstep::test::source_dir() / "deploy/qos/mindstep_qos.xml";
+}
 
 class QosProfiles : public ::testing::Test {
  protected:
@@ -80,11 +82,14 @@ TEST_F(QosProfiles, DesignPropertiesHold) {
   const auto state_rt = writer("robot_state.realtime.writer");
   EXPECT_EQ(state_rt.reliability().kind, fdds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(state_rt.history().depth, 1);
-  EXPECT_EQ(writer("robot_state.lockstep.writer").reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
-  EXPECT_EQ(writer("joint_torques.lockstep.writer").reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(writer("robot_state.lockstep.writer").reliability().kind,
+            fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(writer("joint_torques.lockstep.writer").reliability().kind,
+            fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(writer("joint_torques.realtime.writer").history().depth, 1);
   EXPECT_EQ(writer("contact_plan.writer").durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
-  EXPECT_EQ(writer("operator_command.writer").durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(writer("operator_command.writer").durability().kind,
+            fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
 }
 
 TEST_F(QosProfiles, NoProfileWithoutATopic) {
@@ -99,7 +104,8 @@ TEST_F(QosProfiles, NoProfileWithoutATopic) {
   }
   const std::regex re("profile_name=\"([^\"]+)\"");
   std::set<std::string> found;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator();
+       ++it) {
     found.insert((*it)[1]);
   }
   EXPECT_EQ(found, expected);
@@ -117,7 +123,8 @@ TEST(QosFile, MissingFileIsNamed) {
 
 TEST(QosFile, MalformedFileIsRejected) {
   const auto p = std::filesystem::temp_directory_path() / "mindstep_bad_qos.xml";
-  std::ofstream(p) << "<dds><profiles><data_writer profile_name=\"x\"><qos><reliability><kind>SOMETIMES";
+  std::ofstream(p)
+      << "<dds><profiles><data_writer profile_name=\"x\"><qos><reliability><kind>SOMETIMES";
   EXPECT_THROW(load_qos_profiles(p), std::runtime_error);
   std::filesystem::remove(p);
 }

@@ -140,9 +140,11 @@ scripted_decoder:
   EXPECT_EQ(r.max_duration_s, 300.0);
   EXPECT_EQ(common::to_yaml_text(dump_scripted_decoder_config(r)), text);
   // A required key has no default to show.
-  EXPECT_NE(scripted_decoder_config_keys().find("  scripted_decoder.rules[].count    "), std::string::npos)
+  EXPECT_NE(scripted_decoder_config_keys().find("  scripted_decoder.rules[].count    "),
+            std::string::npos)
       << scripted_decoder_config_keys();
-  EXPECT_NE(scripted_decoder_config_keys().find("commands queued, one per tick (required) (>= 1)"), std::string::npos)
+  EXPECT_NE(scripted_decoder_config_keys().find("commands queued, one per tick (required) (>= 1)"),
+            std::string::npos)
       << scripted_decoder_config_keys();
 }
 

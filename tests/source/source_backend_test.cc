@@ -104,12 +104,16 @@ std::string config_error(const std::string& yaml) {
 }  // namespace
 
 TEST(SourceConfig, ErrorsNameTheKey) {
-  EXPECT_NE(config_error("source: {pace: slow}").find("source.yaml: source.pace: 'slow'"), std::string::npos);
-  EXPECT_NE(config_error("source: {synthetic: {subject: {sead: 3}}}").find("source.synthetic.subject.sead: unknown key"),
+  EXPECT_NE(config_error("source: {pace: slow}").find("source.yaml: source.pace: 'slow'"),
             std::string::npos);
-  EXPECT_NE(config_error("source: {synthetic: {subject: {erd_depth: 2}}}").find("erd_depth"), std::string::npos);
+  EXPECT_NE(config_error("source: {synthetic: {subject: {sead: 3}}}")
+                .find("source.synthetic.subject.sead: unknown key"),
+            std::string::npos);
+  EXPECT_NE(config_error("source: {synthetic: {subject: {erd_depth: 2}}}").find("erd_depth"),
+            std::string::npos);
   EXPECT_NE(config_error("source: {backend: file}").find("source.file.path"), std::string::npos);
-  EXPECT_NE(config_error("source: {synthetic: {script: \"0 rest\\n1 jump\\n\"}}").find("jump"), std::string::npos);
+  EXPECT_NE(config_error("source: {synthetic: {script: \"0 rest\\n1 jump\\n\"}}").find("jump"),
+            std::string::npos);
 }
 
 TEST(SourceConfig, CalibrationThenScriptMakesOneSchedule) {
@@ -157,14 +161,16 @@ TEST(SyntheticBackend, SampleRateOutsideTheEegBoundsIsRefused) {
       EXPECT_EQ(e.what(), expected.str());
     }
   }
-  auto root = common::ConfigNode::load_string("source:\n  synthetic:\n    subject:\n      sample_rate_hz: 1e12\n", "fuzz.yaml");
+  auto root = common::ConfigNode::load_string(
+      "source:\n  synthetic:\n    subject:\n      sample_rate_hz: 1e12\n", "fuzz.yaml");
   try {
     (void)source::read_source_config(root);
     FAIL() << "1e12 Hz accepted by the configuration";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("sample_rate_hz = 1e+12 Hz (expected an EEG sample rate in 1 "
-                                         ".. 100000 Hz)"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("sample_rate_hz = 1e+12 Hz (expected an EEG sample rate in 1 "
+                                   ".. 100000 Hz)"),
+        std::string::npos)
         << e.what();
   }
   eeg::SyntheticEegConfig subject;

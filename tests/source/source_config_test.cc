@@ -50,16 +50,22 @@ TEST(SourceConfigFile, TheBmiDemoFileReadsAsWritten) {
 }
 
 TEST(SourceConfigFile, MisspeltKeysAndBadValuesNameTheirPath) {
-  EXPECT_EQ(error_of("source: {synthetic: {calibration: {sesions: 2}}}")
-                .find("source.yaml: source.synthetic.calibration.sesions: unknown key (expected one of: "),
+  EXPECT_EQ(
+      error_of("source: {synthetic: {calibration: {sesions: 2}}}")
+          .find(
+              "source.yaml: source.synthetic.calibration.sesions: unknown key (expected one of: "),
+      0u);
+  EXPECT_EQ(error_of("source: {synthetc: {}}").find("source.yaml: source.synthetc: unknown key"),
             0u);
-  EXPECT_EQ(error_of("source: {synthetc: {}}").find("source.yaml: source.synthetc: unknown key"), 0u);
-  EXPECT_EQ(error_of("source: {chunk_duration_s: 2}"), "source.yaml: source.chunk_duration_s: '2': expected in (0, 1]");
+  EXPECT_EQ(error_of("source: {chunk_duration_s: 2}"),
+            "source.yaml: source.chunk_duration_s: '2': expected in (0, 1]");
   EXPECT_EQ(error_of("source: {chunk_duration_s: .nan}"),
             "source.yaml: source.chunk_duration_s: '.nan': expected in (0, 1]");
   EXPECT_EQ(error_of("source: {synthetic: {duration_s: -1}}"),
-            "source.yaml: source.synthetic.duration_s: '-1': expected >= 0 (0: end of the schedule, or endless)");
-  EXPECT_EQ(error_of("source: {backend: tape}"), "source.yaml: source.backend: 'tape': expected synthetic or file");
+            "source.yaml: source.synthetic.duration_s: '-1': expected >= 0 (0: end of the "
+            "schedule, or endless)");
+  EXPECT_EQ(error_of("source: {backend: tape}"),
+            "source.yaml: source.backend: 'tape': expected synthetic or file");
   EXPECT_EQ(error_of("source: {file: {class_labels: {T1: up}}}"),
             "source.yaml: source.file.class_labels: T1: 'up': expected rest, left or right");
   EXPECT_EQ(error_of("source: {synthetic: {script: \"0 rest\\n\", script_file: s.txt}}"),

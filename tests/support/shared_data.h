@@ -1,11 +1,12 @@
 #pragma once
 // Locating the read-only shared material (real EEG recordings, third-party robot models).
-// A user's fresh machine has none, so tests that need it skip with a message naming what is missing.
+// A user's fresh machine has none, so tests that need it skip with a message naming what is
+// missing.
+
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace mindstep::test {
 
@@ -22,7 +23,7 @@ std::filesystem::path shared_path(const std::string& relative);
 }  // namespace mindstep::test
 
 /// Skips the current test, naming the missing shared file, when it does not exist.
-#define MINDSTEP_REQUIRE_SHARED(var, relative)                                              \
+#define MINDSTEP_REQUIRE_SHARED(var, relative)                                               \
   const std::filesystem::path var = ::mindstep::test::shared_path(relative);                 \
   if (var.empty()) {                                                                         \
     GTEST_SKIP() << "shared data missing: " << (::mindstep::test::shared_dir() / (relative)) \

@@ -11,9 +11,9 @@
 //
 // The allowance file lists, one per line, `path function-name` (path relative to the folder given,
 // name as printed) followed by a reason after '#'; a listed function may be longer, and a listed
-// function that no longer exceeds the limit is reported too, so that the list shrinks with the code.
-// Exit code: 0 when every long function is allowed (or, with --expect N, when exactly N are found),
-// 1 otherwise, 2 for a usage error.
+// function that no longer exceeds the limit is reported too, so that the list shrinks with the
+// code. Exit code: 0 when every long function is allowed (or, with --expect N, when exactly N are
+// found), 1 otherwise, 2 for a usage error.
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -57,7 +57,8 @@ std::string strip_comments_and_literals(const std::string& in) {
           mode = Mode::BlockComment;
           blank(i);
           blank(++i);
-        } else if (c == 'R' && next == '"' && (i == 0 || !std::isalnum(static_cast<unsigned char>(in[i - 1])))) {
+        } else if (c == 'R' && next == '"' &&
+                   (i == 0 || !std::isalnum(static_cast<unsigned char>(in[i - 1])))) {
           const std::size_t open = in.find('(', i + 2);
           if (open == std::string::npos) break;
           // (built by append: GCC 12 warns falsely (-Wrestrict) on ")" + substr + "\"")
@@ -74,8 +75,10 @@ std::string strip_comments_and_literals(const std::string& in) {
         }
         break;
       case Mode::LineComment:
-        if (c == '\n') mode = Mode::Code;
-        else blank(i);
+        if (c == '\n')
+          mode = Mode::Code;
+        else
+          blank(i);
         break;
       case Mode::BlockComment:
         blank(i);
@@ -110,9 +113,11 @@ std::string strip_comments_and_literals(const std::string& in) {
 
 bool has_word(const std::string& text, const std::string& word) {
   for (std::size_t p = text.find(word); p != std::string::npos; p = text.find(word, p + 1)) {
-    const bool left = p == 0 || !(std::isalnum(static_cast<unsigned char>(text[p - 1])) || text[p - 1] == '_');
+    const bool left =
+        p == 0 || !(std::isalnum(static_cast<unsigned char>(text[p - 1])) || text[p - 1] == '_');
     const std::size_t e = p + word.size();
-    const bool right = e >= text.size() || !(std::isalnum(static_cast<unsigned char>(text[e])) || text[e] == '_');
+    const bool right =
+        e >= text.size() || !(std::isalnum(static_cast<unsigned char>(text[e])) || text[e] == '_');
     if (left && right) return true;
   }
   return false;
@@ -126,15 +131,18 @@ std::string function_name(const std::string& header) {
   std::size_t begin = end;
   while (begin > 0) {
     const char c = header[begin - 1];
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '~') --begin;
-    else break;
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ':' || c == '~')
+      --begin;
+    else
+      break;
   }
   // operator() and friends
   if (begin == end && end >= 2 && header.compare(end - 2, 2, "()") == 0) return "operator()";
   return begin == end ? std::string("<unnamed>") : header.substr(begin, end - begin);
 }
 
-std::vector<LongFunction> long_functions(const fs::path& file, const std::string& shown, int max_lines) {
+std::vector<LongFunction> long_functions(const fs::path& file, const std::string& shown,
+                                         int max_lines) {
   std::ifstream in(file, std::ios::binary);
   std::stringstream buffer;
   buffer << in.rdbuf();
@@ -154,31 +162,37 @@ std::vector<LongFunction> long_functions(const fs::path& file, const std::string
   int line = 1;
   for (char c : code) {
     if (c == '\n') ++line;
-    const bool in_function = std::any_of(stack.begin(), stack.end(), [](const Open& o) { return !o.scope; });
+    const bool in_function =
+        std::any_of(stack.begin(), stack.end(), [](const Open& o) { return !o.scope; });
     if (c == '{') {
       std::size_t last = header.find_last_not_of(" \t\n\r");
       const char prev = last == std::string::npos ? '\0' : header[last];
       const std::size_t close = header.find(')');
-      const bool init_list = close != std::string::npos && header.find(':', close) != std::string::npos &&
-                             (std::isalnum(static_cast<unsigned char>(prev)) || prev == '_' || prev == '>');
+      const bool init_list =
+          close != std::string::npos && header.find(':', close) != std::string::npos &&
+          (std::isalnum(static_cast<unsigned char>(prev)) || prev == '_' || prev == '>');
       if (in_function) {
         stack.push_back({false, false, line, {}});
       } else if (init_list) {
         stack.push_back({false, false, line, {}, true});
         continue;  // the constructor's header goes on after the initializer
       } else {
-        const bool scope = has_word(header, "namespace") || has_word(header, "class") || has_word(header, "struct") ||
-                           has_word(header, "union") || has_word(header, "enum") || header.find('(') == std::string::npos ||
+        const bool scope = has_word(header, "namespace") || has_word(header, "class") ||
+                           has_word(header, "struct") || has_word(header, "union") ||
+                           has_word(header, "enum") || header.find('(') == std::string::npos ||
                            has_word(header, "extern");
-        if (scope) stack.push_back({true, false, line, {}});
-        else stack.push_back({false, true, line, function_name(header)});
+        if (scope)
+          stack.push_back({true, false, line, {}});
+        else
+          stack.push_back({false, true, line, function_name(header)});
       }
       header.clear();
     } else if (c == '}') {
       if (!stack.empty()) {
         const Open o = stack.back();
         stack.pop_back();
-        if (o.function && line - o.line + 1 > max_lines) found.push_back({shown, o.name, o.line, line - o.line + 1});
+        if (o.function && line - o.line + 1 > max_lines)
+          found.push_back({shown, o.name, o.line, line - o.line + 1});
         if (o.member_init) {
           header += "{}";
           continue;
@@ -208,22 +222,27 @@ int main(int argc, char** argv) {
     if ((a == "--max" || a == "--allow" || a == "--expect") && i + 1 < argc) {
       const std::string v = argv[++i];
       try {
-        if (a == "--max") max_lines = std::stoi(v);
-        else if (a == "--expect") expect = std::stol(v);
-        else allow_file = v;
+        if (a == "--max")
+          max_lines = std::stoi(v);
+        else if (a == "--expect")
+          expect = std::stol(v);
+        else
+          allow_file = v;
       } catch (const std::exception&) {
         std::cerr << "mindstep-function-length: " << a << " needs a number, got '" << v << "'\n";
         return 2;
       }
     } else if (a == "--help" || a == "-h") {
-      std::cout << "usage: mindstep-function-length [--max N] [--allow FILE] [--expect N] <file or folder>...\n";
+      std::cout << "usage: mindstep-function-length [--max N] [--allow FILE] [--expect N] <file or "
+                   "folder>...\n";
       return 0;
     } else {
       roots.emplace_back(a);
     }
   }
   if (roots.empty() || max_lines <= 0) {
-    std::cerr << "usage: mindstep-function-length [--max N>0] [--allow FILE] [--expect N] <file or folder>...\n";
+    std::cerr << "usage: mindstep-function-length [--max N>0] [--allow FILE] [--expect N] <file or "
+                 "folder>...\n";
     return 2;
   }
 
@@ -232,7 +251,8 @@ int main(int argc, char** argv) {
   if (!allow_file.empty()) {
     std::ifstream in(allow_file);
     if (!in) {
-      std::cerr << "mindstep-function-length: " << allow_file << ": cannot open the allowance file\n";
+      std::cerr << "mindstep-function-length: " << allow_file
+                << ": cannot open the allowance file\n";
       return 2;
     }
     std::string text;
@@ -259,14 +279,16 @@ int main(int argc, char** argv) {
     if (fs::is_directory(root)) {
       for (const auto& e : fs::recursive_directory_iterator(root)) {
         const auto ext = e.path().extension();
-        if (e.is_regular_file() && (ext == ".cc" || ext == ".h" || ext == ".cpp" || ext == ".hpp")) files.push_back(e.path());
+        if (e.is_regular_file() && (ext == ".cc" || ext == ".h" || ext == ".cpp" || ext == ".hpp"))
+          files.push_back(e.path());
       }
     } else {
       files.push_back(root);
     }
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) {
-      const std::string shown = fs::is_directory(root) ? fs::relative(f, root).generic_string() : f.filename().string();
+      const std::string shown =
+          fs::is_directory(root) ? fs::relative(f, root).generic_string() : f.filename().string();
       for (auto& lf : long_functions(f, shown, max_lines)) found.push_back(std::move(lf));
     }
   }
@@ -276,21 +298,23 @@ int main(int argc, char** argv) {
   for (const LongFunction& f : found) {
     seen.insert({f.file, f.name});
     const bool ok = allowed.count({f.file, f.name}) > 0;
-    std::cout << (ok ? "allowed " : "TOO LONG ") << f.file << ":" << f.first_line << " " << f.name << ": " << f.lines
-              << " lines (limit " << max_lines << ")\n";
+    std::cout << (ok ? "allowed " : "TOO LONG ") << f.file << ":" << f.first_line << " " << f.name
+              << ": " << f.lines << " lines (limit " << max_lines << ")\n";
     if (!ok) ++violations;
   }
   for (const auto& [key, reason] : allowed) {
     if (!seen.count(key)) {
-      std::cout << "STALE " << key.first << " " << key.second << ": allowed but no longer over " << max_lines
-                << " lines; remove it from " << allow_file << "\n";
+      std::cout << "STALE " << key.first << " " << key.second << ": allowed but no longer over "
+                << max_lines << " lines; remove it from " << allow_file << "\n";
       ++violations;
     }
   }
   if (expect >= 0) {
-    std::cout << found.size() << " functions over " << max_lines << " lines, " << expect << " expected\n";
+    std::cout << found.size() << " functions over " << max_lines << " lines, " << expect
+              << " expected\n";
     return static_cast<long>(found.size()) == expect ? 0 : 1;
   }
-  std::cout << found.size() << " functions over " << max_lines << " lines, " << violations << " not allowed\n";
+  std::cout << found.size() << " functions over " << max_lines << " lines, " << violations
+            << " not allowed\n";
   return violations == 0 ? 0 : 1;
 }

@@ -48,7 +48,8 @@ double percentile(std::vector<double> v, double p) {
   return v[lo] + (v[hi] - v[lo]) * (idx - lo);
 }
 
-int run(runtime::ComponentContext& ctx, double duration_s, const std::string& stream_id, double grace_s) {
+int run(runtime::ComponentContext& ctx, double duration_s, const std::string& stream_id,
+        double grace_s) {
   ctx.config.finish();
   runtime::Participant participant(ctx.dds, "bmi-monitor");
   std::mutex m;
@@ -59,20 +60,27 @@ int run(runtime::ComponentContext& ctx, double duration_s, const std::string& st
   std::uint64_t outputs = 0, no_input = 0, gaps = 0, last_seq = 0;
   double max_interval_ms = 0;
   std::int64_t last_rx = 0;
-  runtime::Reader<msg::EegStreamInfoPubSubType> info(participant, runtime::topics::kEegInfo,
+  runtime::Reader<msg::EegStreamInfoPubSubType> info(
+      participant, runtime::topics::kEegInfo,
       {[&](const msg::EegStreamInfo& i, const auto&) {
          std::lock_guard l(m);
          if (i.stream_id().to_string() == stream_id) start_ns = i.start_time_ns();
-       }, {}, {}});
-  runtime::Reader<msg::MarkerPubSubType> markers(participant, runtime::topics::kMarker,
+       },
+       {},
+       {}});
+  runtime::Reader<msg::MarkerPubSubType> markers(
+      participant, runtime::topics::kMarker,
       {[&](const msg::Marker& mk, const auto&) {
          std::lock_guard l(m);
          const std::string label = mk.label().to_string();
          if (!start_ns || label.rfind("intent:", 0) != 0) return;
          const double t = (mk.source_time_ns() - *start_ns) * 1e-9;
          segments.push_back({t, t + mk.duration_s(), label.substr(7)});
-       }, {}, {}});
-  runtime::Reader<msg::DecoderOutputPubSubType> out(participant, runtime::topics::kDecoderOutput,
+       },
+       {},
+       {}});
+  runtime::Reader<msg::DecoderOutputPubSubType> out(
+      participant, runtime::topics::kDecoderOutput,
       {[&](const msg::DecoderOutput& o, const auto&) {
          const std::int64_t rx = common::wall_time_ns();
          std::lock_guard l(m);
@@ -82,18 +90,27 @@ int run(runtime::ComponentContext& ctx, double duration_s, const std::string& st
          last_rx = rx;
          ++outputs;
          if (o.status() == msg::DECODER_NO_INPUT) ++no_input;
-         if (o.input_publish_time_ns() > 0) latency_us.push_back((rx - o.input_publish_time_ns()) * 1e-3);
-         if (o.command() != 0 && start_ns) commands.push_back({(o.source_time_ns() - *start_ns) * 1e-9, o.command()});
-       }, {}, {}});
-  spdlog::info("monitoring decoder output{}", duration_s > 0 ? fmt::format(" for {} s", duration_s) : "");
+         if (o.input_publish_time_ns() > 0)
+           latency_us.push_back((rx - o.input_publish_time_ns()) * 1e-3);
+         if (o.command() != 0 && start_ns)
+           commands.push_back({(o.source_time_ns() - *start_ns) * 1e-9, o.command()});
+       },
+       {},
+       {}});
+  spdlog::info("monitoring decoder output{}",
+               duration_s > 0 ? fmt::format(" for {} s", duration_s) : "");
   runtime::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(duration_s > 0 ? duration_s : 1e9)));
 
   std::lock_guard l(m);
   std::printf("\n=== BMI run summary ===\n");
-  std::printf("decoder outputs received: %llu (sequence gaps %llu, max interval %.1f ms, %llu while input missing)\n",
-              (unsigned long long)outputs, (unsigned long long)gaps, max_interval_ms, (unsigned long long)no_input);
-  std::printf("\n%-10s %-10s %-8s %-10s %s\n", "start [s]", "end [s]", "intent", "expected", "decoded commands (t s: c)");
+  std::printf(
+      "decoder outputs received: %llu (sequence gaps %llu, max interval %.1f ms, %llu while input "
+      "missing)\n",
+      (unsigned long long)outputs, (unsigned long long)gaps, max_interval_ms,
+      (unsigned long long)no_input);
+  std::printf("\n%-10s %-10s %-8s %-10s %s\n", "start [s]", "end [s]", "intent", "expected",
+              "decoded commands (t s: c)");
   int wrong = 0, hit = 0, active = 0;
   for (const auto& s : segments) {
     const int expected = s.intent == "left" ? +1 : (s.intent == "right" ? -1 : 0);
@@ -116,13 +133,19 @@ int run(runtime::ComponentContext& ctx, double duration_s, const std::string& st
       hit += got_expected ? 1 : 0;
     }
     std::printf("%-10.2f %-10.2f %-8s %-10s%s\n", s.start_s, s.end_s, s.intent.c_str(),
-                expected == 0 ? "none" : (expected > 0 ? "+1 (up)" : "-1 (down)"), cmds.empty() ? " -" : cmds.c_str());
+                expected == 0 ? "none" : (expected > 0 ? "+1 (up)" : "-1 (down)"),
+                cmds.empty() ? " -" : cmds.c_str());
   }
   std::printf("(* = within %.1f s of the segment start: not scored)\n", grace_s);
-  std::printf("\nintended commands reproduced: %d of %d segments; wrong-direction commands (scored): %d; total commands %zu\n",
-              hit, active, wrong, commands.size());
-  std::printf("latency EEG chunk published -> decoder output received: median %.0f us, p99 %.0f us, max %.0f us (n = %zu)\n",
-              percentile(latency_us, 0.5), percentile(latency_us, 0.99), percentile(latency_us, 1.0), latency_us.size());
+  std::printf(
+      "\nintended commands reproduced: %d of %d segments; wrong-direction commands (scored): %d; "
+      "total commands %zu\n",
+      hit, active, wrong, commands.size());
+  std::printf(
+      "latency EEG chunk published -> decoder output received: median %.0f us, p99 %.0f us, max "
+      "%.0f us (n = %zu)\n",
+      percentile(latency_us, 0.5), percentile(latency_us, 0.99), percentile(latency_us, 1.0),
+      latency_us.size());
   const bool ok = outputs > 0 && wrong == 0 && hit == active && active > 0;
   std::printf("result: %s\n", ok ? "OK" : "NOT OK");
   return ok ? 0 : 4;

@@ -13,11 +13,13 @@ double deg(double d) { return d * std::numbers::pi / 180.0; }
 
 Camera::Camera(const CameraConfig& config) : config_(config) {
   if (config.width <= 0 || config.height <= 0) {
-    throw std::invalid_argument("camera: width and height must be > 0, got " + std::to_string(config.width) +
-                                " x " + std::to_string(config.height));
+    throw std::invalid_argument("camera: width and height must be > 0, got " +
+                                std::to_string(config.width) + " x " +
+                                std::to_string(config.height));
   }
   if (!(config.fov_y_deg > 0.0 && config.fov_y_deg < 180.0)) {
-    throw std::invalid_argument("camera: fov_y_deg must be in (0, 180), got " + std::to_string(config.fov_y_deg));
+    throw std::invalid_argument("camera: fov_y_deg must be in (0, 180), got " +
+                                std::to_string(config.fov_y_deg));
   }
   if (!(config.near > 0.0)) {
     throw std::invalid_argument("camera: near must be > 0, got " + std::to_string(config.near));
@@ -48,7 +50,8 @@ CameraConfig frame_box(const Eigen::AlignedBox3d& box, int width, int height, do
   if (!(box.diagonal().norm() > 0.0)) {
     throw std::invalid_argument("frame_box: the box is a single point (nothing to frame)");
   }
-  if (width <= 0 || height <= 0) throw std::invalid_argument("frame_box: width and height must be > 0");
+  if (width <= 0 || height <= 0)
+    throw std::invalid_argument("frame_box: width and height must be > 0");
   if (!(margin >= 1.0)) throw std::invalid_argument("frame_box: margin must be >= 1");
   CameraConfig config;
   config.width = width;
@@ -61,8 +64,9 @@ CameraConfig frame_box(const Eigen::AlignedBox3d& box, int width, int height, do
   // A sphere of radius R at distance d subtends a half angle asin(R / d).
   const double distance = margin * radius / std::sin(std::min(half_fov_x, half_fov_y));
   const double az = deg(azimuth_deg), el = deg(elevation_deg);
-  config.eye = config.target + distance * Eigen::Vector3d(std::cos(az) * std::cos(el),
-                                                          std::sin(az) * std::cos(el), std::sin(el));
+  config.eye =
+      config.target + distance * Eigen::Vector3d(std::cos(az) * std::cos(el),
+                                                 std::sin(az) * std::cos(el), std::sin(el));
   config.near = std::max(1e-3, 0.01 * distance);
   return config;
 }

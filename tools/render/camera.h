@@ -8,13 +8,13 @@
 namespace mindstep::render {
 
 struct CameraConfig {
-  Eigen::Vector3d eye{2.5, -2.5, 1.5};   ///< camera centre in world, m
-  Eigen::Vector3d target{0.3, 0.0, 0.6}; ///< point imaged at the image centre, m
-  Eigen::Vector3d up{0.0, 0.0, 1.0};     ///< world direction that appears upward
-  double fov_y_deg = 40.0;               ///< vertical field of view, degrees in (0, 180)
-  int width = 800;                       ///< pixels, > 0
-  int height = 600;                      ///< pixels, > 0
-  double near = 0.05;                    ///< near clipping distance, m, > 0
+  Eigen::Vector3d eye{2.5, -2.5, 1.5};    ///< camera centre in world, m
+  Eigen::Vector3d target{0.3, 0.0, 0.6};  ///< point imaged at the image centre, m
+  Eigen::Vector3d up{0.0, 0.0, 1.0};      ///< world direction that appears upward
+  double fov_y_deg = 40.0;                ///< vertical field of view, degrees in (0, 180)
+  int width = 800;                        ///< pixels, > 0
+  int height = 600;                       ///< pixels, > 0
+  double near = 0.05;                     ///< near clipping distance, m, > 0
 };
 
 class Camera {
@@ -31,10 +31,13 @@ class Camera {
   double focal_px() const { return focal_px_; }
 
   /// World point -> camera frame (m).
-  Eigen::Vector3d to_camera(const Eigen::Vector3d& world) const { return rotation_ * (world - config_.eye); }
+  Eigen::Vector3d to_camera(const Eigen::Vector3d& world) const {
+    return rotation_ * (world - config_.eye);
+  }
   /// Camera-frame point with z > 0 -> image position (pixels, continuous coordinates).
   Eigen::Vector2d project_camera(const Eigen::Vector3d& c) const {
-    return {0.5 * config_.width + focal_px_ * c.x() / c.z(), 0.5 * config_.height - focal_px_ * c.y() / c.z()};
+    return {0.5 * config_.width + focal_px_ * c.x() / c.z(),
+            0.5 * config_.height - focal_px_ * c.y() / c.z()};
   }
   /// Camera-to-world direction of the viewing axis (unit).
   Eigen::Vector3d forward() const { return rotation_.row(2).transpose(); }

@@ -9,15 +9,16 @@ namespace mindstep::render {
 
 Rgb8 to_rgb8(const Eigen::Vector3d& rgb) {
   auto channel = [](double v) {
-    return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 1.0)));
+    return static_cast<std::uint8_t>(
+        std::lround(255.0 * std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 1.0)));
   };
   return {channel(rgb.x()), channel(rgb.y()), channel(rgb.z())};
 }
 
 Image::Image(int width, int height, Rgb8 fill_colour) : width_(width), height_(height) {
   if (width <= 0 || height <= 0) {
-    throw std::invalid_argument("Image: width and height must be > 0, got " + std::to_string(width) + " x " +
-                                std::to_string(height));
+    throw std::invalid_argument("Image: width and height must be > 0, got " +
+                                std::to_string(width) + " x " + std::to_string(height));
   }
   data_.resize(static_cast<std::size_t>(width) * height * 3);
   fill(fill_colour);
@@ -33,8 +34,9 @@ void Image::fill(Rgb8 c) {
 
 Image Image::downsample(int factor) const {
   if (factor < 1 || width_ % factor != 0 || height_ % factor != 0) {
-    throw std::invalid_argument("Image::downsample: factor " + std::to_string(factor) + " does not divide " +
-                                std::to_string(width_) + " x " + std::to_string(height_));
+    throw std::invalid_argument("Image::downsample: factor " + std::to_string(factor) +
+                                " does not divide " + std::to_string(width_) + " x " +
+                                std::to_string(height_));
   }
   if (factor == 1) return *this;
   Image out(width_ / factor, height_ / factor);
@@ -49,7 +51,8 @@ Image Image::downsample(int factor) const {
         }
       }
       const std::size_t o = out.index(x, y);
-      for (int k = 0; k < 3; ++k) out.data_[o + k] = static_cast<std::uint8_t>((sum[k] + n / 2) / n);
+      for (int k = 0; k < 3; ++k)
+        out.data_[o + k] = static_cast<std::uint8_t>((sum[k] + n / 2) / n);
     }
   }
   return out;

@@ -1,4 +1,5 @@
-// mindstep-render: headless PNG rendering of the robot in its scene, from the model and scene files.
+// mindstep-render: headless PNG rendering of the robot in its scene, from the model and scene
+// files.
 //   mindstep-render --robot models/hrp2/robot.yaml --scene models/scenes/stair.yaml --out frame.png
 //                   [--posture half_sitting | --state state.yaml] [--width 800 --height 600]
 //                   [--eye x,y,z --target x,y,z] [--marker x,y,z]... [--line x,y,z,x,y,z]...
@@ -25,7 +26,8 @@ namespace {
 
 using mindstep::render::RobotState;
 
-std::vector<double> parse_numbers(const std::string& option, const std::string& text, std::size_t count) {
+std::vector<double> parse_numbers(const std::string& option, const std::string& text,
+                                  std::size_t count) {
   std::vector<double> values;
   std::stringstream in(text);
   std::string field;
@@ -58,25 +60,34 @@ int main(int argc, char** argv) {
   int width = 800, height = 600, every = 1, supersample = 2;
   double fov = 40.0, marker_radius = 0.03;
   bool no_grid = false;
-  app.add_option("--robot", robot_file, "robot manifest (YAML)")->required()->check(CLI::ExistingFile);
+  app.add_option("--robot", robot_file, "robot manifest (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--scene", scene_file, "scene file (YAML)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_file, "PNG to write (single-frame mode)");
-  auto* posture_opt = app.add_option("--posture", posture, "named posture: half_sitting or zero (base pose from the scene)");
+  auto* posture_opt = app.add_option(
+      "--posture", posture, "named posture: half_sitting or zero (base pose from the scene)");
   app.add_option("--state", state_file, "state file (YAML: base_pose, posture, joints)")
-      ->check(CLI::ExistingFile)->excludes(posture_opt);
-  auto* run_opt = app.add_option("--run", run_file, "recorded run (CSV: t, base xyz, quaternion wxyz, joints)")
-                      ->check(CLI::ExistingFile);
-  app.add_option("--out-dir", out_dir, "directory for frame_NNNN.png (frames mode)")->needs(run_opt);
-  app.add_option("--every", every, "frames mode: render every N-th row")->check(CLI::PositiveNumber);
+      ->check(CLI::ExistingFile)
+      ->excludes(posture_opt);
+  auto* run_opt =
+      app.add_option("--run", run_file, "recorded run (CSV: t, base xyz, quaternion wxyz, joints)")
+          ->check(CLI::ExistingFile);
+  app.add_option("--out-dir", out_dir, "directory for frame_NNNN.png (frames mode)")
+      ->needs(run_opt);
+  app.add_option("--every", every, "frames mode: render every N-th row")
+      ->check(CLI::PositiveNumber);
   app.add_option("--width", width, "image width, pixels")->check(CLI::Range(1, 16384));
   app.add_option("--height", height, "image height, pixels")->check(CLI::Range(1, 16384));
   app.add_option("--fov", fov, "vertical field of view, degrees")->check(CLI::Range(1.0, 170.0));
   app.add_option("--eye", eye, "camera position x,y,z (m, world); default frames robot and scene");
   app.add_option("--target", target, "point at the image centre x,y,z (m, world)");
   app.add_option("--marker", markers, "sphere marker at x,y,z (m, world); repeatable");
-  app.add_option("--marker-radius", marker_radius, "marker sphere radius, m")->check(CLI::PositiveNumber);
+  app.add_option("--marker-radius", marker_radius, "marker sphere radius, m")
+      ->check(CLI::PositiveNumber);
   app.add_option("--line", lines, "line marker x1,y1,z1,x2,y2,z2 (m, world); repeatable");
-  app.add_option("--supersample", supersample, "anti-aliasing factor 1..4")->check(CLI::Range(1, 4));
+  app.add_option("--supersample", supersample, "anti-aliasing factor 1..4")
+      ->check(CLI::Range(1, 4));
   app.add_flag("--no-grid", no_grid, "do not draw the ground grid");
   CLI11_PARSE(app, argc, argv);
 
@@ -98,8 +109,10 @@ int main(int argc, char** argv) {
       states = mindstep::render::load_run_csv(run_file, robot);
     } else {
       RobotState state = mindstep::render::initial_state(scene, renderer.tree());
-      if (!posture.empty()) state.q = mindstep::render::named_posture(posture, robot, renderer.tree());
-      if (!state_file.empty()) state = mindstep::render::load_state_yaml(state_file, robot, renderer.tree(), state);
+      if (!posture.empty())
+        state.q = mindstep::render::named_posture(posture, robot, renderer.tree());
+      if (!state_file.empty())
+        state = mindstep::render::load_state_yaml(state_file, robot, renderer.tree(), state);
       states.push_back(state);
     }
 
@@ -130,7 +143,8 @@ int main(int argc, char** argv) {
     options.camera = camera;
 
     if (run_file.empty()) {
-      mindstep::render::write_png(out_file, renderer.render(states.front().base_pose, states.front().q, options));
+      mindstep::render::write_png(
+          out_file, renderer.render(states.front().base_pose, states.front().q, options));
       return 0;
     }
     std::filesystem::create_directories(out_dir);

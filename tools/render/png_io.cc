@@ -18,7 +18,8 @@ void write_png(const std::filesystem::path& file, const Image& image) {
   png.width = static_cast<png_uint_32>(image.width());
   png.height = static_cast<png_uint_32>(image.height());
   png.format = PNG_FORMAT_RGB;
-  const int ok = png_image_write_to_file(&png, file.c_str(), 0, image.data().data(), image.width() * 3, nullptr);
+  const int ok = png_image_write_to_file(&png, file.c_str(), 0, image.data().data(),
+                                         image.width() * 3, nullptr);
   const std::string message = png.message;
   png_image_free(&png);
   if (!ok) throw std::runtime_error(file.string() + ": cannot write PNG: " + message);
@@ -35,7 +36,8 @@ Image read_png(const std::filesystem::path& file) {
   }
   png.format = PNG_FORMAT_RGB;
   Image image(static_cast<int>(png.width), static_cast<int>(png.height));
-  if (!png_image_finish_read(&png, nullptr, image.data().data(), static_cast<png_int_32>(png.width * 3), nullptr)) {
+  if (!png_image_finish_read(&png, nullptr, image.data().data(),
+                             static_cast<png_int_32>(png.width * 3), nullptr)) {
     const std::string message = png.message;
     png_image_free(&png);
     throw std::runtime_error(file.string() + ": cannot decode PNG: " + message);

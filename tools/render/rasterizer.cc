@@ -54,7 +54,8 @@ void Rasterizer::draw_triangle(const Triangle& triangle, const Light& light) {
     const Eigen::Vector2d s = camera_.project_camera(clipped[i]);
     screen[i] = {s.x(), s.y(), 1.0 / clipped[i].z()};
   }
-  for (int i = 1; i + 1 < count; ++i) fill_screen_triangle(screen[0], screen[i], screen[i + 1], colour);
+  for (int i = 1; i + 1 < count; ++i)
+    fill_screen_triangle(screen[0], screen[i], screen[i + 1], colour);
 }
 
 void Rasterizer::fill_screen_triangle(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
@@ -66,8 +67,10 @@ void Rasterizer::fill_screen_triangle(const Eigen::Vector3d& p0, const Eigen::Ve
   if (std::abs(area) < 1e-12) return;
   const int w = camera_.width(), h = camera_.height();
   // Pixels whose centres (x + 0.5, y + 0.5) may lie inside the triangle.
-  const double min_x = std::min({p0.x(), p1.x(), p2.x()}), max_x = std::max({p0.x(), p1.x(), p2.x()});
-  const double min_y = std::min({p0.y(), p1.y(), p2.y()}), max_y = std::max({p0.y(), p1.y(), p2.y()});
+  const double min_x = std::min({p0.x(), p1.x(), p2.x()}),
+               max_x = std::max({p0.x(), p1.x(), p2.x()});
+  const double min_y = std::min({p0.y(), p1.y(), p2.y()}),
+               max_y = std::max({p0.y(), p1.y(), p2.y()});
   const int x0 = std::max(0, static_cast<int>(std::ceil(std::max(min_x, -1.0) - 0.5)));
   const int x1 = std::min(w - 1, static_cast<int>(std::floor(std::min(max_x, w + 1.0) - 0.5)));
   const int y0 = std::max(0, static_cast<int>(std::ceil(std::max(min_y, -1.0) - 0.5)));
@@ -94,8 +97,8 @@ void Rasterizer::plot(int x, int y, double inv_z, Rgb8 colour) {
   }
 }
 
-void Rasterizer::draw_line(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& rgb,
-                           double width_px, double depth_bias) {
+void Rasterizer::draw_line(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& rgb, double width_px, double depth_bias) {
   const double near = camera_.near();
   Eigen::Vector3d p = camera_.to_camera(a), q = camera_.to_camera(b);
   if (p.z() < near && q.z() < near) return;

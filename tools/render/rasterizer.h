@@ -14,9 +14,10 @@
 namespace mindstep::render {
 
 struct Light {
-  Eigen::Vector3d direction{-0.35, 0.45, -1.0};  ///< direction the light travels, world (normalized on use)
-  double ambient = 0.35;                          ///< intensity on faces turned away from the light
-  double diffuse = 0.65;                          ///< added intensity at normal incidence
+  Eigen::Vector3d direction{-0.35, 0.45,
+                            -1.0};  ///< direction the light travels, world (normalized on use)
+  double ambient = 0.35;            ///< intensity on faces turned away from the light
+  double diffuse = 0.65;            ///< added intensity at normal incidence
 };
 
 class Rasterizer {
@@ -42,8 +43,8 @@ class Rasterizer {
   double depth_at(int x, int y) const;
 
  private:
-  void fill_screen_triangle(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
-                            Rgb8 colour);
+  void fill_screen_triangle(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                            const Eigen::Vector3d& p2, Rgb8 colour);
   void plot(int x, int y, double inv_z, Rgb8 colour);
 
   Camera camera_;

@@ -17,8 +17,10 @@ std::filesystem::path source_dir() {
 }
 
 struct Fixture {
-  mindstep::robot::RobotModel robot = mindstep::robot::load_robot(source_dir() / "models/hrp2/robot.yaml");
-  mindstep::robot::Scene scene = mindstep::robot::load_scene(source_dir() / "models/scenes/stair.yaml", robot);
+  mindstep::robot::RobotModel robot =
+      mindstep::robot::load_robot(source_dir() / "models/hrp2/robot.yaml");
+  mindstep::robot::Scene scene =
+      mindstep::robot::load_scene(source_dir() / "models/scenes/stair.yaml", robot);
   mindstep::render::SceneRenderer renderer{robot, scene};
   mindstep::render::RobotState state = mindstep::render::initial_state(scene, renderer.tree());
 };

@@ -14,12 +14,13 @@ namespace mindstep::render {
 namespace {
 
 bool has_limits(const robot::JointInfo& joint) {
-  return joint.type == robot::JointInfo::Type::Revolute || joint.type == robot::JointInfo::Type::Prismatic;
+  return joint.type == robot::JointInfo::Type::Revolute ||
+         joint.type == robot::JointInfo::Type::Prismatic;
 }
 
 // Sets q[joint] from a YAML map {joint: value}, checking names and limits.
-void apply_joint_map(const common::YamlNode& map, const robot::RobotModel& robot, Eigen::VectorXd& q,
-                     std::vector<bool>* seen) {
+void apply_joint_map(const common::YamlNode& map, const robot::RobotModel& robot,
+                     Eigen::VectorXd& q, std::vector<bool>* seen) {
   if (!map.is_map()) map.fail("expected a map {joint: rad}");
   for (auto it = map.node().begin(); it != map.node().end(); ++it) {
     const std::string name = it->first.as<std::string>();
@@ -34,7 +35,8 @@ void apply_joint_map(const common::YamlNode& map, const robot::RobotModel& robot
     const robot::JointInfo& joint = robot.joint(name);
     if (!std::isfinite(v) || (has_limits(joint) && (v < joint.lower || v > joint.upper))) {
       std::ostringstream msg;
-      msg << "value " << v << " outside the joint limits [" << joint.lower << ", " << joint.upper << "]";
+      msg << "value " << v << " outside the joint limits [" << joint.lower << ", " << joint.upper
+          << "]";
       value.fail(msg.str());
     }
     q[static_cast<Eigen::Index>(index)] = v;
@@ -79,7 +81,8 @@ Eigen::VectorXd named_posture(const std::string& name, const robot::RobotModel& 
                               const robot::KinematicTree& tree) {
   if (name == "half_sitting") {
     if (robot.half_sitting.empty()) {
-      throw std::invalid_argument("posture half_sitting: robot '" + robot.name + "' has no half-sitting in its manifest");
+      throw std::invalid_argument("posture half_sitting: robot '" + robot.name +
+                                  "' has no half-sitting in its manifest");
     }
     return tree.joint_vector(robot.half_sitting);
   }
@@ -106,19 +109,23 @@ RobotState load_state_yaml(const std::filesystem::path& file, const robot::Robot
       state.q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tree.num_actuated()));
       apply_joint_map(posture, robot, state.q, &seen);
       for (std::size_t i = 0; i < seen.size(); ++i) {
-        if (!seen[i]) posture.fail("missing actuated joint '" + robot.actuated_joints[i] + "' (a posture map gives every joint; use 'joints' for a partial override)");
+        if (!seen[i])
+          posture.fail("missing actuated joint '" + robot.actuated_joints[i] +
+                       "' (a posture map gives every joint; use 'joints' for a partial override)");
       }
     }
   }
   if (static_cast<std::size_t>(state.q.size()) != tree.num_actuated()) {
-    throw std::runtime_error(file.string() + ": the default state has " + std::to_string(state.q.size()) +
-                             " joints, the robot " + std::to_string(tree.num_actuated()));
+    throw std::runtime_error(file.string() + ": the default state has " +
+                             std::to_string(state.q.size()) + " joints, the robot " +
+                             std::to_string(tree.num_actuated()));
   }
   if (root.has("joints")) apply_joint_map(root.at("joints"), robot, state.q, nullptr);
   return state;
 }
 
-std::vector<RobotState> load_run_csv(const std::filesystem::path& file, const robot::RobotModel& robot) {
+std::vector<RobotState> load_run_csv(const std::filesystem::path& file,
+                                     const robot::RobotModel& robot) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot open run file");
   const std::size_t n_joints = robot.actuated_joints.size();
@@ -140,13 +147,15 @@ std::vector<RobotState> load_run_csv(const std::filesystem::path& file, const ro
       first_content = false;  // header
       if (fields.size() > 8) {
         if (fields.size() != n_columns) {
-          fail("header names " + std::to_string(fields.size()) + " columns, expected " + std::to_string(n_columns) +
-               " (t, base x y z, quaternion w x y z, " + std::to_string(n_joints) + " joints)");
+          fail("header names " + std::to_string(fields.size()) + " columns, expected " +
+               std::to_string(n_columns) + " (t, base x y z, quaternion w x y z, " +
+               std::to_string(n_joints) + " joints)");
         }
         for (std::size_t j = 0; j < n_joints; ++j) {
           if (trim(fields[8 + j]) != robot.actuated_joints[j]) {
-            fail("column " + std::to_string(9 + j) + " is '" + trim(fields[8 + j]) + "', expected joint '" +
-                 robot.actuated_joints[j] + "' (the model's actuated order)");
+            fail("column " + std::to_string(9 + j) + " is '" + trim(fields[8 + j]) +
+                 "', expected joint '" + robot.actuated_joints[j] +
+                 "' (the model's actuated order)");
           }
         }
       }
@@ -159,16 +168,20 @@ std::vector<RobotState> load_run_csv(const std::filesystem::path& file, const ro
     }
     std::vector<double> v(n_columns);
     for (std::size_t c = 0; c < n_columns; ++c) {
-      if (!parse_double(fields[c], v[c])) fail("column " + std::to_string(c + 1) + ": '" + trim(fields[c]) + "' is not a finite number");
+      if (!parse_double(fields[c], v[c]))
+        fail("column " + std::to_string(c + 1) + ": '" + trim(fields[c]) +
+             "' is not a finite number");
     }
     Eigen::Quaterniond quat(v[4], v[5], v[6], v[7]);
     if (std::abs(quat.norm() - 1.0) > 1e-3) {
-      fail("columns 5-8: quaternion (w x y z) has norm " + std::to_string(quat.norm()) + ", expected 1");
+      fail("columns 5-8: quaternion (w x y z) has norm " + std::to_string(quat.norm()) +
+           ", expected 1");
     }
     RobotState state;
     state.t = v[0];
     if (!states.empty() && state.t < states.back().t) {
-      fail("time " + std::to_string(state.t) + " s is before the previous row's " + std::to_string(states.back().t));
+      fail("time " + std::to_string(state.t) + " s is before the previous row's " +
+           std::to_string(states.back().t));
     }
     state.base_pose = Eigen::Isometry3d::Identity();
     state.base_pose.linear() = quat.normalized().toRotationMatrix();

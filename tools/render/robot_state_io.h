@@ -14,9 +14,9 @@
 namespace mindstep::render {
 
 struct RobotState {
-  double t = 0.0;                                            ///< s (recorded runs; 0 otherwise)
+  double t = 0.0;                                               ///< s (recorded runs; 0 otherwise)
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  ///< root link -> world
-  Eigen::VectorXd q;                                         ///< rad, the model's actuated order
+  Eigen::VectorXd q;                                            ///< rad, the model's actuated order
 };
 
 /// The scene's initial state (base pose and posture).
@@ -45,6 +45,7 @@ RobotState load_state_yaml(const std::filesystem::path& file, const robot::Robot
 /// and lines starting with '#' are ignored. Errors name the file, line and column
 /// (std::runtime_error): wrong column count, non-numbers, a quaternion whose norm is not within
 /// 1e-3 of 1, time going backwards.
-std::vector<RobotState> load_run_csv(const std::filesystem::path& file, const robot::RobotModel& robot);
+std::vector<RobotState> load_run_csv(const std::filesystem::path& file,
+                                     const robot::RobotModel& robot);
 
 }  // namespace mindstep::render

@@ -30,7 +30,8 @@ constexpr double kMinFramedRadius = 0.1;
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(const robot::RobotModel& robot, const robot::Scene& scene) : tree_(robot) {
+SceneRenderer::SceneRenderer(const robot::RobotModel& robot, const robot::Scene& scene)
+    : tree_(robot) {
   for (robot::CollisionShape& shape : robot::collision_shapes(robot)) {
     if (shape.type == robot::CollisionShape::Type::Mesh) {
       ++skipped_meshes_;
@@ -78,8 +79,9 @@ void SceneRenderer::robot_mesh(const Eigen::Isometry3d& base_pose, const Eigen::
   }
 }
 
-CameraConfig SceneRenderer::default_camera(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q,
-                                           int width, int height, double fov_y_deg) const {
+CameraConfig SceneRenderer::default_camera(const Eigen::Isometry3d& base_pose,
+                                           const Eigen::VectorXd& q, int width, int height,
+                                           double fov_y_deg) const {
   TriangleMesh robot;
   robot_mesh(base_pose, q, robot);
   Eigen::AlignedBox3d box = robot.bounds();
@@ -104,7 +106,8 @@ CameraConfig SceneRenderer::default_camera(const Eigen::Isometry3d& base_pose, c
 Image SceneRenderer::render(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q,
                             const RenderOptions& options) const {
   if (options.supersample < 1 || options.supersample > 4) {
-    throw std::invalid_argument("render: supersample must be in 1..4, got " + std::to_string(options.supersample));
+    throw std::invalid_argument("render: supersample must be in 1..4, got " +
+                                std::to_string(options.supersample));
   }
   if (options.grid.enabled && !(options.grid.spacing > 0.0 && options.grid.half_size > 0.0)) {
     throw std::invalid_argument("render: grid spacing and half_size must be > 0");
@@ -112,7 +115,8 @@ Image SceneRenderer::render(const Eigen::Isometry3d& base_pose, const Eigen::Vec
   TriangleMesh robot;
   robot_mesh(base_pose, q, robot);
   CameraConfig config = options.camera ? *options.camera
-                                       : default_camera(base_pose, q, options.width, options.height, options.fov_y_deg);
+                                       : default_camera(base_pose, q, options.width, options.height,
+                                                        options.fov_y_deg);
   const int k = options.supersample;
   config.width *= k;
   config.height *= k;

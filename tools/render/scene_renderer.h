@@ -72,17 +72,19 @@ class SceneRenderer {
   /// Robot triangles in world for a root-link pose (root link -> world) and actuated joint vector
   /// (rad, model order). Throws std::invalid_argument when q has the wrong size (both sizes named).
   /// Clears `out` first.
-  void robot_mesh(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q, TriangleMesh& out) const;
+  void robot_mesh(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q,
+                  TriangleMesh& out) const;
 
   /// A camera framing the robot at this state together with the scene bodies that are not
   /// floor-sized (largest half extent <= 2 m), seen from the front-right and slightly above. A
   /// robot drawn by no primitive (meshes only) is framed by its link frames; at least a 0.1-m
   /// sphere about the centre is framed.
-  CameraConfig default_camera(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q, int width,
-                              int height, double fov_y_deg) const;
+  CameraConfig default_camera(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q,
+                              int width, int height, double fov_y_deg) const;
 
   /// Renders the robot at the state. Throws std::invalid_argument on bad options or q size.
-  Image render(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q, const RenderOptions& options) const;
+  Image render(const Eigen::Isometry3d& base_pose, const Eigen::VectorXd& q,
+               const RenderOptions& options) const;
 
  private:
   struct Shape {

@@ -38,9 +38,9 @@ void TriangleMesh::add_box(const Eigen::Isometry3d& pose, const Eigen::Vector3d&
 void TriangleMesh::add_cylinder(const Eigen::Isometry3d& pose, double radius, double length,
                                 const Eigen::Vector3d& rgb, int segments) {
   if (!(radius > 0.0) || !(length > 0.0) || segments < 3) {
-    throw std::invalid_argument("TriangleMesh::add_cylinder: need radius > 0, length > 0, segments >= 3; got " +
-                                std::to_string(radius) + ", " + std::to_string(length) + ", " +
-                                std::to_string(segments));
+    throw std::invalid_argument(
+        "TriangleMesh::add_cylinder: need radius > 0, length > 0, segments >= 3; got " +
+        std::to_string(radius) + ", " + std::to_string(length) + ", " + std::to_string(segments));
   }
   const double h = 0.5 * length;
   const Eigen::Vector3d top = pose * Eigen::Vector3d(0, 0, h);
@@ -48,10 +48,14 @@ void TriangleMesh::add_cylinder(const Eigen::Isometry3d& pose, double radius, do
   for (int i = 0; i < segments; ++i) {
     const double a0 = 2.0 * std::numbers::pi * i / segments;
     const double a1 = 2.0 * std::numbers::pi * (i + 1) / segments;
-    const Eigen::Vector3d p0t = pose * Eigen::Vector3d(radius * std::cos(a0), radius * std::sin(a0), h);
-    const Eigen::Vector3d p1t = pose * Eigen::Vector3d(radius * std::cos(a1), radius * std::sin(a1), h);
-    const Eigen::Vector3d p0b = pose * Eigen::Vector3d(radius * std::cos(a0), radius * std::sin(a0), -h);
-    const Eigen::Vector3d p1b = pose * Eigen::Vector3d(radius * std::cos(a1), radius * std::sin(a1), -h);
+    const Eigen::Vector3d p0t =
+        pose * Eigen::Vector3d(radius * std::cos(a0), radius * std::sin(a0), h);
+    const Eigen::Vector3d p1t =
+        pose * Eigen::Vector3d(radius * std::cos(a1), radius * std::sin(a1), h);
+    const Eigen::Vector3d p0b =
+        pose * Eigen::Vector3d(radius * std::cos(a0), radius * std::sin(a0), -h);
+    const Eigen::Vector3d p1b =
+        pose * Eigen::Vector3d(radius * std::cos(a1), radius * std::sin(a1), -h);
     add_triangle(top, p0t, p1t, rgb);
     add_triangle(bottom, p1b, p0b, rgb);
     add_triangle(p0b, p1b, p1t, rgb);
@@ -62,8 +66,9 @@ void TriangleMesh::add_cylinder(const Eigen::Isometry3d& pose, double radius, do
 void TriangleMesh::add_sphere(const Eigen::Vector3d& center, double radius,
                               const Eigen::Vector3d& rgb, int segments) {
   if (!(radius > 0.0) || segments < 3) {
-    throw std::invalid_argument("TriangleMesh::add_sphere: need radius > 0 and segments >= 3; got " +
-                                std::to_string(radius) + ", " + std::to_string(segments));
+    throw std::invalid_argument(
+        "TriangleMesh::add_sphere: need radius > 0 and segments >= 3; got " +
+        std::to_string(radius) + ", " + std::to_string(segments));
   }
   const int rings = std::max(2, segments / 2);
   auto point = [&](int ring, int seg) {
@@ -77,8 +82,8 @@ void TriangleMesh::add_sphere(const Eigen::Vector3d& center, double radius,
     for (int s = 0; s < segments; ++s) {
       const Eigen::Vector3d p00 = point(r, s), p01 = point(r, s + 1);
       const Eigen::Vector3d p10 = point(r + 1, s), p11 = point(r + 1, s + 1);
-      if (r > 0) add_triangle(p00, p10, p01, rgb);            // the pole ring has no upper triangle
-      if (r < rings - 1) add_triangle(p01, p10, p11, rgb);    // nor the bottom ring a lower one
+      if (r > 0) add_triangle(p00, p10, p01, rgb);          // the pole ring has no upper triangle
+      if (r < rings - 1) add_triangle(p01, p10, p11, rgb);  // nor the bottom ring a lower one
     }
   }
 }

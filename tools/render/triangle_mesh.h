@@ -24,7 +24,8 @@ class TriangleMesh {
                     const Eigen::Vector3d& rgb);
   /// Box of half extents `half` (m, > 0) centred at the origin of `pose` (box frame -> mesh frame):
   /// 12 triangles. Throws std::invalid_argument on a non-positive half extent.
-  void add_box(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half, const Eigen::Vector3d& rgb);
+  void add_box(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half,
+               const Eigen::Vector3d& rgb);
   /// Closed cylinder along the z axis of `pose`, centred at its origin (radius, length in m, > 0),
   /// with `segments` (>= 3) facets around.
   void add_cylinder(const Eigen::Isometry3d& pose, double radius, double length,

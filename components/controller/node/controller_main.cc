@@ -14,17 +14,17 @@
 #include <optional>
 
 #include "common/clock.h"
-#include "plan/contact_plan.h"
-#include "plan/codec/contact_plan_codec.h"
 #include "controller/node/controller_node_config.h"
 #include "controller/whole_body_controller.h"
+#include "dynamics/codec/robot_state_codec.h"
 #include "mindstep/msg/ContactPlanPubSubTypes.h"
 #include "mindstep/msg/ControllerStatusPubSubTypes.h"
 #include "mindstep/msg/DecoderOutputPubSubTypes.h"
 #include "mindstep/msg/JointTorquesPubSubTypes.h"
 #include "mindstep/msg/OperatorCommandPubSubTypes.h"
 #include "mindstep/msg/RobotStatePubSubTypes.h"
-#include "dynamics/codec/robot_state_codec.h"
+#include "plan/codec/contact_plan_codec.h"
+#include "plan/contact_plan.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 #include "runtime/component_main.h"
@@ -78,11 +78,12 @@ struct Summary {
 void write_summary(const std::filesystem::path& file, const Summary& s,
                    const controller::WholeBodyControllerOutput& out, const Eigen::Vector3d& com,
                    const std::vector<std::string>& surfaces,
-                   const std::vector<Eigen::Vector3d>& surface_positions, const std::string& config_line) {
+                   const std::vector<Eigen::Vector3d>& surface_positions,
+                   const std::string& config_line) {
   FILE* f = std::fopen(file.c_str(), "w");
   if (f == nullptr) throw std::runtime_error(file.string() + ": cannot write the run summary");
-  std::fprintf(f, "outcome: %s\ndone_time: %.6f\nend_time: %.6f\nplan_state: %d\n", s.outcome.c_str(),
-               s.done_time, s.end_time, out.fsm.target_state);
+  std::fprintf(f, "outcome: %s\ndone_time: %.6f\nend_time: %.6f\nplan_state: %d\n",
+               s.outcome.c_str(), s.done_time, s.end_time, out.fsm.target_state);
   std::fprintf(f, "ticks: %llu\nfailures: %llu\nrelaxed: %llu\nbad_states: %llu\n",
                (unsigned long long)s.ticks, (unsigned long long)s.failures,
                (unsigned long long)s.relaxed, (unsigned long long)s.bad_states);
@@ -112,9 +113,10 @@ int run(runtime::ComponentContext& ctx) {
   runtime::Participant participant(ctx.dds, "controller");
   runtime::HeartbeatPublisher heartbeat(participant, "controller", ctx.health);
   runtime::Writer<msg::JointTorquesPubSubType> torque_writer(
-      participant, lockstep ? runtime::topics::kJointTorquesLockstep : runtime::topics::kJointTorques);
-  runtime::Writer<msg::ControllerStatusPubSubType> status_writer(participant,
-                                                                 runtime::topics::kControllerStatus);
+      participant,
+      lockstep ? runtime::topics::kJointTorquesLockstep : runtime::topics::kJointTorques);
+  runtime::Writer<msg::ControllerStatusPubSubType> status_writer(
+      participant, runtime::topics::kControllerStatus);
   Inbox inbox;
   runtime::Reader<msg::RobotStatePubSubType> state_reader(
       participant, lockstep ? runtime::topics::kRobotStateLockstep : runtime::topics::kRobotState,
@@ -203,7 +205,8 @@ int run(runtime::ComponentContext& ctx) {
     }
     plan = plans::plan_from_message(*inbox.plan);
     if (plan.states.empty()) {
-      throw std::runtime_error("the planner returned no plan for '" + scene.name + "': " + plan.report);
+      throw std::runtime_error("the planner returned no plan for '" + scene.name +
+                               "': " + plan.report);
     }
     plans::validate_contact_plan(plan, model, scene, "planned '" + plan.plan_id + "'");
     spdlog::info("plan received from the planner: {} states{}", plan.states.size(),
@@ -244,7 +247,8 @@ int run(runtime::ComponentContext& ctx) {
       bool lost = false;
       while (inbox.states.empty() && !runtime::Shutdown::requested()) {
         if (first && std::chrono::steady_clock::now() > start_deadline) {
-          throw std::runtime_error("no robot state from '" + cfg.robot_id + "' within controller.start_timeout_s = " +
+          throw std::runtime_error("no robot state from '" + cfg.robot_id +
+                                   "' within controller.start_timeout_s = " +
                                    std::to_string(cfg.start_timeout_s) + " s");
         }
         if (!first && std::chrono::steady_clock::now() - waiting_since >
@@ -255,8 +259,10 @@ int run(runtime::ComponentContext& ctx) {
         inbox.cv.wait_for(lock, std::chrono::milliseconds(50));
       }
       if (lost) {
-        spdlog::error("robot state stream lost: no state for controller.state_timeout_s = {} s after t = {:.3f} s",
-                      cfg.state_timeout_s, summary.end_time);
+        spdlog::error(
+            "robot state stream lost: no state for controller.state_timeout_s = {} s after t = "
+            "{:.3f} s",
+            cfg.state_timeout_s, summary.end_time);
         summary.outcome = "state lost";
         exit_code = 1;
         break;
@@ -312,7 +318,8 @@ int run(runtime::ComponentContext& ctx) {
     for (std::size_t c = 0; c < state_msg.contacts().size(); ++c) {
       if (surface_of_message[c] < 0) continue;
       const auto& f = state_msg.contacts()[c].force();
-      in.surface_force[static_cast<std::size_t>(surface_of_message[c])] = Eigen::Vector3d(f[0], f[1], f[2]);
+      in.surface_force[static_cast<std::size_t>(surface_of_message[c])] =
+          Eigen::Vector3d(f[0], f[1], f[2]);
     }
     in.has_command = command != 0;
     in.command = command;
@@ -320,12 +327,15 @@ int run(runtime::ComponentContext& ctx) {
 
     ++summary.ticks;
     if (out.qp.dampers_relaxed && summary.relaxed++ < 10) {
-      spdlog::warn("t = {:.3f} s: QP infeasible with the collision dampers ({} iterations), solved without them",
-                   in.time, out.qp.iterations_relaxed_first);
+      spdlog::warn(
+          "t = {:.3f} s: QP infeasible with the collision dampers ({} iterations), solved without "
+          "them",
+          in.time, out.qp.iterations_relaxed_first);
     }
     if (out.status != controller::ControllerStatus::kOk && summary.failures++ < 10) {
       spdlog::warn("t = {:.3f} s: {} (QP {}, {} iterations); the last torque is held", in.time,
-                   controller::to_string(out.status), qp::to_string(out.qp.qp_status), out.qp.iterations);
+                   controller::to_string(out.status), qp::to_string(out.qp.qp_status),
+                   out.qp.iterations);
     }
     tick_sum_us += out.tick_time * 1e6;
     summary.tick_max_us = std::max(summary.tick_max_us, out.tick_time * 1e6);
@@ -335,29 +345,32 @@ int run(runtime::ComponentContext& ctx) {
       last_command = command;
       if (out.fsm.waypoint_status.clipped()) {
         ++commands_clipped;
-        spdlog::info("command {:+d} clipped ({}): way-point height {:.3f} m instead of {:.3f} m", command,
-                     controller::waypoint_clip_name(out.fsm.waypoint_status.clip),
+        spdlog::info("command {:+d} clipped ({}): way-point height {:.3f} m instead of {:.3f} m",
+                     command, controller::waypoint_clip_name(out.fsm.waypoint_status.clip),
                      out.fsm.waypoint_status.height, out.fsm.waypoint_status.requested_height);
       }
     } else if (command != 0 && out.fsm.command != controller::CommandResult::None) {
       spdlog::debug("command {:+d} {}", command, controller::command_result_name(out.fsm.command));
     }
     if (out.fsm.contact_removed >= 0 || out.fsm.contact_added >= 0 || out.fsm.threshold_crossed) {
-      spdlog::info("t = {:.3f} s: {} (plan state {}){}", in.time, controller::fsm_phase_name(out.fsm.phase),
-                   out.fsm.target_state, out.fsm.forced ? ", forced by the operator" : "");
+      spdlog::info("t = {:.3f} s: {} (plan state {}){}", in.time,
+                   controller::fsm_phase_name(out.fsm.phase), out.fsm.target_state,
+                   out.fsm.forced ? ", forced by the operator" : "");
     }
     if (out.fsm.stall_detected) {
       summary.stall_report = fmt::format(
           "moving link stalled {:.3f} m from its {} at t = {:.3f} s{}", out.fsm.stall_distance,
           out.fsm.phase == controller::FsmPhase::MoveToGoal ? "goal" : "way-point", in.time,
           out.qp.scene_closest_link != nullptr
-              ? fmt::format(", held by the scene: {} is {:.3f} m from {}", *out.qp.scene_closest_link,
-                            out.qp.min_scene_distance, *out.qp.scene_closest_body)
+              ? fmt::format(", held by the scene: {} is {:.3f} m from {}",
+                            *out.qp.scene_closest_link, out.qp.min_scene_distance,
+                            *out.qp.scene_closest_body)
               : std::string());
       spdlog::warn("{}", summary.stall_report);
     }
 
-    for (std::size_t j = 0; j < n; ++j) torque_msg.torque()[j] = out.qp.torque[static_cast<Eigen::Index>(j)];
+    for (std::size_t j = 0; j < n; ++j)
+      torque_msg.torque()[j] = out.qp.torque[static_cast<Eigen::Index>(j)];
     torque_msg.answers_step(state_msg.step());
     torque_msg.source_time_ns(state_msg.source_time_ns());
     torque_msg.hold(out.status != controller::ControllerStatus::kOk);
@@ -371,15 +384,16 @@ int run(runtime::ComponentContext& ctx) {
       status_msg.publish_time_ns(common::wall_time_ns());
       status_msg.fsm_state(fsm_state(out.fsm));
       status_msg.plan_state_index(static_cast<std::uint32_t>(out.fsm.target_state));
-      status_msg.moving_surface(out.fsm.moving_surface >= 0
-                                    ? model.surfaces[static_cast<std::size_t>(out.fsm.moving_surface)].name
-                                    : std::string());
+      status_msg.moving_surface(
+          out.fsm.moving_surface >= 0
+              ? model.surfaces[static_cast<std::size_t>(out.fsm.moving_surface)].name
+              : std::string());
       status_msg.waypoint({out.fsm.waypoint.x(), out.fsm.waypoint.y(), out.fsm.waypoint.z()});
       status_msg.waypoint_height(out.fsm.waypoint_height);
       status_msg.threshold_point(
           {out.fsm.threshold_point.x(), out.fsm.threshold_point.y(), out.fsm.threshold_point.z()});
-      status_msg.threshold_normal(
-          {out.fsm.threshold_normal.x(), out.fsm.threshold_normal.y(), out.fsm.threshold_normal.z()});
+      status_msg.threshold_normal({out.fsm.threshold_normal.x(), out.fsm.threshold_normal.y(),
+                                   out.fsm.threshold_normal.z()});
       status_msg.com_error(out.qp.com_error);
       status_msg.link_position_error(out.qp.moving_position_error);
       status_msg.link_orientation_error(out.qp.moving_orientation_error);
@@ -430,20 +444,24 @@ int run(runtime::ComponentContext& ctx) {
   {
     std::lock_guard lock(inbox.mutex);
     spdlog::info(
-        "summary: {} — plan '{}' state {}/{}, {} at t = {:.3f} s; {} ticks ({} failed, {} without dampers), tick mean {:.0f} us max "
-        "{:.0f} us, QP iterations max {}; states received {} (dropped {}), decoder outputs {}, commands "
+        "summary: {} — plan '{}' state {}/{}, {} at t = {:.3f} s; {} ticks ({} failed, {} without "
+        "dampers), tick mean {:.0f} us max "
+        "{:.0f} us, QP iterations max {}; states received {} (dropped {}), decoder outputs {}, "
+        "commands "
         "applied {} (clipped {}); CoM [{:.3f}, {:.3f}, {:.3f}] m",
         summary.outcome, plan.plan_id, out.fsm.target_state, plan.states.size() - 1,
-        summary.done_time >= 0 ? "done" : "ended", summary.done_time >= 0 ? summary.done_time : summary.end_time,
-        summary.ticks, summary.failures, summary.relaxed, summary.tick_mean_us, summary.tick_max_us, summary.qp_iterations_max,
-        inbox.states_received, inbox.states_dropped, inbox.decoder_outputs, commands_applied, commands_clipped,
-        com.x(), com.y(), com.z());
+        summary.done_time >= 0 ? "done" : "ended",
+        summary.done_time >= 0 ? summary.done_time : summary.end_time, summary.ticks,
+        summary.failures, summary.relaxed, summary.tick_mean_us, summary.tick_max_us,
+        summary.qp_iterations_max, inbox.states_received, inbox.states_dropped,
+        inbox.decoder_outputs, commands_applied, commands_clipped, com.x(), com.y(), com.z());
   }
   if (!summary.stall_report.empty()) spdlog::info("stall: {}", summary.stall_report);
   if (!cfg.summary_file.empty()) {
     YAML::Node effective = controller::dump_controller_node_config(cfg);
     effective["dds"] = runtime::dump_dds_settings(ctx.dds);
-    write_summary(cfg.summary_file, summary, out, com, names, positions, runtime::config_summary_line(effective));
+    write_summary(cfg.summary_file, summary, out, com, names, positions,
+                  runtime::config_summary_line(effective));
   }
   torque_writer.wait_for_acknowledgments(0.5);
   return exit_code;
@@ -452,7 +470,8 @@ int run(runtime::ComponentContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  runtime::ComponentMain main{"controller", "Whole-body QP controller executing a contact plan", {}, run};
+  runtime::ComponentMain main{
+      "controller", "Whole-body QP controller executing a contact plan", {}, run};
   main.config_keys = controller::controller_node_config_keys;
   main.effective_config = [](common::ConfigNode& root) {
     return controller::dump_controller_node_config(controller::read_controller_node_config(root));

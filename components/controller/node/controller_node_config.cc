@@ -25,7 +25,8 @@ std::string controller_node_config_keys() {
 
 YAML::Node dump_controller_node_config(const ControllerNodeConfig& config) {
   ControllerNodeConfig c = config;
-  return common::dump_fields([&](auto* a) { a->Section("controller", "", [&](auto* s) { c.Serialize(s); }); });
+  return common::dump_fields(
+      [&](auto* a) { a->Section("controller", "", [&](auto* s) { c.Serialize(s); }); });
 }
 
 }  // namespace mindstep::controller

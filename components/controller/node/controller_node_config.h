@@ -32,21 +32,30 @@ void Serialize(Archive* a, WaypointConfig& w) {
 /// `controller.fsm`: the transition thresholds (the way-point has its own section).
 template <class Archive>
 void Serialize(Archive* a, FsmConfig& f) {
-  a->Visit("release_force", &f.release_force, "Shift CoM ends below this normal force on the contact to remove, N");
-  a->Visit("release_com_distance", &f.release_com_distance, "... with the CoM within this of its target, m");
+  a->Visit("release_force", &f.release_force,
+           "Shift CoM ends below this normal force on the contact to remove, N");
+  a->Visit("release_com_distance", &f.release_com_distance,
+           "... with the CoM within this of its target, m");
   a->Visit("release_support_margin", &f.release_support_margin,
            "... and the capture point this far inside the remaining support, m");
   a->Visit("com_support_margin", &f.com_support_margin,
            "CoM target kept this far inside the carrying support, m (>= release_support_margin)");
   a->Visit("contact_force", &f.contact_force, "Move contact link ends above this normal force, N");
   a->Visit("contact_speed", &f.contact_speed, "... with the moving surface slower than this, m/s");
-  a->Visit("touchdown_depth", &f.touchdown_depth, "touching down, first aim this far beneath the goal surface, m");
-  a->Visit("touchdown_radius", &f.touchdown_radius, "... within this of the goal along the surface, m");
-  a->Visit("touchdown_clearance", &f.touchdown_clearance, "... else aim this far above the goal, m");
-  a->Visit("touchdown_press_rate", &f.touchdown_press_rate, "touching but underloaded: sink the target at this rate, m/s");
-  a->Visit("touchdown_max_depth", &f.touchdown_max_depth, "... down to this depth beneath the surface, m");
-  a->Visit("confirm_time", &f.confirm_time, "a release / contact condition must hold this long, s (0: one tick)");
-  a->Visit("stall_speed", &f.stall_speed, "stall: mean approach speed to the target below this, m/s ...");
+  a->Visit("touchdown_depth", &f.touchdown_depth,
+           "touching down, first aim this far beneath the goal surface, m");
+  a->Visit("touchdown_radius", &f.touchdown_radius,
+           "... within this of the goal along the surface, m");
+  a->Visit("touchdown_clearance", &f.touchdown_clearance,
+           "... else aim this far above the goal, m");
+  a->Visit("touchdown_press_rate", &f.touchdown_press_rate,
+           "touching but underloaded: sink the target at this rate, m/s");
+  a->Visit("touchdown_max_depth", &f.touchdown_max_depth,
+           "... down to this depth beneath the surface, m");
+  a->Visit("confirm_time", &f.confirm_time,
+           "a release / contact condition must hold this long, s (0: one tick)");
+  a->Visit("stall_speed", &f.stall_speed,
+           "stall: mean approach speed to the target below this, m/s ...");
   a->Visit("stall_time", &f.stall_time, "... over this long, s ...");
   a->Visit("stall_distance", &f.stall_distance, "... farther than this from the target, m");
 }
@@ -56,10 +65,12 @@ template <class Archive>
 void Serialize(Archive* a, ReferenceShaperConfig& r) {
   a->Visit("com_bandwidth", &r.com_bandwidth, "ω of the CoM reference, rad/s");
   a->Visit("com_max_speed", &r.com_max_speed, "speed limit of the CoM reference, m/s");
-  a->Visit("com_max_acceleration", &r.com_max_acceleration, "acceleration limit of the CoM reference, m/s^2");
+  a->Visit("com_max_acceleration", &r.com_max_acceleration,
+           "acceleration limit of the CoM reference, m/s^2");
   a->Visit("posture_bandwidth", &r.posture_bandwidth, "ω of the posture blend, rad/s");
   a->Visit("moving_bandwidth", &r.moving_bandwidth, "ω of the moving-link reference, rad/s");
-  a->Visit("moving_max_speed", &r.moving_max_speed, "speed limit of the moving-link reference, m/s");
+  a->Visit("moving_max_speed", &r.moving_max_speed,
+           "speed limit of the moving-link reference, m/s");
   a->Visit("moving_max_acceleration", &r.moving_max_acceleration,
            "acceleration limit of the moving-link reference, m/s^2");
   a->Visit("release_progress", &r.release_progress,
@@ -75,8 +86,10 @@ void Serialize(Archive* a, WholeBodyQpConfig& q) {
   a->Visit("moving_weight", &q.moving_weight, "moving-link task weight");
   a->Visit("moving_position_kp", &q.moving_position_kp, "moving-link position stiffness, 1/s^2");
   a->Visit("moving_position_kd", &q.moving_position_kd, "moving-link position damping, 1/s");
-  a->Visit("moving_orientation_kp", &q.moving_orientation_kp, "moving-link orientation stiffness, 1/s^2");
-  a->Visit("moving_orientation_kd", &q.moving_orientation_kd, "moving-link orientation damping, 1/s");
+  a->Visit("moving_orientation_kp", &q.moving_orientation_kp,
+           "moving-link orientation stiffness, 1/s^2");
+  a->Visit("moving_orientation_kd", &q.moving_orientation_kd,
+           "moving-link orientation damping, 1/s");
   a->Visit("base_orientation_weight", &q.base_orientation_weight, "base orientation task weight");
   a->Visit("posture_weight", &q.posture_weight, "posture task weight");
   a->Visit("posture_kp", &q.posture_kp, "posture task stiffness, 1/s^2");
@@ -84,9 +97,12 @@ void Serialize(Archive* a, WholeBodyQpConfig& q) {
   a->Visit("contact_damping", &q.contact_damping, "contact surface velocity gain, 1/s");
   a->Visit("contact_tilt_gain", &q.contact_tilt_gain, "contact surface flattening gain, 1/s^2");
   a->Visit("friction_margin", &q.friction_margin, "μ' = margin · μ, in (0, 1]");
-  a->Visit("torque_limit_fraction", &q.torque_limit_fraction, "torque limits = fraction · URDF effort, in (0, 1]");
-  a->Visit("self_collision_avoidance", &q.self_collision_avoidance, "self-collision velocity dampers");
-  a->Visit("scene_collision_avoidance", &q.scene_collision_avoidance, "scene-collision velocity dampers");
+  a->Visit("torque_limit_fraction", &q.torque_limit_fraction,
+           "torque limits = fraction · URDF effort, in (0, 1]");
+  a->Visit("self_collision_avoidance", &q.self_collision_avoidance,
+           "self-collision velocity dampers");
+  a->Visit("scene_collision_avoidance", &q.scene_collision_avoidance,
+           "scene-collision velocity dampers");
 }
 
 struct ControllerNodeConfig {
@@ -120,25 +136,32 @@ struct ControllerNodeConfig {
     using common::Range;
     a->Visit(MINDSTEP_NVP(robot), "robot manifest", common::Required{}, common::InputPath{});
     a->Visit(MINDSTEP_NVP(scene), "scene file", common::Required{}, common::InputPath{});
-    a->Visit(MINDSTEP_NVP(plan_file), "contact plan file; empty: wait for the planner's topic", common::InputPath{});
+    a->Visit(MINDSTEP_NVP(plan_file), "contact plan file; empty: wait for the planner's topic",
+             common::InputPath{});
     a->Visit(MINDSTEP_NVP(robot_id), "key of the robot-state and torque samples");
     a->Visit(MINDSTEP_NVP(controller_id), "key of the ControllerStatus samples");
     a->Visit(MINDSTEP_NVP(mode), "time mode", kNodeTimeModes);
     a->Visit(MINDSTEP_NVP(use_decoder), "apply the decoder's c_t to the way-point (eq. 9)");
-    a->Visit(MINDSTEP_NVP(status_period_s), "ControllerStatus period, s (robot time)", Range::above(0));
-    a->Visit(MINDSTEP_NVP(exit_after_done_s), "hold this long after the plan is done, then exit 0, s; 0: run on",
-             Range::at_least(0));
-    a->Visit(MINDSTEP_NVP(give_up_after_s), "exit 1 when not done after this robot time, s; 0: never",
-             Range::at_least(0));
-    a->Visit(MINDSTEP_NVP(start_timeout_s), "wait this long for the first state and the plan, s", Range::above(0));
-    a->Visit(MINDSTEP_NVP(state_timeout_s), "robot-state stream lost after this long without a state, s (wall clock)",
+    a->Visit(MINDSTEP_NVP(status_period_s), "ControllerStatus period, s (robot time)",
              Range::above(0));
-    a->Visit(MINDSTEP_NVP(summary_file), "run summary written at the end (working directory); empty: none");
+    a->Visit(MINDSTEP_NVP(exit_after_done_s),
+             "hold this long after the plan is done, then exit 0, s; 0: run on",
+             Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(give_up_after_s),
+             "exit 1 when not done after this robot time, s; 0: never", Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(start_timeout_s), "wait this long for the first state and the plan, s",
+             Range::above(0));
+    a->Visit(MINDSTEP_NVP(state_timeout_s),
+             "robot-state stream lost after this long without a state, s (wall clock)",
+             Range::above(0));
+    a->Visit(MINDSTEP_NVP(summary_file),
+             "run summary written at the end (working directory); empty: none");
     a->Visit("waypoint", &core.fsm.waypoint, "way-point of eq. 8-9");
     a->Visit("fsm", &core.fsm, "FSM transition thresholds");
     a->Visit("shaper", &core.shaper, "reference shaping");
     a->Visit("qp", &core.qp, "whole-body QP weights and gains");
-    a->Visit("upright_base", &core.upright_base, "track an upright base (the plan posture's yaw only)");
+    a->Visit("upright_base", &core.upright_base,
+             "track an upright base (the plan posture's yaw only)");
   }
 };
 

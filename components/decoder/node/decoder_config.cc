@@ -50,7 +50,8 @@ std::string decoder_config_keys() {
 
 YAML::Node dump_decoder_config(const DecoderNodeConfig& config) {
   DecoderNodeConfig c = config;
-  return common::dump_fields([&](auto* a) { a->Section("decoder", "", [&](auto* s) { c.Serialize(s); }); });
+  return common::dump_fields(
+      [&](auto* a) { a->Section("decoder", "", [&](auto* s) { c.Serialize(s); }); });
 }
 
 }  // namespace mindstep::decoder

@@ -31,10 +31,12 @@ void Serialize(Archive* a, TrainerConfig& t) {
   a->Visit("covariance_window", &t.dataset.covariance_window, "N of eq. 6, 128-Hz steps");
   a->Visit("sample_stride", &t.dataset.sample_stride, "keep every stride-th step of an epoch");
   a->Visit("epoch_start_s", &t.dataset.epoch_start_s, "epoch start relative to the cue onset, s");
-  a->Visit("epoch_length_s", &t.dataset.epoch_length_s, "epoch length, s; 0: the trial's annotated duration");
+  a->Visit("epoch_length_s", &t.dataset.epoch_length_s,
+           "epoch length, s; 0: the trial's annotated duration");
   a->Visit("plus_labels", &t.labels.plus_texts, "cue texts of class k = +1 (imagined left arm)");
   a->Visit("minus_labels", &t.labels.minus_texts, "cue texts of class k = -1 (imagined right arm)");
-  a->Visit("channels", &t.channels, "10-10 labels to decode from; empty: every 10-10 electrode of the recording");
+  a->Visit("channels", &t.channels,
+           "10-10 labels to decode from; empty: every 10-10 electrode of the recording");
   a->Visit("band_low_hz", &t.preprocessing.band.low_hz, "band-pass lower -3 dB edge, Hz");
   a->Visit("band_high_hz", &t.preprocessing.band.high_hz, "band-pass upper -3 dB edge, Hz");
   a->Visit("max_iterations", &t.solver.max_iterations, "solver iterations at most");
@@ -47,11 +49,11 @@ TrainerConfig node_trainer_defaults();
 
 struct DecoderNodeConfig {
   std::string decoder_id = "decoder";
-  std::string stream_id = "eeg";        ///< EEG stream to decode
+  std::string stream_id = "eeg";  ///< EEG stream to decode
   DecoderMode mode = DecoderMode::Online;
-  std::filesystem::path model;          ///< online: model to load; calibrate: where to save it
-  double stale_after_s = 0.05;          ///< no chunk for this long: output c_t = 0 (NO_INPUT)
-  double info_timeout_s = 30.0;         ///< wait this long for the stream info
+  std::filesystem::path model;   ///< online: model to load; calibrate: where to save it
+  double stale_after_s = 0.05;   ///< no chunk for this long: output c_t = 0 (NO_INPUT)
+  double info_timeout_s = 30.0;  ///< wait this long for the stream info
   OnlineDecoderConfig online;
   TrainerConfig trainer = node_trainer_defaults();
   /// calibrate_then_online: the calibration ends at the marker with this label (sent by the
@@ -65,16 +67,18 @@ struct DecoderNodeConfig {
     a->Visit(MINDSTEP_NVP(decoder_id), "key of the DecoderOutput samples");
     a->Visit(MINDSTEP_NVP(stream_id), "EEG stream to decode");
     a->Visit(MINDSTEP_NVP(mode), "online, or calibrate on the stream's cues first", kDecoderModes);
-    a->Visit(MINDSTEP_NVP(model),
-             "online: model to load (relative to the configuration file); calibrate: where to save it "
-             "(relative to the working directory)");
-    a->Visit(MINDSTEP_NVP(stale_after_s), "no chunk for this long: c_t = 0 (NO_INPUT), s", Range::above(0));
+    a->Visit(
+        MINDSTEP_NVP(model),
+        "online: model to load (relative to the configuration file); calibrate: where to save it "
+        "(relative to the working directory)");
+    a->Visit(MINDSTEP_NVP(stale_after_s), "no chunk for this long: c_t = 0 (NO_INPUT), s",
+             Range::above(0));
     a->Visit(MINDSTEP_NVP(info_timeout_s), "wait this long for the stream info, s");
     a->Visit("hysteresis", &online.hysteresis, "hysteresis of eq. 7");
     a->Visit("training", &trainer, "training (eq. 4-5)");
     a->Visit(MINDSTEP_NVP(calibration_end_marker), "marker label that ends the calibration");
-    a->Visit(MINDSTEP_NVP(calibration_duration_s), "or this much EEG ends it, s; 0: only the marker",
-             Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(calibration_duration_s),
+             "or this much EEG ends it, s; 0: only the marker", Range::at_least(0));
   }
 };
 

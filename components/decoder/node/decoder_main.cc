@@ -15,10 +15,10 @@
 #include "common/clock.h"
 #include "decoder/decoder_model.h"
 #include "decoder/evaluation.h"
-#include "eeg/eeg_file_reader.h"
 #include "decoder/node/decoder_config.h"
 #include "decoder/online_decoder.h"
 #include "decoder/trainer.h"
+#include "eeg/eeg_file_reader.h"
 #include "mindstep/msg/DecoderOutputPubSubTypes.h"
 #include "mindstep/msg/EegChunkPubSubTypes.h"
 #include "mindstep/msg/EegStreamInfoPubSubTypes.h"
@@ -81,7 +81,8 @@ class DecoderNode {
 
  private:
   void wait_for_info() {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg_.info_timeout_s);
+    const auto end =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg_.info_timeout_s);
     msg::EegStreamInfo info;
     while (!runtime::Shutdown::requested()) {
       if (info_reader_.wait_take(info, std::chrono::milliseconds(100)) &&
@@ -95,8 +96,9 @@ class DecoderNode {
         return;
       }
       if (std::chrono::steady_clock::now() > end) {
-        throw std::runtime_error("no EEG stream info for stream '" + cfg_.stream_id + "' within decoder.info_timeout_s = " +
-                                 std::to_string(cfg_.info_timeout_s) + " s");
+        throw std::runtime_error(
+            "no EEG stream info for stream '" + cfg_.stream_id +
+            "' within decoder.info_timeout_s = " + std::to_string(cfg_.info_timeout_s) + " s");
       }
     }
   }
@@ -114,8 +116,8 @@ class DecoderNode {
       labels_ = labels;
       expected_sample_.reset();
       if (changed && model_) {
-        spdlog::info("stream '{}' changed: {} channels at {} Hz; rebuilding the decoder", cfg_.stream_id,
-                     labels_.size(), info.sample_rate_hz());
+        spdlog::info("stream '{}' changed: {} channels at {} Hz; rebuilding the decoder",
+                     cfg_.stream_id, labels_.size(), info.sample_rate_hz());
         try {
           start_online(*model_);
         } catch (const std::exception& e) {
@@ -132,8 +134,10 @@ class DecoderNode {
     model_ = model;
     decoder::OnlineDecoderConfig oc = cfg_.online;
     oc.max_chunk_samples = std::max<std::size_t>(oc.max_chunk_samples, 4096);
-    decoder_ = std::make_unique<decoder::OnlineDecoder>(model, labels_, info_->sample_rate_hz(), oc);
-    chunk_.resize(static_cast<Eigen::Index>(oc.max_chunk_samples), static_cast<Eigen::Index>(labels_.size()));
+    decoder_ =
+        std::make_unique<decoder::OnlineDecoder>(model, labels_, info_->sample_rate_hz(), oc);
+    chunk_.resize(static_cast<Eigen::Index>(oc.max_chunk_samples),
+                  static_cast<Eigen::Index>(labels_.size()));
     spdlog::info("online: model with {} channels, lambda {}, rank {}", model.channels.size(),
                  model.training.lambda, model.training.rank);
   }
@@ -150,12 +154,13 @@ class DecoderNode {
     last_source_ns_ = c.source_time_ns();
     const auto n = static_cast<Eigen::Index>(c.sample_count());
     const auto ch = static_cast<Eigen::Index>(c.channel_count());
-    if (ch != static_cast<Eigen::Index>(labels_.size()) || c.samples().size() != std::size_t(n * ch)) {
+    if (ch != static_cast<Eigen::Index>(labels_.size()) ||
+        c.samples().size() != std::size_t(n * ch)) {
       ++bad_shape_;
-      ctx_.health.set_message("chunk " + std::to_string(c.sequence_number()) + ": " + std::to_string(ch) +
-                              " channels x " + std::to_string(n) + " samples, " +
-                              std::to_string(c.samples().size()) + " values; stream has " +
-                              std::to_string(labels_.size()) + " channels");
+      ctx_.health.set_message(
+          "chunk " + std::to_string(c.sequence_number()) + ": " + std::to_string(ch) +
+          " channels x " + std::to_string(n) + " samples, " + std::to_string(c.samples().size()) +
+          " values; stream has " + std::to_string(labels_.size()) + " channels");
       spdlog::warn("rejected chunk {}: shape does not match the stream info", c.sequence_number());
       publish_safe(msg::DECODER_BAD_INPUT, c.source_time_ns(), c.publish_time_ns());
       return;
@@ -163,7 +168,8 @@ class DecoderNode {
     // A gap in sample indices (lost chunks, restarted source): restart filters and hysteresis,
     // whose state no longer matches the signal.
     if (expected_sample_ && c.first_sample_index() != *expected_sample_ && decoder_) {
-      spdlog::warn("EEG sample gap: expected {}, got {}; decoder restarted", *expected_sample_, c.first_sample_index());
+      spdlog::warn("EEG sample gap: expected {}, got {}; decoder restarted", *expected_sample_,
+                   c.first_sample_index());
       decoder_->reset();
     }
     expected_sample_ = c.first_sample_index() + c.sample_count();
@@ -196,7 +202,8 @@ class DecoderNode {
     }
     for (const auto& o : result.outputs) {
       out_.sequence_number(seq_++);
-      out_.source_time_ns(info_->start_time_ns() + static_cast<std::int64_t>(std::llround(o.source_time_s * 1e9)));
+      out_.source_time_ns(info_->start_time_ns() +
+                          static_cast<std::int64_t>(std::llround(o.source_time_s * 1e9)));
       out_.input_publish_time_ns(c.publish_time_ns());
       out_.p_plus(o.p_plus);
       out_.logit(o.logit);
@@ -211,10 +218,12 @@ class DecoderNode {
 
   void record(const msg::EegChunk& c) {
     const auto n = static_cast<std::size_t>(c.sample_count());
-    if (calib_first_sample_ < 0) calib_first_sample_ = static_cast<std::int64_t>(c.first_sample_index());
+    if (calib_first_sample_ < 0)
+      calib_first_sample_ = static_cast<std::int64_t>(c.first_sample_index());
     calib_samples_.insert(calib_samples_.end(), c.samples().begin(), c.samples().end());
     calib_rows_ += n;
-    if (cfg_.calibration_duration_s > 0 && calib_rows_ >= cfg_.calibration_duration_s * info_->sample_rate_hz()) {
+    if (cfg_.calibration_duration_s > 0 &&
+        calib_rows_ >= cfg_.calibration_duration_s * info_->sample_rate_hz()) {
       end_calibration();
     }
   }
@@ -227,8 +236,10 @@ class DecoderNode {
       end_calibration();
       return;
     }
-    const double first_s = calib_first_sample_ < 0 ? 0.0 : calib_first_sample_ / info_->sample_rate_hz();
-    calib_annotations_.push_back({stream_time_s(m.source_time_ns()) - first_s, m.duration_s(), label});
+    const double first_s =
+        calib_first_sample_ < 0 ? 0.0 : calib_first_sample_ / info_->sample_rate_hz();
+    calib_annotations_.push_back(
+        {stream_time_s(m.source_time_ns()) - first_s, m.duration_s(), label});
   }
 
   void end_calibration() {
@@ -246,9 +257,10 @@ class DecoderNode {
       rec.labels = labels_;
       rec.units.assign(labels_.size(), "uV");
       const auto ch = static_cast<Eigen::Index>(labels_.size());
-      rec.samples = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-                        calib_samples_.data(), static_cast<Eigen::Index>(calib_rows_), ch)
-                        .cast<double>();
+      rec.samples =
+          Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+              calib_samples_.data(), static_cast<Eigen::Index>(calib_rows_), ch)
+              .cast<double>();
       rec.annotations = calib_annotations_;
       calib_samples_.clear();
       calib_samples_.shrink_to_fit();
@@ -266,7 +278,8 @@ class DecoderNode {
     model.training.source_files = {rec.source};
     spdlog::info("trained in {:.2f} s: {} + / {} - trials, training accuracy {:.3f}, rank {}",
                  (common::monotonic_ns() - t0) * 1e-9, model.training.n_plus_trials,
-                 model.training.n_minus_trials, model.training.training_accuracy, model.training.rank);
+                 model.training.n_minus_trials, model.training.training_accuracy,
+                 model.training.rank);
     if (!cfg_.model.empty()) {
       decoder::save_model(model, cfg_.model);
       spdlog::info("model saved to {}", cfg_.model.string());
@@ -284,7 +297,8 @@ class DecoderNode {
   }
 
   // Called with mutex_ held.
-  void publish_safe(msg::DecoderStatus status, std::int64_t source_time_ns, std::int64_t input_publish_ns) {
+  void publish_safe(msg::DecoderStatus status, std::int64_t source_time_ns,
+                    std::int64_t input_publish_ns) {
     out_.sequence_number(seq_++);
     out_.source_time_ns(source_time_ns);
     out_.input_publish_time_ns(input_publish_ns);
@@ -361,36 +375,45 @@ std::vector<eeg::Recording> read_all(const std::vector<std::string>& files) {
   return out;
 }
 
-int train_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>& inputs, const std::string& output) {
+int train_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>& inputs,
+                const std::string& output) {
   const auto recs = read_all(inputs);
   const auto t0 = common::monotonic_ns();
   auto model = decoder::train(recs, cfg.trainer);
   model.training.source_files.clear();
-  for (const auto& f : inputs) model.training.source_files.push_back(std::filesystem::path(f).filename().string());
+  for (const auto& f : inputs)
+    model.training.source_files.push_back(std::filesystem::path(f).filename().string());
   decoder::save_model(model, output);
-  std::printf("trained on %zu recording(s) in %.2f s: %zu + / %zu - trials, %zu pairs, training accuracy %.3f, "
-              "rank %zu, lambda %g -> %s\n",
-              recs.size(), (common::monotonic_ns() - t0) * 1e-9, model.training.n_plus_trials,
-              model.training.n_minus_trials, model.training.n_samples, model.training.training_accuracy,
-              model.training.rank, model.training.lambda, output.c_str());
+  std::printf(
+      "trained on %zu recording(s) in %.2f s: %zu + / %zu - trials, %zu pairs, training accuracy "
+      "%.3f, "
+      "rank %zu, lambda %g -> %s\n",
+      recs.size(), (common::monotonic_ns() - t0) * 1e-9, model.training.n_plus_trials,
+      model.training.n_minus_trials, model.training.n_samples, model.training.training_accuracy,
+      model.training.rank, model.training.lambda, output.c_str());
   return 0;
 }
 
-int evaluate_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>& inputs, std::size_t folds,
-                   std::uint64_t seed) {
+int evaluate_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>& inputs,
+                   std::size_t folds, std::uint64_t seed) {
   const auto recs = read_all(inputs);
   decoder::EvaluationConfig ec;
   ec.folds = folds;
   ec.seed = seed;
   ec.hysteresis = cfg.online.hysteresis;
   const auto r = decoder::cross_validate(recs, cfg.trainer, ec);
-  std::printf("%zu-fold CV over %zu trials (%zu +, %zu -) of %zu recording(s)\n", folds, r.n_trials, r.n_plus,
-              r.n_minus, recs.size());
-  std::printf("trial-wise ROC AUC / accuracy: epoch covariance %.3f / %.3f, mean logit %.3f / %.3f, end logit %.3f / %.3f\n",
-              r.epoch_covariance.auc, r.epoch_covariance.accuracy, r.mean_logit.auc, r.mean_logit.accuracy,
-              r.end_logit.auc, r.end_logit.accuracy);
-  std::printf("sample-wise accuracy %.3f; commands at P_thresh %.2f: %.1f per minute, %zu of %zu in the wrong direction\n",
-              r.sample_accuracy, ec.hysteresis.p_thresh, r.commands_per_minute, r.wrong_direction_commands, r.commands);
+  std::printf("%zu-fold CV over %zu trials (%zu +, %zu -) of %zu recording(s)\n", folds, r.n_trials,
+              r.n_plus, r.n_minus, recs.size());
+  std::printf(
+      "trial-wise ROC AUC / accuracy: epoch covariance %.3f / %.3f, mean logit %.3f / %.3f, end "
+      "logit %.3f / %.3f\n",
+      r.epoch_covariance.auc, r.epoch_covariance.accuracy, r.mean_logit.auc, r.mean_logit.accuracy,
+      r.end_logit.auc, r.end_logit.accuracy);
+  std::printf(
+      "sample-wise accuracy %.3f; commands at P_thresh %.2f: %.1f per minute, %zu of %zu in the "
+      "wrong direction\n",
+      r.sample_accuracy, ec.hysteresis.p_thresh, r.commands_per_minute, r.wrong_direction_commands,
+      r.commands);
   return 0;
 }
 
@@ -409,22 +432,28 @@ int main(int argc, char** argv) {
   runtime::ComponentMain main{
       "decoder", "Motor-imagery EEG decoder (paper section 4): online, train, evaluate",
       [off](CLI::App& app) {
-        off->train = app.add_subcommand("train", "fit W, b (eq. 4-5) on calibration recordings and save the model");
-        off->train->fallthrough();  // --config/--set after the subcommand still reach the main options
+        off->train = app.add_subcommand(
+            "train", "fit W, b (eq. 4-5) on calibration recordings and save the model");
+        off->train
+            ->fallthrough();  // --config/--set after the subcommand still reach the main options
         off->train->add_option("inputs", off->inputs, "EDF/BDF/GDF recordings with cue annotations")
             ->required()
             ->check(CLI::ExistingFile);
         off->train->add_option("-o,--output", off->output, "model file to write")->required();
-        off->evaluate = app.add_subcommand("evaluate", "cross-validate the classifier on recordings");
+        off->evaluate =
+            app.add_subcommand("evaluate", "cross-validate the classifier on recordings");
         off->evaluate->fallthrough();
-        off->evaluate->add_option("inputs", off->inputs, "EDF/BDF/GDF recordings with cue annotations")
+        off->evaluate
+            ->add_option("inputs", off->inputs, "EDF/BDF/GDF recordings with cue annotations")
             ->required()
             ->check(CLI::ExistingFile);
-        off->evaluate->add_option("--folds", off->folds, "number of folds")->check(CLI::Range(2, 100));
+        off->evaluate->add_option("--folds", off->folds, "number of folds")
+            ->check(CLI::Range(2, 100));
         off->evaluate->add_option("--seed", off->seed, "seed of the fold assignment");
       },
       [off](runtime::ComponentContext& ctx) {
-        auto cfg = decoder::read_decoder_config(ctx.config, /*model_required=*/!(*off->train || *off->evaluate));
+        auto cfg = decoder::read_decoder_config(
+            ctx.config, /*model_required=*/!(*off->train || *off->evaluate));
         ctx.config.finish();
         cfg.trainer.stop.requested = &runtime::Shutdown::requested;
         if (*off->train) return train_files(cfg, off->inputs, off->output);
@@ -434,7 +463,8 @@ int main(int argc, char** argv) {
       }};
   main.config_keys = decoder::decoder_config_keys;
   main.effective_config = [off](common::ConfigNode& root) {
-    return decoder::dump_decoder_config(decoder::read_decoder_config(root, !(*off->train || *off->evaluate)));
+    return decoder::dump_decoder_config(
+        decoder::read_decoder_config(root, !(*off->train || *off->evaluate)));
   };
   return runtime::run_component(main, argc, argv);
 }

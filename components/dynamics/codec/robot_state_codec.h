@@ -15,7 +15,8 @@ namespace mindstep::dynamics {
 
 /// Reads a state; returns false (with `error` naming the field) when sizes do not match the
 /// model (`joints`) or a value is not finite.
-bool from_message(const msg::RobotState& in, std::size_t joints, FloatingBaseState& out, std::string& error);
+bool from_message(const msg::RobotState& in, std::size_t joints, FloatingBaseState& out,
+                  std::string& error);
 
 /// Reads torques; false when the size is wrong or a value is not finite.
 bool torques_from_message(const msg::JointTorques& in, Eigen::VectorXd& tau, std::string& error);

@@ -32,10 +32,11 @@ ContactPlan plan_from_message(const msg::ContactPlan& in) {
     }
     s.moved_surface = m.moved_surface().to_string();
     for (const msg::ContactPlacement& c : m.contacts()) {
-      s.contacts.push_back({c.robot_surface().to_string(), c.scene_surface().to_string(), c.x(),
-                            c.y(), c.yaw()});
+      s.contacts.push_back(
+          {c.robot_surface().to_string(), c.scene_surface().to_string(), c.x(), c.y(), c.yaw()});
     }
-    s.base_position = Eigen::Vector3d(m.base_position()[0], m.base_position()[1], m.base_position()[2]);
+    s.base_position =
+        Eigen::Vector3d(m.base_position()[0], m.base_position()[1], m.base_position()[2]);
     s.base_orientation = Eigen::Quaterniond(m.base_orientation()[0], m.base_orientation()[1],
                                             m.base_orientation()[2], m.base_orientation()[3]);
     if (m.joint_position().size() != plan.joint_names.size()) {
@@ -69,11 +70,10 @@ void set_bounded(eprosima::fastrtps::fixed_string<N>& out, const std::string& va
 
 void plan_to_message(const ContactPlan& plan, msg::ContactPlan& out) {
   if (plan.states.size() > msg::MAX_PLAN_STATES || plan.joint_names.size() > msg::MAX_JOINTS) {
-    throw std::invalid_argument("ContactPlan message: " + std::to_string(plan.states.size()) +
-                                " states / " + std::to_string(plan.joint_names.size()) +
-                                " joints exceed the IDL bounds (" +
-                                std::to_string(msg::MAX_PLAN_STATES) + " / " +
-                                std::to_string(msg::MAX_JOINTS) + ")");
+    throw std::invalid_argument(
+        "ContactPlan message: " + std::to_string(plan.states.size()) + " states / " +
+        std::to_string(plan.joint_names.size()) + " joints exceed the IDL bounds (" +
+        std::to_string(msg::MAX_PLAN_STATES) + " / " + std::to_string(msg::MAX_JOINTS) + ")");
   }
   set_bounded(out.plan_id(), plan.plan_id, "plan_id");
   set_bounded(out.robot(), plan.robot, "robot");

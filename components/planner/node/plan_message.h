@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "plan/contact_plan.h"
 #include "mindstep/msg/ContactPlan.h"
+#include "plan/contact_plan.h"
 #include "planner/contact_state.h"
 
 namespace mindstep::planner {

@@ -15,8 +15,8 @@
 #include <mutex>
 
 #include "common/clock.h"
-#include "plan/contact_plan.h"
 #include "mindstep/msg/ContactPlanPubSubTypes.h"
+#include "plan/contact_plan.h"
 #include "planner/contact_planner.h"
 #include "planner/node/plan_message.h"
 #include "planner/node/planner_node_config.h"
@@ -35,8 +35,8 @@ namespace {
 void write_plan(const plans::ContactPlan& plan, const std::filesystem::path& file,
                 const std::string& scene_file) {
   plans::save_contact_plan(plan, file,
-                    "Planned by mindstep-planner for scene '" + plan.scene + "' (" + scene_file +
-                        "); format: models/plans/README.md.\n" + plan.report);
+                           "Planned by mindstep-planner for scene '" + plan.scene + "' (" +
+                               scene_file + "); format: models/plans/README.md.\n" + plan.report);
 }
 
 int plan_offline(const planner::PlannerNodeConfig& cfg, const std::filesystem::path& scene_file,
@@ -72,7 +72,8 @@ int run_online(runtime::ComponentContext& ctx, const planner::PlannerNodeConfig&
 
   runtime::Participant participant(ctx.dds, "planner");
   runtime::HeartbeatPublisher heartbeat(participant, "planner", ctx.health);
-  runtime::Writer<msg::ContactPlanPubSubType> plan_writer(participant, runtime::topics::kContactPlan);
+  runtime::Writer<msg::ContactPlanPubSubType> plan_writer(participant,
+                                                          runtime::topics::kContactPlan);
   std::mutex mutex;
   std::condition_variable cv;
   std::deque<msg::PlanRequest> pending;
@@ -115,7 +116,8 @@ int run_online(runtime::ComponentContext& ctx, const planner::PlannerNodeConfig&
         }
         const auto file = cfg.scenes_dir / (scene_name + ".yaml");
         if (!std::filesystem::exists(file)) {
-          throw std::invalid_argument("unknown scene '" + scene_name + "' (no " + file.string() + ")");
+          throw std::invalid_argument("unknown scene '" + scene_name + "' (no " + file.string() +
+                                      ")");
         }
         auto e = std::make_unique<SceneEntry>();
         e->scene = robot::load_scene(file, model);
@@ -132,7 +134,8 @@ int run_online(runtime::ComponentContext& ctx, const planner::PlannerNodeConfig&
       const planner::ContactState goal = request.goal_contacts().empty()
                                              ? p.scene_goal()
                                              : planner::state_from_message(request.goal_contacts());
-      spdlog::info("request '{}': scene {}, {} goal contacts", id, scene_name, goal.contacts.size());
+      spdlog::info("request '{}': scene {}, {} goal contacts", id, scene_name,
+                   goal.contacts.size());
       plan = p.plan(initial, posture, goal, id).plan;
     } catch (const std::exception& e) {
       // An invalid request gets an empty, incomplete plan whose report says why.
@@ -172,13 +175,15 @@ int main(int argc, char** argv) {
       "Multi-contact planner (paper section 3): answers PlanRequest with ContactPlan; "
       "'plan' plans a scene's goal offline",
       [off](CLI::App& app) {
-        off->plan = app.add_subcommand("plan", "plan the scene's goal without DDS and write the plan");
+        off->plan =
+            app.add_subcommand("plan", "plan the scene's goal without DDS and write the plan");
         off->plan->fallthrough();
         off->plan->add_option("--scene", off->scene, "scene file (with a goal)")
             ->required()
             ->check(CLI::ExistingFile);
         off->plan->add_option("-o,--output", off->output, "plan file to write")->required();
-        off->plan->add_option("--plan-id", off->plan_id, "plan identifier (default: the scene name)");
+        off->plan->add_option("--plan-id", off->plan_id,
+                              "plan identifier (default: the scene name)");
       },
       [off](runtime::ComponentContext& ctx) {
         const auto cfg = planner::read_planner_node_config(ctx.config);

@@ -25,7 +25,8 @@ std::string planner_node_config_keys() {
 
 YAML::Node dump_planner_node_config(const PlannerNodeConfig& config) {
   PlannerNodeConfig c = config;
-  return common::dump_fields([&](auto* a) { a->Section("planner", "", [&](auto* s) { c.Serialize(s); }); });
+  return common::dump_fields(
+      [&](auto* a) { a->Section("planner", "", [&](auto* s) { c.Serialize(s); }); });
 }
 
 }  // namespace mindstep::planner

@@ -16,25 +16,33 @@ template <class Archive>
 void Serialize(Archive* a, ContactPlannerConfig& p) {
   a->Visit("max_posture_calls", &p.max_posture_calls, "budget: posture-generator calls per query");
   a->Visit("max_expansions", &p.max_expansions, "budget: expanded (validated) states");
-  a->Visit("samples_per_surface", &p.samples_per_surface, "random placements per (robot, scene) surface pair");
+  a->Visit("samples_per_surface", &p.samples_per_surface,
+           "random placements per (robot, scene) surface pair");
   a->Visit("seed", &p.seed, "seed of the placement sampler");
   a->Visit("max_contacts", &p.max_contacts, "simultaneous contacts at most");
   a->Visit("robot_surfaces", &p.robot_surfaces, "robot surfaces the search may place");
-  a->Visit("goal_tolerance", &p.goal_tolerance, "a goal contact is reached within this of its placement, m");
+  a->Visit("goal_tolerance", &p.goal_tolerance,
+           "a goal contact is reached within this of its placement, m");
   a->Visit("goal_yaw_tolerance", &p.goal_yaw_tolerance, "... and within this yaw, rad");
   a->Visit("heuristic_weight", &p.heuristic_weight, "weighted A*: f = g + w h");
-  a->Visit("step_length", &p.step_length, "a contact moves at most this far per remove + add (heuristic), m");
+  a->Visit("step_length", &p.step_length,
+           "a contact moves at most this far per remove + add (heuristic), m");
   a->Visit("reach_scale", &p.reach_scale, "scale of the reach estimate");
   a->Visit("reach_slack", &p.reach_slack, "slack of the reach estimate, m");
   a->Visit("crouch", &p.crouch, "crouch of the reach estimate");
   a->Visit("grid_step", &p.grid_step, "grid of the goal-directed candidate search, m");
-  a->Visit("polish_below", &p.polish_below, "re-solve with stiff contact weights below this margin, m");
-  a->Visit("edge_margin", &p.edge_margin, "a placement keeps its surface this far inside the scene surface, m");
-  a->Visit("com_lead", &p.com_lead, "a weight shift before a step leads the CoM this far toward it, m");
+  a->Visit("polish_below", &p.polish_below,
+           "re-solve with stiff contact weights below this margin, m");
+  a->Visit("edge_margin", &p.edge_margin,
+           "a placement keeps its surface this far inside the scene surface, m");
+  a->Visit("com_lead", &p.com_lead,
+           "a weight shift before a step leads the CoM this far toward it, m");
   // The posture generator's margins: how far inside each support the contact forces act (the
   // CoM of a one-foot posture at least that far inside the sole) and the collision margin.
-  a->Visit("support_margin", &p.posture.support_margin, "contact forces act this far inside the supports, m");
-  a->Visit("collision_margin", &p.posture.collision_margin, "pairs closer than this are penalized, m");
+  a->Visit("support_margin", &p.posture.support_margin,
+           "contact forces act this far inside the supports, m");
+  a->Visit("collision_margin", &p.posture.collision_margin,
+           "pairs closer than this are penalized, m");
 }
 
 struct PlannerNodeConfig {
@@ -53,9 +61,12 @@ struct PlannerNodeConfig {
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit(MINDSTEP_NVP(robot), "robot manifest", common::InputPath{});
-    a->Visit(MINDSTEP_NVP(scenes_dir), "folder of <scene>.yaml for the scene names of requests", common::InputPath{});
-    a->Visit(MINDSTEP_NVP(output_file), "each plan written here (working directory); empty: not written");
-    a->Visit(MINDSTEP_NVP(ack_timeout_s), "wait this long for the plan's readers to acknowledge it, s",
+    a->Visit(MINDSTEP_NVP(scenes_dir), "folder of <scene>.yaml for the scene names of requests",
+             common::InputPath{});
+    a->Visit(MINDSTEP_NVP(output_file),
+             "each plan written here (working directory); empty: not written");
+    a->Visit(MINDSTEP_NVP(ack_timeout_s),
+             "wait this long for the plan's readers to acknowledge it, s",
              common::Range::at_least(0));
     a->Visit(MINDSTEP_NVP(search), "contact-transition search");
   }

@@ -7,11 +7,11 @@
 #include <mutex>
 
 #include "common/clock.h"
+#include "dynamics/codec/robot_state_codec.h"
+#include "dynamics/simbody_robot.h"
 #include "mindstep/msg/JointTorquesPubSubTypes.h"
 #include "mindstep/msg/RobotStatePubSubTypes.h"
 #include "plant/node/plant_node_config.h"
-#include "dynamics/codec/robot_state_codec.h"
-#include "dynamics/simbody_robot.h"
 #include "plant/standing_controller.h"
 #include "robot/robot_model.h"
 #include "runtime/component_main.h"
@@ -28,18 +28,22 @@ int run(runtime::ComponentContext& ctx) {
   const auto cfg = plant::read_plant_node_config(ctx.config, "hold");
   ctx.config.finish();
   const auto model = robot::load_robot(cfg.robot);
-  for (const auto& s : cfg.hold_surfaces) (void)model.surface(s);  // throws naming an unknown surface
+  for (const auto& s : cfg.hold_surfaces)
+    (void)model.surface(s);  // throws naming an unknown surface
   dynamics::SimbodyRobot robot(model);
-  plant::StandingController controller(robot, model.half_sitting_vector(), cfg.hold_surfaces, cfg.hold_kp_max);
+  plant::StandingController controller(robot, model.half_sitting_vector(), cfg.hold_surfaces,
+                                       cfg.hold_kp_max);
   const bool lockstep = cfg.mode == plant::TimeMode::Lockstep;
   const std::size_t n = model.actuated_joints.size();
 
   runtime::Participant participant(ctx.dds, "hold");
   runtime::HeartbeatPublisher heartbeat(participant, "hold", ctx.health);
   runtime::Writer<msg::JointTorquesPubSubType> writer(
-      participant, lockstep ? runtime::topics::kJointTorquesLockstep : runtime::topics::kJointTorques);
+      participant,
+      lockstep ? runtime::topics::kJointTorquesLockstep : runtime::topics::kJointTorques);
   std::mutex mutex;
-  dynamics::FloatingBaseState state = dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(n));
+  dynamics::FloatingBaseState state =
+      dynamics::FloatingBaseState::zero(static_cast<Eigen::Index>(n));
   msg::JointTorques out;
   out.robot_id(cfg.robot_id);
   out.torque().resize(n);
@@ -70,7 +74,8 @@ int run(runtime::ComponentContext& ctx) {
        {},
        {}});
   ctx.health.set_state(runtime::ComponentState::Running);
-  spdlog::info("holding {} in half-sitting ({} mode)", model.name, lockstep ? "lockstep" : "real-time");
+  spdlog::info("holding {} in half-sitting ({} mode)", model.name,
+               lockstep ? "lockstep" : "real-time");
   while (!runtime::Shutdown::wait_for(std::chrono::milliseconds(200))) {
   }
   std::lock_guard lock(mutex);
@@ -81,7 +86,8 @@ int run(runtime::ComponentContext& ctx) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  runtime::ComponentMain main{"hold", "Test torque publisher: holds the half-sitting posture", {}, run};
+  runtime::ComponentMain main{
+      "hold", "Test torque publisher: holds the half-sitting posture", {}, run};
   main.config_keys = [] { return plant::plant_node_config_keys("hold"); };
   main.effective_config = [](common::ConfigNode& root) {
     return plant::dump_plant_node_config(plant::read_plant_node_config(root, "hold"), "hold");

@@ -13,7 +13,8 @@ void serialize_section(Archive* a, PlantNodeConfig& c, const std::string& sectio
   } else if (section == "hold") {
     c.SerializeHold(a);
   } else {
-    throw std::invalid_argument("plant node configuration: unknown section '" + section + "' (expected plant or hold)");
+    throw std::invalid_argument("plant node configuration: unknown section '" + section +
+                                "' (expected plant or hold)");
   }
 }
 
@@ -23,7 +24,8 @@ TimeMode parse_time_mode(const std::string& text, const common::ConfigNode& wher
   for (const auto& [name, mode] : kTimeModes.names) {
     if (name == text) return mode;
   }
-  throw common::ConfigError(where.where("mode") + "'" + text + "': expected " + kTimeModes.describe());
+  throw common::ConfigError(where.where("mode") + "'" + text + "': expected " +
+                            kTimeModes.describe());
 }
 
 PlantNodeConfig read_plant_node_config(common::ConfigNode& root, const std::string& section) {
@@ -51,8 +53,9 @@ std::string plant_node_config_keys(const std::string& section) {
 
 YAML::Node dump_plant_node_config(const PlantNodeConfig& config, const std::string& section) {
   PlantNodeConfig c = config;
-  return common::dump_fields(
-      [&](auto* a) { a->Section(section.c_str(), "", [&](auto* s) { serialize_section(s, c, section); }); });
+  return common::dump_fields([&](auto* a) {
+    a->Section(section.c_str(), "", [&](auto* s) { serialize_section(s, c, section); });
+  });
 }
 
 }  // namespace mindstep::plant

@@ -22,7 +22,8 @@ template <class Archive>
 void Serialize(Archive* a, ExternalPush& p) {
   a->Visit("link", &p.link, "URDF link name", common::Required{});
   a->Visit("start_s", &p.start_s, "start, s of simulated time", common::Required{});
-  a->Visit("duration_s", &p.duration_s, "length of the window, s (rounded to whole steps)", common::Required{});
+  a->Visit("duration_s", &p.duration_s, "length of the window, s (rounded to whole steps)",
+           common::Required{});
   a->Visit("force_n", &p.force_n, "[fx, fy, fz], N, world frame", common::Required{});
   a->Visit("point", &p.point_m, "[x, y, z], m, link frame (default: the link origin)");
 }
@@ -32,9 +33,10 @@ struct PlantNodeConfig {
   std::filesystem::path scene;  ///< scene file (models/scenes/<scene>.yaml)
   std::string robot_id = "hrp2";
   TimeMode mode = TimeMode::RealTime;
-  double duration_s = 0.0;          ///< simulated time to run; 0: until stopped
-  double torque_timeout_s = 10.0;   ///< lockstep: give up when no torque answers a state this long
-  double start_timeout_s = 30.0;    ///< wait this long for a torque publisher to match, then (real time) for its first torque
+  double duration_s = 0.0;         ///< simulated time to run; 0: until stopped
+  double torque_timeout_s = 10.0;  ///< lockstep: give up when no torque answers a state this long
+  double start_timeout_s = 30.0;   ///< wait this long for a torque publisher to match, then (real
+                                   ///< time) for its first torque
   std::filesystem::path final_state_file;  ///< written at the end ("" : not written)
   /// Run recording (CSV: t, base x y z, qw qx qy qz, joints in actuated order — the format
   /// mindstep-render --run reads), one row every `record_every` steps; "" : not recorded.
@@ -61,13 +63,17 @@ struct PlantNodeConfig {
     a->Visit(MINDSTEP_NVP(scene), "scene file", common::Required{}, common::InputPath{});
     a->Visit(MINDSTEP_NVP(robot_id), "key of the robot-state and torque samples");
     a->Visit(MINDSTEP_NVP(mode), "time mode", kTimeModes);
-    a->Visit(MINDSTEP_NVP(start_timeout_s), "wait this long for a torque publisher, then for its first torque, s");
-    a->Visit(MINDSTEP_NVP(duration_s), "simulated time to run, s; 0: until stopped", Range::at_least(0));
-    a->Visit(MINDSTEP_NVP(torque_timeout_s), "lockstep: give up when no torque answers a state this long, s",
-             Range::above(0));
-    a->Visit(MINDSTEP_NVP(final_state_file), "final state written at the end (working directory); empty: none");
+    a->Visit(MINDSTEP_NVP(start_timeout_s),
+             "wait this long for a torque publisher, then for its first torque, s");
+    a->Visit(MINDSTEP_NVP(duration_s), "simulated time to run, s; 0: until stopped",
+             Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(torque_timeout_s),
+             "lockstep: give up when no torque answers a state this long, s", Range::above(0));
+    a->Visit(MINDSTEP_NVP(final_state_file),
+             "final state written at the end (working directory); empty: none");
     a->Visit(MINDSTEP_NVP(record_file), "run recording CSV (working directory); empty: none");
-    a->Visit(MINDSTEP_NVP(record_every), "one recorded row every this many steps", Range::at_least(1));
+    a->Visit(MINDSTEP_NVP(record_every), "one recorded row every this many steps",
+             Range::at_least(1));
     a->Visit(MINDSTEP_NVP(pushes), "external pushes");
   }
 

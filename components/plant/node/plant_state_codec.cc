@@ -12,8 +12,10 @@ void to_message(const PlantState& s, const std::string& robot_id, msg::RobotStat
   out.base_position({r.base_position.x(), r.base_position.y(), r.base_position.z()});
   out.base_orientation({r.base_orientation.w(), r.base_orientation.x(), r.base_orientation.y(),
                         r.base_orientation.z()});
-  out.base_linear_velocity({r.base_linear_velocity.x(), r.base_linear_velocity.y(), r.base_linear_velocity.z()});
-  out.base_angular_velocity({r.base_angular_velocity.x(), r.base_angular_velocity.y(), r.base_angular_velocity.z()});
+  out.base_linear_velocity(
+      {r.base_linear_velocity.x(), r.base_linear_velocity.y(), r.base_linear_velocity.z()});
+  out.base_angular_velocity(
+      {r.base_angular_velocity.x(), r.base_angular_velocity.y(), r.base_angular_velocity.z()});
   const auto n = static_cast<std::size_t>(r.joint_positions.size());
   out.joint_position().resize(n);
   out.joint_velocity().resize(n);

@@ -8,13 +8,15 @@ ScriptedDecoderConfig read_scripted_decoder_config(common::ConfigNode& root) {
   ScriptedDecoderConfig c;
   common::ConfigNode s = root.child("scripted_decoder");
   common::load_fields(s, [&](auto* a) { c.Serialize(a); });
-  if (c.decoder_id.empty()) throw common::ConfigError(s.where("decoder_id") + "'': expected a name");
+  if (c.decoder_id.empty())
+    throw common::ConfigError(s.where("decoder_id") + "'': expected a name");
   for (std::size_t i = 0; i < c.rule_specs.size(); ++i) {
     const RuleSpec& spec = c.rule_specs[i];
     if (spec.on.has_value() == spec.at_s.has_value()) {
-      throw common::ConfigError(s.where("rules[" + std::to_string(i) + "]") +
-                                (spec.at_s ? "both at_s and on given" : "neither at_s nor on given") +
-                                ": expected exactly one (at_s: robot time in s, or on: stall | move)");
+      throw common::ConfigError(
+          s.where("rules[" + std::to_string(i) + "]") +
+          (spec.at_s ? "both at_s and on given" : "neither at_s nor on given") +
+          ": expected exactly one (at_s: robot time in s, or on: stall | move)");
     }
     CommandRule rule;
     rule.trigger = spec.at_s ? Trigger::kAtTime : *spec.on;

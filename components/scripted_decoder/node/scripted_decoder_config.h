@@ -24,7 +24,8 @@
 
 namespace mindstep::scripted_decoder {
 
-inline const common::Choices<Trigger> kEventTriggers{{{"stall", Trigger::kOnStall}, {"move", Trigger::kOnMove}}};
+inline const common::Choices<Trigger> kEventTriggers{
+    {{"stall", Trigger::kOnStall}, {"move", Trigger::kOnMove}}};
 
 /// One rule as written: exactly one of `on` (an event) and `at_s` (a robot time).
 struct RuleSpec {
@@ -41,7 +42,8 @@ struct RuleSpec {
              Range::at_least(0).expect("a robot time >= 0 s"));
     a->Visit(MINDSTEP_NVP(command), "c_t queued: -1, 0 (a pause) or +1", common::Required{},
              Range::between(-1, 1).expect("-1, 0 or +1"));
-    a->Visit(MINDSTEP_NVP(count), "commands queued, one per tick", common::Required{}, Range::at_least(1));
+    a->Visit(MINDSTEP_NVP(count), "commands queued, one per tick", common::Required{},
+             Range::at_least(1));
   }
 };
 

@@ -196,19 +196,20 @@ class ScriptedDecoderNode {
 }  // namespace
 
 int main(int argc, char** argv) {
-  runtime::ComponentMain main{
-      "scripted_decoder",
-      "Scripted decoder output: scheduled c_t in place of the EEG decoder",
-      {},
-      [](runtime::ComponentContext& ctx) {
-        auto cfg = scripted_decoder::read_scripted_decoder_config(ctx.config);
-        ctx.config.finish();
-        ScriptedDecoderNode node(ctx, std::move(cfg));
-        return node.run();
-      }};
+  runtime::ComponentMain main{"scripted_decoder",
+                              "Scripted decoder output: scheduled c_t in place of the EEG decoder",
+                              {},
+                              [](runtime::ComponentContext& ctx) {
+                                auto cfg =
+                                    scripted_decoder::read_scripted_decoder_config(ctx.config);
+                                ctx.config.finish();
+                                ScriptedDecoderNode node(ctx, std::move(cfg));
+                                return node.run();
+                              }};
   main.config_keys = scripted_decoder::scripted_decoder_config_keys;
   main.effective_config = [](common::ConfigNode& root) {
-    return scripted_decoder::dump_scripted_decoder_config(scripted_decoder::read_scripted_decoder_config(root));
+    return scripted_decoder::dump_scripted_decoder_config(
+        scripted_decoder::read_scripted_decoder_config(root));
   };
   return runtime::run_component(main, argc, argv);
 }

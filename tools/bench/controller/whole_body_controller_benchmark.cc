@@ -15,6 +15,8 @@
 // Climb: the whole lockstep climb (plant step + controller tick) until the FSM is done, as
 // simulated seconds per wall second, with the controller tick's distribution per support phase.
 
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,13 +27,11 @@
 #include <string>
 #include <vector>
 
-#include <benchmark/benchmark.h>
-
 #include "bench_support/sample_counters.h"
-#include "plan/contact_plan.h"
 #include "controller/whole_body_controller.h"
-#include "plant/plant_simulation.h"
 #include "dynamics/simbody_robot.h"
+#include "plan/contact_plan.h"
+#include "plant/plant_simulation.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
@@ -91,7 +91,8 @@ struct Loop {
 std::string phase_label(const WholeBodyControllerOutput& out, const Loop& loop) {
   std::string label = mindstep::controller::fsm_phase_name(out.fsm.phase);
   if (out.fsm.moving_surface >= 0) {
-    label += ", moving " + loop.robot.surfaces[static_cast<std::size_t>(out.fsm.moving_surface)].name;
+    label +=
+        ", moving " + loop.robot.surfaces[static_cast<std::size_t>(out.fsm.moving_surface)].name;
   } else {
     label += ", no moving surface";
   }
@@ -180,7 +181,8 @@ void BM_StairClimbLockstep(benchmark::State& bench) {
       all.push_back(tick_us);
       (out.fsm.moving_surface >= 0 ? one_foot : both_feet).push_back(tick_us);
       iterations_sum += out.qp.iterations;
-      max_iterations = std::max<std::uint64_t>(max_iterations, static_cast<std::uint64_t>(out.qp.iterations));
+      max_iterations =
+          std::max<std::uint64_t>(max_iterations, static_cast<std::uint64_t>(out.qp.iterations));
       if (out.status != ControllerStatus::kOk) ++failures;
       ++ticks;
       if (out.fsm.phase == FsmPhase::Done) {

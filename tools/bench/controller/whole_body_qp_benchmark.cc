@@ -7,6 +7,8 @@
 // Reports the mean (Google Benchmark's time), the p99 and max of individually timed ticks, the
 // QP's share and its mean iterations.
 
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,8 +17,6 @@
 #include <numeric>
 #include <string>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "bench_support/sample_counters.h"
 #include "controller/whole_body_qp.h"

@@ -65,11 +65,14 @@ int physionet(const std::vector<std::string>& runs, const std::vector<double>& l
     }
     subjects.push_back(std::move(sub));
   }
-  std::printf("N      lambda   AUC mean-logit  end-logit  epoch-C   (mean over S001-S006; per subject mean-logit)\n");
+  std::printf(
+      "N      lambda   AUC mean-logit  end-logit  epoch-C   (mean over S001-S006; per subject "
+      "mean-logit)\n");
   for (const double n : windows) {
     tc.dataset.covariance_window = n;
     std::vector<CovarianceDataset> ds;
-    for (const auto& s : subjects) ds.push_back(build_dataset(s.signals, s.trials, s.channels, tc.dataset));
+    for (const auto& s : subjects)
+      ds.push_back(build_dataset(s.signals, s.trials, s.channels, tc.dataset));
     for (const double lambda : lambdas) {
       tc.lambda = lambda;
       double m = 0, e = 0, c = 0, pooled = 0, rank = 0;
@@ -86,9 +89,11 @@ int physionet(const std::vector<std::string>& runs, const std::vector<double>& l
         std::snprintf(buf, sizeof buf, " %.3f", rep.mean_logit.auc);
         per += buf;
       }
-      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("%-6g %-8g %.3f           %.3f      %.3f    |%s  pooled %.3f rank %.1f (%.1f s)\n",
-                  n, lambda, m, e, c, per.c_str(), pooled, rank, secs);
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf(
+          "%-6g %-8g %.3f           %.3f      %.3f    |%s  pooled %.3f rank %.1f (%.1f s)\n", n,
+          lambda, m, e, c, per.c_str(), pooled, rank, secs);
       std::fflush(stdout);
     }
   }
@@ -131,18 +136,21 @@ int synthetic() {
   const auto t0 = std::chrono::steady_clock::now();
   const DecoderModel model = train(calib, tc);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("synthetic 3 x 5 min calibration: trained in %.2f s, %zu samples, rank %zu, %zu "
-              "iterations, training accuracy %.4f\n",
-              secs, model.training.n_samples, model.training.rank, model.training.iterations,
-              model.training.training_accuracy);
+  std::printf(
+      "synthetic 3 x 5 min calibration: trained in %.2f s, %zu samples, rank %zu, %zu "
+      "iterations, training accuracy %.4f\n",
+      secs, model.training.n_samples, model.training.rank, model.training.iterations,
+      model.training.training_accuracy);
   const eeg::Recording test = cued_session(gen, 100, rng);
   const auto sig = preprocess_recording(model.preprocessing, model.channels, test);
-  const auto ds = build_dataset({sig}, calibration_trials(test, tc.labels), model.channels, tc.dataset);
+  const auto ds =
+      build_dataset({sig}, calibration_trials(test, tc.labels), model.channels, tc.dataset);
   std::size_t ok = 0;
   std::vector<double> sc;
   std::vector<int> lb;
   for (Eigen::Index i = 0; i < ds.trial_mean_cov.rows(); ++i) {
-    const double a = model.logit(from_svec(ds.trial_mean_cov.row(i).transpose(), model.channels.size()));
+    const double a =
+        model.logit(from_svec(ds.trial_mean_cov.row(i).transpose(), model.channels.size()));
     const int l = ds.trials[static_cast<std::size_t>(i)].trial.label;
     ok += (a > 0) == (l > 0) ? 1 : 0;
     sc.push_back(a);
@@ -156,11 +164,15 @@ int synthetic() {
   std::vector<int> expected(static_cast<std::size_t>(test.samples.rows()), 0);
   for (const auto& a : test.annotations) {
     const int want = a.text == "left" ? 1 : -1;
-    for (auto i = static_cast<std::size_t>((a.onset_s + 1.0) * 2048); i < static_cast<std::size_t>((a.onset_s + 4.0) * 2048); ++i) expected[i] = want;
+    for (auto i = static_cast<std::size_t>((a.onset_s + 1.0) * 2048);
+         i < static_cast<std::size_t>((a.onset_s + 4.0) * 2048); ++i)
+      expected[i] = want;
   }
   std::vector<char> in_cue(static_cast<std::size_t>(test.samples.rows()), 0);
   for (const auto& a : test.annotations) {
-    for (auto i = static_cast<std::size_t>(a.onset_s * 2048); i < static_cast<std::size_t>((a.onset_s + 4.0) * 2048); ++i) in_cue[i] = 1;
+    for (auto i = static_cast<std::size_t>(a.onset_s * 2048);
+         i < static_cast<std::size_t>((a.onset_s + 4.0) * 2048); ++i)
+      in_cue[i] = 1;
   }
   for (Eigen::Index r = 0; r + 16 <= test.samples.rows(); r += 16) {
     const auto res = dec.process(test.samples.middleRows(r, 16), r / 2048.0);
@@ -176,8 +188,10 @@ int synthetic() {
       }
     }
   }
-  std::printf("online on held-out session: %zu commands in cue windows (1-4 s), %zu wrong "
-              "direction, %zu commands during rest\n", cmds, wrong, rest_cmds);
+  std::printf(
+      "online on held-out session: %zu commands in cue windows (1-4 s), %zu wrong "
+      "direction, %zu commands during rest\n",
+      cmds, wrong, rest_cmds);
   return 0;
 }
 

@@ -1,10 +1,10 @@
 // Decoder timing against the paper's table (§6, Xeon E5-2687W): BCI signal buffering 0.137 ms per
 // 2048-Hz sample, classification 0.204 ms at 128 Hz (6.20 ms when a command is sent), classifier
 // training ~30 min.
+#include <benchmark/benchmark.h>
+
 #include <random>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "decoder/covariance_recursion.h"
 #include "decoder/hysteresis.h"
@@ -53,7 +53,8 @@ void BM_ClassificationStep(benchmark::State& state) {
   const Eigen::MatrixXd w = u * u.transpose() * 1e-7;
   const double b = commands_sent ? 50.0 : 0.0;
   // Row-major: each x_t contiguous, as the preprocessor delivers it.
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x = noise(1024, n, 3);
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x =
+      noise(1024, n, 3);
   CovarianceRecursion cov(n, 128);
   IncrementalLogit logit(w, b, 128);
   Hysteresis hyst;

@@ -34,31 +34,36 @@ void run(benchmark::State& state, const std::string& scene_name,
 }
 
 void BM_DoubleSupportFlat(benchmark::State& s) {
-  run(s, "flat_ground", {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
-                         {"RightSole", "floor_top", {0.0195, -0.095}, 0.0}});
+  run(s, "flat_ground",
+      {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
+       {"RightSole", "floor_top", {0.0195, -0.095}, 0.0}});
 }
 void BM_RightFootOnStair(benchmark::State& s) {
-  run(s, "stair", {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
-                   {"RightSole", "step_top", {-0.12, -0.095}, 0.0}});
+  run(s, "stair",
+      {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
+       {"RightSole", "step_top", {-0.12, -0.095}, 0.0}});
 }
 void BM_SingleSupport(benchmark::State& s) {
   run(s, "flat_ground", {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0}});
 }
 void BM_Unreachable(benchmark::State& s) {
-  run(s, "flat_ground", {{"LeftSole", "floor_top", {0.0, 0.095}, 0.0},
-                         {"RightSole", "floor_top", {1.5, -0.095}, 0.0}});
+  run(s, "flat_ground",
+      {{"LeftSole", "floor_top", {0.0, 0.095}, 0.0},
+       {"RightSole", "floor_top", {1.5, -0.095}, 0.0}});
 }
 void BM_PalmOnHandrail(benchmark::State& s) {
-  run(s, "handrail_step", {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
-                           {"RightSole", "floor_top", {0.0195, -0.095}, 0.0},
-                           {"LeftPalm", "rail_top", {-0.3, 0.0}, 3.141592653589793}});
+  run(s, "handrail_step",
+      {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
+       {"RightSole", "floor_top", {0.0195, -0.095}, 0.0},
+       {"LeftPalm", "rail_top", {-0.3, 0.0}, 3.141592653589793}});
 }
 
 // The same states with the contact search's settings (ContactPlannerConfig::posture: softer
 // contact weights, stop at the first feasible stage, looser cost tolerance, forward differences).
 void BM_RightFootOnStairSearchSettings(benchmark::State& s) {
-  run(s, "stair", {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
-                   {"RightSole", "step_top", {-0.12, -0.095}, 0.0}},
+  run(s, "stair",
+      {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
+       {"RightSole", "step_top", {-0.12, -0.095}, 0.0}},
       mindstep::planner::ContactPlannerConfig::search_posture_defaults());
 }
 void BM_SingleSupportSearchSettings(benchmark::State& s) {
@@ -66,9 +71,10 @@ void BM_SingleSupportSearchSettings(benchmark::State& s) {
       mindstep::planner::ContactPlannerConfig::search_posture_defaults());
 }
 void BM_PalmOnHandrailSearchSettings(benchmark::State& s) {
-  run(s, "handrail_step", {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
-                           {"RightSole", "floor_top", {0.0195, -0.095}, 0.0},
-                           {"LeftPalm", "rail_top", {-0.3, 0.0}, 3.141592653589793}},
+  run(s, "handrail_step",
+      {{"LeftSole", "floor_top", {0.0195, 0.095}, 0.0},
+       {"RightSole", "floor_top", {0.0195, -0.095}, 0.0},
+       {"LeftPalm", "rail_top", {-0.3, 0.0}, 3.141592653589793}},
       mindstep::planner::ContactPlannerConfig::search_posture_defaults());
 }
 

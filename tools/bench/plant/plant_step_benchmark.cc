@@ -5,16 +5,16 @@
 // from the model's queries, so the robot stands still for the whole run; their cost (a few
 // vector operations) is inside the timing.
 
-#include <algorithm>
-#include <cmath>
-#include <numeric>
-#include <chrono>
-#include <cstdlib>
-#include <filesystem>
-#include <vector>
+#include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
-#include <benchmark/benchmark.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numeric>
+#include <vector>
 
 #include "bench_support/sample_counters.h"
 #include "plant/plant_simulation.h"
@@ -34,8 +34,8 @@ std::filesystem::path source_dir() {
 
 void BM_PlantStepStandingHrp2(benchmark::State& bench) {
   const auto model = mindstep::robot::load_robot(source_dir() / "models/hrp2/robot.yaml");
-  const auto scene = mindstep::robot::load_scene(source_dir() / "models/scenes/flat_ground.yaml",
-                                                 model);
+  const auto scene =
+      mindstep::robot::load_scene(source_dir() / "models/scenes/flat_ground.yaml", model);
   PlantSimulation sim(model, scene);
   const auto& robot = sim.robot();
   const int n = robot.num_joints();

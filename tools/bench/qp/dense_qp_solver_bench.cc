@@ -5,13 +5,13 @@
 // faces, 8 minimum normal forces, 30 two-sided torque limits, 30 two-sided acceleration limits).
 // Matrices are seeded random stand-ins with that sparsity and scaling, not a robot model.
 
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
-
-#include <benchmark/benchmark.h>
-#include <Eigen/Core>
 
 #include "qp/dense_qp_solver.h"
 
@@ -31,8 +31,8 @@ struct Tick {
   Eigen::MatrixXd H, A_eq, C;
   Eigen::VectorXd g, b_eq, c_lower, c_upper;
   QpProblem view() const {
-    return QpProblem{.H = H, .g = g, .A_eq = A_eq, .b_eq = b_eq, .C = C, .c_lower = c_lower,
-                     .c_upper = c_upper};
+    return QpProblem{
+        .H = H, .g = g, .A_eq = A_eq, .b_eq = b_eq, .C = C, .c_lower = c_lower, .c_upper = c_upper};
   }
 };
 
@@ -49,7 +49,8 @@ Eigen::MatrixXd gaussian(std::mt19937& rng, int rows, int cols, double scale) {
 std::vector<Tick> whole_body_sequence(int ticks, bool vary_hessian) {
   std::mt19937 rng(2014);
   const Eigen::MatrixXd B = gaussian(rng, kDofs, kDofs, 1.0);
-  const Eigen::MatrixXd M = B * B.transpose() / kDofs + 0.05 * Eigen::MatrixXd::Identity(kDofs, kDofs);
+  const Eigen::MatrixXd M =
+      B * B.transpose() / kDofs + 0.05 * Eigen::MatrixXd::Identity(kDofs, kDofs);
   const Eigen::MatrixXd Jc = gaussian(rng, kForces, kDofs, 0.5);
   const Eigen::MatrixXd J_com = gaussian(rng, 3, kDofs, 0.3);
   const Eigen::MatrixXd J_foot = gaussian(rng, 6, kDofs, 0.5);
@@ -65,9 +66,11 @@ std::vector<Tick> whole_body_sequence(int ticks, bool vary_hessian) {
     const double phase = 0.01 * k;
     Tick t;
     // Objective: CoM and swing-foot tasks, joint posture, force regularisation.
-    const Eigen::MatrixXd Jf = vary_hessian ? Eigen::MatrixXd(J_foot + std::sin(phase) * J_drift) : J_foot;
+    const Eigen::MatrixXd Jf =
+        vary_hessian ? Eigen::MatrixXd(J_foot + std::sin(phase) * J_drift) : J_foot;
     t.H = Eigen::MatrixXd::Zero(kN, kN);
-    t.H.topLeftCorner(kDofs, kDofs) = 100.0 * J_com.transpose() * J_com + 50.0 * Jf.transpose() * Jf +
+    t.H.topLeftCorner(kDofs, kDofs) = 100.0 * J_com.transpose() * J_com +
+                                      50.0 * Jf.transpose() * Jf +
                                       1.0 * Eigen::MatrixXd::Identity(kDofs, kDofs);
     t.H.bottomRightCorner(kForces, kForces) = 1e-3 * Eigen::MatrixXd::Identity(kForces, kForces);
     Eigen::Vector3d a_com(0.3 * std::sin(phase), 0.2 * std::cos(phase), -0.1);
@@ -132,8 +135,9 @@ std::vector<Tick> whole_body_sequence(int ticks, bool vary_hessian) {
 
 void run(benchmark::State& state, bool warm, bool vary_hessian) {
   const std::vector<Tick> sequence = whole_body_sequence(400, vary_hessian);
-  DenseQpSolver solver(QpDimensions{.num_variables = kN, .max_equalities = kEq, .max_inequalities = kIn},
-                       QpSettings{.warm_start = warm, .reuse_factorization = warm});
+  DenseQpSolver solver(
+      QpDimensions{.num_variables = kN, .max_equalities = kEq, .max_inequalities = kIn},
+      QpSettings{.warm_start = warm, .reuse_factorization = warm});
   std::size_t k = 0;
   long iterations = 0;
   long active = 0;
