@@ -2,6 +2,7 @@
 
 #include <biosig.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -439,7 +440,12 @@ class EegFileReaderBounds : public ::testing::Test {
     test::write_file(path_, test::edf_bytes(spec));
     return error_of(path_);
   }
-  std::filesystem::path path_ = fs::temp_directory_path() / "mindstep_eeg_reader_bounds.edf";
+  // One file per test and process: CTest runs the tests of this fixture in parallel processes.
+  std::filesystem::path path_ =
+      fs::temp_directory_path() /
+      ("mindstep_eeg_reader_bounds_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+       std::to_string(::getpid()) + ".edf");
   void TearDown() override { fs::remove(path_); }
 };
 
