@@ -4,7 +4,7 @@ add_library(mindstep_controller STATIC
   waypoint.cc
   support_polygon.cc
   fsm.cc)
-target_include_directories(mindstep_controller PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_controller controller)
 target_link_libraries(mindstep_controller
   PUBLIC Eigen3::Eigen mindstep_plan mindstep_robot
   PRIVATE mindstep_options)

@@ -75,4 +75,6 @@ endif()
 if(TARGET mindstep_controller_node)
   mindstep_add_test(controller_node_config_test SOURCES controller_node_config_test.cc
     LIBS mindstep_controller_node)
+  mindstep_add_test(controller_run_report_test SOURCES controller_run_report_test.cc
+    LIBS mindstep_controller_node mindstep_test_support)
 endif()

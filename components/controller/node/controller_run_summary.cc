@@ -1,0 +1,66 @@
+#include "controller/node/controller_run_summary.h"
+
+#include <spdlog/fmt/fmt.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "dynamics/simbody_robot.h"
+
+namespace mindstep::controller {
+
+FinalPose final_pose(const robot::RobotModel& model, const dynamics::FloatingBaseState& state,
+                     bool measured) {
+  FinalPose pose;
+  if (!measured || !state.joint_positions.allFinite()) return pose;
+  dynamics::SimbodyRobot probe(model);
+  probe.set_state(state);
+  pose.com = probe.center_of_mass();
+  for (const robot::ContactSurface& s : model.surfaces) {
+    pose.surfaces.push_back(s.name);
+    pose.surface_positions.push_back(
+        (probe.link_pose(probe.link_index(s.frame)) * s.pose).translation());
+  }
+  return pose;
+}
+
+void write_run_summary(const std::filesystem::path& file, const RunSummary& s,
+                       const WholeBodyControllerOutput& out, const FinalPose& pose,
+                       const std::string& config_line) {
+  FILE* f = std::fopen(file.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error(file.string() + ": cannot write the run summary");
+  std::fprintf(f, "outcome: %s\ndone_time: %.6f\nend_time: %.6f\nplan_state: %d\n",
+               s.outcome.c_str(), s.done_time, s.end_time, out.fsm.target_state);
+  std::fprintf(f, "ticks: %llu\nfailures: %llu\nrelaxed: %llu\nbad_states: %llu\n",
+               (unsigned long long)s.ticks, (unsigned long long)s.failures,
+               (unsigned long long)s.relaxed, (unsigned long long)s.bad_states);
+  std::fprintf(f, "commands_applied: %llu\ncommands_clipped: %llu\nwaypoint_height: %.6f\n",
+               (unsigned long long)s.commands_applied, (unsigned long long)s.commands_clipped,
+               out.fsm.waypoint_height);
+  std::fprintf(f, "tick_mean_us: %.3f\ntick_max_us: %.3f\nqp_iterations_max: %d\n",
+               s.tick_mean_us(), s.tick_max_us, s.qp_iterations_max);
+  std::fprintf(f, "com: [%.9g, %.9g, %.9g]\n", pose.com.x(), pose.com.y(), pose.com.z());
+  for (std::size_t i = 0; i < pose.surfaces.size(); ++i) {
+    const Eigen::Vector3d& p = pose.surface_positions[i];
+    std::fprintf(f, "surface_%s: [%.9g, %.9g, %.9g]\n", pose.surfaces[i].c_str(), p.x(), p.y(),
+                 p.z());
+  }
+  if (!s.stall_report.empty()) std::fprintf(f, "stall: \"%s\"\n", s.stall_report.c_str());
+  std::fprintf(f, "%s\n", config_line.c_str());
+  std::fclose(f);
+}
+
+std::string run_summary_line(const RunSummary& s, const std::string& plan_id, int target_state,
+                             std::size_t plan_states, const FinalPose& pose) {
+  return fmt::format(
+      "summary: {} — plan '{}' state {}/{}, {} at t = {:.3f} s; {} ticks ({} failed, {} without "
+      "dampers), tick mean {:.0f} us max {:.0f} us, QP iterations max {}; states received {} "
+      "(dropped {}), decoder outputs {}, commands applied {} (clipped {}); CoM [{:.3f}, {:.3f}, "
+      "{:.3f}] m",
+      s.outcome, plan_id, target_state, plan_states - 1, s.done_time >= 0 ? "done" : "ended",
+      s.done_time >= 0 ? s.done_time : s.end_time, s.ticks, s.failures, s.relaxed, s.tick_mean_us(),
+      s.tick_max_us, s.qp_iterations_max, s.states_received, s.states_dropped, s.decoder_outputs,
+      s.commands_applied, s.commands_clipped, pose.com.x(), pose.com.y(), pose.com.z());
+}
+
+}  // namespace mindstep::controller

@@ -1,0 +1,53 @@
+#pragma once
+// What a controller run reports when it ends: the outcome, counters and timings gathered tick by
+// tick, and the final measured pose. Written as `key: value` lines (controller.summary_file) that
+// the tests and batch scripts read, and logged as one summary line.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "controller/whole_body_controller.h"
+#include "dynamics/floating_base_state.h"
+#include "robot/robot_model.h"
+
+namespace mindstep::controller {
+
+struct RunSummary {
+  std::string outcome;  ///< done | stalled | not done | stopped | state lost
+  double done_time = -1.0;
+  double end_time = 0.0;
+  std::uint64_t ticks = 0, failures = 0, relaxed = 0, bad_states = 0, commands_applied = 0,
+                commands_clipped = 0;
+  double tick_sum_us = 0.0, tick_max_us = 0.0;
+  int qp_iterations_max = 0;
+  std::string stall_report;
+  /// Stream counters, copied from the node's inbox at the end.
+  std::uint64_t states_received = 0, states_dropped = 0, decoder_outputs = 0;
+
+  double tick_mean_us() const { return ticks > 0 ? tick_sum_us / static_cast<double>(ticks) : 0.0; }
+};
+
+/// The robot's final pose by the controller's own kinematics of the last state it measured.
+struct FinalPose {
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  std::vector<std::string> surfaces;
+  std::vector<Eigen::Vector3d> surface_positions;
+};
+
+/// Zero CoM and no surfaces when no finite state was measured.
+FinalPose final_pose(const robot::RobotModel& model, const dynamics::FloatingBaseState& state,
+                     bool measured);
+
+/// Writes the summary file; throws std::runtime_error naming the file when it cannot be written.
+void write_run_summary(const std::filesystem::path& file, const RunSummary& s,
+                       const WholeBodyControllerOutput& out, const FinalPose& pose,
+                       const std::string& config_line);
+
+/// The one line logged at the end of every run.
+std::string run_summary_line(const RunSummary& s, const std::string& plan_id, int target_state,
+                             std::size_t plan_states, const FinalPose& pose);
+
+}  // namespace mindstep::controller

@@ -1,0 +1,45 @@
+#include "controller/node/controller_status_message.h"
+
+namespace mindstep::controller {
+
+msg::FsmState fsm_state(const FsmOutput& f) {
+  if (f.paused) return msg::FSM_HOLD;
+  if (f.stalled) return msg::FSM_STALLED;
+  switch (f.phase) {
+    case FsmPhase::ShiftCom:
+      return msg::FSM_SHIFT_COM;
+    case FsmPhase::MoveToWaypoint:
+      return msg::FSM_MOVE_TO_WAYPOINT;
+    case FsmPhase::MoveToGoal:
+      return msg::FSM_MOVE_TO_GOAL;
+    case FsmPhase::Done:
+      return msg::FSM_DONE;
+  }
+  return msg::FSM_IDLE;
+}
+
+void fill_status(const WholeBodyControllerOutput& out, const robot::RobotModel& model,
+                 const CommandCounts& commands, msg::ControllerStatus& status) {
+  const FsmOutput& f = out.fsm;
+  status.fsm_state(fsm_state(f));
+  status.plan_state_index(static_cast<std::uint32_t>(f.target_state));
+  status.moving_surface(f.moving_surface >= 0
+                            ? model.surfaces[static_cast<std::size_t>(f.moving_surface)].name
+                            : std::string());
+  status.waypoint({f.waypoint.x(), f.waypoint.y(), f.waypoint.z()});
+  status.waypoint_height(f.waypoint_height);
+  status.threshold_point({f.threshold_point.x(), f.threshold_point.y(), f.threshold_point.z()});
+  status.threshold_normal({f.threshold_normal.x(), f.threshold_normal.y(), f.threshold_normal.z()});
+  status.com_error(out.qp.com_error);
+  status.link_position_error(out.qp.moving_position_error);
+  status.link_orientation_error(out.qp.moving_orientation_error);
+  status.posture_error(0.0);
+  status.solve_time_us(out.qp.solve_time * 1e6);
+  status.qp_iterations(static_cast<std::uint32_t>(out.qp.iterations));
+  status.qp_status(static_cast<std::int32_t>(out.qp.qp_status));
+  status.last_command(static_cast<std::int16_t>(commands.last));
+  status.commands_applied(static_cast<std::uint32_t>(commands.applied));
+  status.commands_clipped(static_cast<std::uint32_t>(commands.clipped));
+}
+
+}  // namespace mindstep::controller
