@@ -48,3 +48,18 @@ function(mindstep_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark mindstep_options)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tools/bench")
 endfunction()
+
+# mindstep_expose_headers(<target> <folder>)
+# The target's include path gets components/<folder> alone (through a link in the build tree,
+# <build>/include/<folder>/<folder>), so that "#include "<folder>/x.h"" compiles only in targets
+# that link the library, and an include of a component the target does not link fails to compile
+# instead of linking by accident (tools/checks/check_layers.cmake checks the folder policy; this
+# checks the link graph matches it).
+function(mindstep_expose_headers target folder)
+  set(root "${PROJECT_BINARY_DIR}/include/${folder}")
+  if(NOT EXISTS "${root}/${folder}")
+    file(MAKE_DIRECTORY "${root}")
+    file(CREATE_LINK "${PROJECT_SOURCE_DIR}/components/${folder}" "${root}/${folder}" SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC "${root}")
+endfunction()

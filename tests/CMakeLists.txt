@@ -11,7 +11,7 @@ target_include_directories(mindstep_allocation_counter PUBLIC "${CMAKE_CURRENT_S
 target_link_libraries(mindstep_allocation_counter PRIVATE mindstep_options)
 
 foreach(component idl common runtime eeg decoder source qp robot plan dynamics plant controller planner launcher
-                  scripted_decoder integration fuzz)
+                  scripted_decoder integration fuzz exit_codes)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt" AND
      (NOT MINDSTEP_ONLY OR component IN_LIST MINDSTEP_ONLY))
     add_subdirectory(${component})

@@ -14,8 +14,8 @@ packages=(
   libbiosig-dev
   # Configuration, logging, command line.
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev
-  # Tests and benchmarks.
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # Tests and benchmarks; clang-format for the format check.
+  libgtest-dev libgmock-dev libbenchmark-dev clang-format
   # Rendering of robot snapshots to PNG.
   libpng-dev
 )

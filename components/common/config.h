@@ -20,12 +20,14 @@
 #include <string_view>
 #include <vector>
 
+#include "common/exit_code.h"
+
 namespace mindstep::common {
 
 /// Thrown for any configuration problem; the message starts with "<file>: <key path>: ".
-class ConfigError : public std::runtime_error {
+class ConfigError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 /// A view on one YAML mapping that records which keys were read. Call finish() after reading

@@ -23,7 +23,7 @@ add_library(mindstep_decoder
   trainer.cc
   evaluation.cc
 )
-target_include_directories(mindstep_decoder PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_decoder decoder)
 target_link_libraries(mindstep_decoder
   PUBLIC mindstep_eeg Eigen3::Eigen mindstep_options
   PRIVATE yaml-cpp)

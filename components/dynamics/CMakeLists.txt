@@ -11,7 +11,7 @@ add_library(mindstep_dynamics STATIC
   joint_forces.cc joint_forces.h
   simbody.h
   simbody_robot.cc simbody_robot.h)
-target_include_directories(mindstep_dynamics PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_dynamics dynamics)
 target_include_directories(mindstep_dynamics SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
 target_link_libraries(mindstep_dynamics
   PUBLIC mindstep_robot SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen

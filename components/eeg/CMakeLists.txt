@@ -10,7 +10,7 @@ add_library(mindstep_eeg
   intent_script.cc
   synthetic_recording.cc
 )
-target_include_directories(mindstep_eeg PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_eeg eeg)
 target_link_libraries(mindstep_eeg
-  PUBLIC Eigen3::Eigen mindstep_options
+  PUBLIC Eigen3::Eigen mindstep_common mindstep_options
   PRIVATE Biosig::biosig)

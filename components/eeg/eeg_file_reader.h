@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/exit_code.h"
 #include "eeg/recording.h"
 
 namespace mindstep::eeg {
@@ -13,9 +14,9 @@ namespace mindstep::eeg {
 /// (size does not match the header), inconsistent header fields, header values outside the bounds
 /// of eeg/eeg_limits.h (signals, sample rate, record duration, values held in memory), or
 /// non-finite samples. The message names the file, the header field and the expected range.
-class EegFileError : public std::runtime_error {
+class EegFileError : public common::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using common::InputError::InputError;
 };
 
 /// Reads a whole recording. The file's header is validated here before libbiosig sees the file,

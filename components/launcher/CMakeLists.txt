@@ -1,6 +1,6 @@
 # The launcher: deployment files (DDS-free library) and the supervising process.
 add_library(mindstep_launcher STATIC deployment.cc deployment.h process_supervisor.cc process_supervisor.h)
-target_include_directories(mindstep_launcher PUBLIC "${PROJECT_SOURCE_DIR}/components")
+mindstep_expose_headers(mindstep_launcher launcher)
 target_link_libraries(mindstep_launcher PUBLIC mindstep_common mindstep_options)
 
 add_executable(mindstep-launcher launcher_main.cc)

@@ -7,7 +7,7 @@ if(NOT TARGET mindstep_robot)
 endif()
 
 add_library(mindstep_plan STATIC contact_plan.cc contact_plan.h)
-target_include_directories(mindstep_plan PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_plan plan)
 target_link_libraries(mindstep_plan PUBLIC mindstep_robot Eigen3::Eigen PRIVATE mindstep_options)
 
 # ContactPlan <-> the ContactPlan topic. Apart from mindstep_plan so that the cores stay free of DDS.

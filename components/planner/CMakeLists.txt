@@ -15,7 +15,7 @@ add_library(mindstep_planner STATIC
   contact_candidates.cc
   contact_search.cc
   contact_planner.cc)
-target_include_directories(mindstep_planner PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_planner planner)
 target_link_libraries(mindstep_planner
   PUBLIC mindstep_plan mindstep_robot Eigen3::Eigen
   PRIVATE fcl Ceres::ceres mindstep_options)

@@ -10,7 +10,7 @@ add_library(mindstep_plant STATIC
   external_push.cc external_push.h
   plant_simulation.cc plant_simulation.h
   standing_controller.cc standing_controller.h)
-target_include_directories(mindstep_plant PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_plant plant)
 # Simbody's headers are not warning-clean under -Wpedantic; treat them as system headers.
 target_link_libraries(mindstep_plant
   PUBLIC mindstep_dynamics mindstep_robot Eigen3::Eigen

@@ -5,7 +5,7 @@ add_library(mindstep_qp
   dense_qp_solver.cc
   dense_kernels.cc
 )
-target_include_directories(mindstep_qp PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_qp qp)
 target_link_libraries(mindstep_qp PUBLIC Eigen3::Eigen mindstep_options)
 # dense_kernels.cc vectorises its reductions with `omp simd` (no OpenMP runtime involved).
 set_source_files_properties(dense_kernels.cc PROPERTIES COMPILE_OPTIONS -fopenmp-simd)

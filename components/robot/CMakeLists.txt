@@ -10,7 +10,7 @@ add_library(mindstep_robot STATIC
   collision_geometry.cc
   fcl_geometry.cc fcl_geometry.h
   scene.cc)
-target_include_directories(mindstep_robot PUBLIC ${PROJECT_SOURCE_DIR}/components)
+mindstep_expose_headers(mindstep_robot robot)
 target_include_directories(mindstep_robot SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(mindstep_robot
   PUBLIC mindstep_common Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} fcl

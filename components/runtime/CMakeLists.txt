@@ -11,7 +11,7 @@ add_library(mindstep_runtime STATIC
   shutdown.cc shutdown.h
   topics.h
   writer.h)
-target_include_directories(mindstep_runtime PUBLIC "${PROJECT_SOURCE_DIR}/components")
+mindstep_expose_headers(mindstep_runtime runtime)
 target_compile_definitions(mindstep_runtime PRIVATE
   MINDSTEP_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/deploy/qos/mindstep_qos.xml")
 target_link_libraries(mindstep_runtime PUBLIC mindstep_idl mindstep_common CLI11::CLI11 fastrtps mindstep_options)

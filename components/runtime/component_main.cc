@@ -2,11 +2,13 @@
 
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <new>
 
 #include "common/config_archive.h"
+#include "common/exit_code.h"
 #include "common/logging.h"
 #include "runtime/shutdown.h"
 
@@ -77,15 +79,14 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 3;
+    return common::usage_exit_code(app.exit(e));
   }
 
   try {
     common::init_logging(component.name, log_level);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mindstep-%s: %s\n", component.name.c_str(), e.what());
-    return 3;
+    return common::kExitUsage;
   }
 
   Health health;
@@ -109,7 +110,7 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
       const std::string text = common::to_yaml_text(effective);
       if (print_config) {
         std::fputs(text.c_str(), stdout);
-        return 0;
+        return common::kExitOk;
       }
       spdlog::debug("effective configuration:\n{}", text);
     }
@@ -117,21 +118,27 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
     const int rc = component.body(ctx);
     spdlog::info("stopped (exit code {})", rc);
     return rc;
+  } catch (const common::UsageError& e) {
+    spdlog::error("{}", e.what());
+    return common::kExitUsage;
   } catch (const common::ConfigError& e) {
     spdlog::error("configuration error: {}", e.what());
-    return 2;
+    return common::kExitBadInput;
+  } catch (const common::InputError& e) {
+    spdlog::error("bad input: {}", e.what());
+    return common::kExitBadInput;
   } catch (const std::invalid_argument& e) {
     spdlog::error("configuration error: {}", e.what());
-    return 2;
+    return common::kExitBadInput;
   } catch (const std::bad_alloc&) {
     // The readers bound what inputs may ask for; what still does not fit is this machine's limit.
     spdlog::error(
         "out of memory: an input or configuration value asks for more memory than this "
         "machine has (std::bad_alloc)");
-    return 1;
+    return common::kExitRuntime;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
-    return 1;
+    return common::kExitRuntime;
   }
 }
 

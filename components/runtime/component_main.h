@@ -1,11 +1,11 @@
 #pragma once
 // The one skeleton every component process uses: parse the command line (--config, --set,
 // --log-level, --domain, --qos, --print-config), load the configuration strictly, install the
-// signal handlers, call the component's body, and map failures to exit codes:
-//   0  stopped cleanly      2  configuration error (bad file, key, value; message names it)
-//   1  runtime failure      3  bad command line
+// signal handlers, call the component's body, and map failures to the exit codes of
+// common/exit_code.h (0 ok, 1 runtime failure, 2 bad input, 3 bad command line).
+// CLI11 is only declared here: it is the slowest header of the project to parse, and only the
+// components with options or subcommands of their own (add_options) need its definitions.
 
-#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
@@ -13,6 +13,10 @@
 #include "common/config.h"
 #include "runtime/health.h"
 #include "runtime/participant.h"
+
+namespace CLI {
+class App;
+}
 
 namespace mindstep::runtime {
 

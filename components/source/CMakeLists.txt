@@ -6,7 +6,7 @@ add_library(mindstep_source STATIC
   intent_schedule.cc intent_schedule.h
   source_config.cc source_config.h
   synthetic_backend.cc synthetic_backend.h)
-target_include_directories(mindstep_source PUBLIC "${PROJECT_SOURCE_DIR}/components")
+mindstep_expose_headers(mindstep_source source)
 target_link_libraries(mindstep_source PUBLIC mindstep_eeg mindstep_common mindstep_options)
 
 add_executable(mindstep-source source_main.cc)

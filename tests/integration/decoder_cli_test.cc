@@ -38,15 +38,15 @@ TEST(DecoderCli, DamagedRecordingAndUnknownKeyAreRefused) {
   std::filesystem::remove(out);
   pid_t p = test::spawn(
       {MINDSTEP_DECODER_EXE, "train", bad.string(), "-o", out.string(), "--log-level", "off"});
-  EXPECT_EQ(test::stop(p, 0), 1);  // runtime failure: the file, not the configuration
+  EXPECT_EQ(test::stop(p, 0), 2);  // bad input (common/exit_code.h): the file
   EXPECT_FALSE(std::filesystem::exists(out));
   pid_t q = test::spawn({MINDSTEP_DECODER_EXE, "train", bad.string(), "-o", out.string(), "--set",
                          "decoder.trainig.lambda=3", "--log-level", "off"});
-  EXPECT_EQ(test::stop(q, 0), 2);  // configuration error
+  EXPECT_EQ(test::stop(q, 0), 2);  // bad input: the configuration
 }
 
 // Found by fuzzing: one sample at 1e9 Hz made `evaluate` build a ~1e8-tap filter (69 s, 7.1 GB).
-// The reader now refuses the header; exit 1 (a bad file, not a bad configuration).
+// The reader now refuses the header; exit 2 (bad input).
 TEST(DecoderCli, EvaluateRefusesOneSampleAtOneGigahertz) {
   test::EdfSpec spec;
   spec.signals = {{"C3", 1}};
@@ -56,7 +56,7 @@ TEST(DecoderCli, EvaluateRefusesOneSampleAtOneGigahertz) {
   test::write_file(edf, test::edf_bytes(spec));
   pid_t p = test::spawn({MINDSTEP_DECODER_EXE, "evaluate", edf.string(), "--log-level", "off"});
   test::Reaper reaper{p};
-  EXPECT_EQ(test::stop(p, 0), 1);
+  EXPECT_EQ(test::stop(p, 0), 2);
   std::filesystem::remove(edf);
 }
 

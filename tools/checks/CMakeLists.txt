@@ -26,4 +26,11 @@ if(MINDSTEP_BUILD_TESTS)
   add_test(NAME function_length_finds_long_functions
            COMMAND mindstep-function-length --max 120 --expect 2 "${sample}")
   set_tests_properties(function_length_check function_length_finds_long_functions PROPERTIES LABELS unit)
+
+  # The tree is formatted (.clang-format); skipped without clang-format 14.
+  find_program(MINDSTEP_CLANG_FORMAT NAMES clang-format-14 clang-format)
+  add_test(NAME format_check
+           COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${MINDSTEP_CLANG_FORMAT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+  set_tests_properties(format_check PROPERTIES LABELS unit SKIP_REGULAR_EXPRESSION "SKIP: ")
 endif()

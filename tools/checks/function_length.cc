@@ -13,7 +13,7 @@
 // name as printed) followed by a reason after '#'; a listed function may be longer, and a listed
 // function that no longer exceeds the limit is reported too, so that the list shrinks with the
 // code. Exit code: 0 when every long function is allowed (or, with --expect N, when exactly N are
-// found), 1 otherwise, 2 for a usage error.
+// found), 1 otherwise, 2 for an unreadable allowance file or folder, 3 for a bad command line.
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
           allow_file = v;
       } catch (const std::exception&) {
         std::cerr << "mindstep-function-length: " << a << " needs a number, got '" << v << "'\n";
-        return 2;
+        return 3;  // a bad command line, as for every mindstep program (common/exit_code.h)
       }
     } else if (a == "--help" || a == "-h") {
       std::cout << "usage: mindstep-function-length [--max N] [--allow FILE] [--expect N] <file or "
@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
   if (roots.empty() || max_lines <= 0) {
     std::cerr << "usage: mindstep-function-length [--max N>0] [--allow FILE] [--expect N] <file or "
                  "folder>...\n";
-    return 2;
+    return 3;
   }
 
   // path -> name -> reason

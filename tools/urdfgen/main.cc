@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "common/exit_code.h"
 #include "urdfgen/urdf_generator.h"
 
 int main(int argc, char** argv) {
@@ -14,23 +15,30 @@ int main(int argc, char** argv) {
   std::string output;
   app.add_option("--params", params, "parameter file (YAML)")->required()->check(CLI::ExistingFile);
   app.add_option("--output", output, "URDF file to write")->required();
-  CLI11_PARSE(app, argc, argv);
+  namespace common = mindstep::common;
   try {
-    const std::string urdf = mindstep::urdfgen::generate_urdf(params);
-    std::ofstream out(output, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      std::cerr << "mindstep_urdfgen: " << output << ": cannot open for writing\n";
-      return 1;
-    }
-    out << urdf;
-    out.close();
-    if (!out) {
-      std::cerr << "mindstep_urdfgen: " << output << ": write failed\n";
-      return 1;
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "mindstep_urdfgen: " << e.what() << "\n";
-    return 1;
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return common::usage_exit_code(app.exit(e));
   }
-  return 0;
+  std::string urdf;
+  try {
+    urdf = mindstep::urdfgen::generate_urdf(params);
+  } catch (const std::exception& e) {
+    // The parameter file is the only input: whatever it lacks or gets wrong is bad input.
+    std::cerr << "mindstep_urdfgen: " << e.what() << "\n";
+    return common::kExitBadInput;
+  }
+  std::ofstream out(output, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    std::cerr << "mindstep_urdfgen: " << output << ": cannot open for writing\n";
+    return common::kExitRuntime;
+  }
+  out << urdf;
+  out.close();
+  if (!out) {
+    std::cerr << "mindstep_urdfgen: " << output << ": write failed\n";
+    return common::kExitRuntime;
+  }
+  return common::kExitOk;
 }

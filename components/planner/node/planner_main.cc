@@ -7,6 +7,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <condition_variable>
 #include <deque>
