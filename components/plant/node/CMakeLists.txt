@@ -7,7 +7,8 @@ add_library(mindstep_plant_node STATIC plant_node_config.cc plant_node_config.h 
 target_link_libraries(mindstep_plant_node PUBLIC mindstep_plant mindstep_dynamics_codec mindstep_idl
   mindstep_common mindstep_options)
 
-add_executable(mindstep-plant plant_main.cc)
+add_executable(mindstep-plant plant_main.cc plant_node.cc plant_node.h final_state_file.cc
+  final_state_file.h run_record.cc run_record.h torque_inbox.cc torque_inbox.h)
 target_link_libraries(mindstep-plant PRIVATE mindstep_plant_node mindstep_runtime mindstep_options)
 
 add_executable(mindstep-hold hold_main.cc)
