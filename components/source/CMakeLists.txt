@@ -9,5 +9,5 @@ add_library(mindstep_source STATIC
 target_include_directories(mindstep_source PUBLIC "${PROJECT_SOURCE_DIR}/components")
 target_link_libraries(mindstep_source PUBLIC mindstep_eeg mindstep_common mindstep_options)
 
-add_executable(mindstep-source source_main.cc)
+add_executable(mindstep-source source_main.cc source_node.cc source_node.h)
 target_link_libraries(mindstep-source PRIVATE mindstep_source mindstep_runtime mindstep_options)
