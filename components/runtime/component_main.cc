@@ -63,7 +63,8 @@ int run_component(const ComponentMain& component, int argc, char** argv) {
   app.add_option("--set", overrides,
                  "override a configuration key: section.key=value (repeatable)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
-  app.add_option("--domain", domain, "DDS domain id (overrides dds.domain_id)");
+  app.add_option("--domain", domain, "DDS domain id (overrides dds.domain_id)")
+      ->check(CLI::Range(0, 232));  // the bound of dds.domain_id
   app.add_option("--qos", qos_file, "QoS profiles XML (overrides dds.qos_file)");
   bool print_config = false;
   if (component.effective_config) {

@@ -25,6 +25,8 @@ foreach(pair ${sections})
     exit_code_test(${component}_help 0 "--set" $<TARGET_FILE:mindstep-${component}> --help)
     exit_code_test(${component}_unknown_option 3 "--no-such-option"
                    $<TARGET_FILE:mindstep-${component}> --no-such-option)
+    exit_code_test(${component}_domain_out_of_range 3 "--domain"
+                   $<TARGET_FILE:mindstep-${component}> --print-config --domain 241)
     exit_code_test(${component}_unknown_key 2 "${section}\\.no_such_key"
                    $<TARGET_FILE:mindstep-${component}> --print-config
                    --set ${section}.no_such_key=1)
