@@ -49,12 +49,10 @@ std::string utc_now() {
   return buf;
 }
 
-}  // namespace
-
-SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& features,
-                                     const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
-                                     std::size_t n, double lambda, double feature_scale,
-                                     const SolverConfig& config, const StopCheck& stop) {
+// Checks the inputs of eq. 4 (sizes, labels in {-1, +1}, positive weights, lambda, scale).
+void check_solver_inputs(const Eigen::Ref<const Eigen::MatrixXd>& features,
+                         const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
+                         std::size_t n, double lambda, double feature_scale) {
   const Eigen::Index m = features.rows();
   const auto d = static_cast<Eigen::Index>(svec_size(n));
   if (features.cols() != d) {
@@ -77,124 +75,197 @@ SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& fe
   }
   if (!(lambda >= 0)) throw std::invalid_argument("solver: lambda must be >= 0");
   if (!(feature_scale > 0)) throw std::invalid_argument("solver: feature_scale must be > 0");
-  const double inv_s = 1.0 / feature_scale;
+}
 
-  // Lipschitz constant of the smooth part: 1/4 of the largest eigenvalue of A^T diag(w) A with
-  // A = [F / s, 1], by power iteration (a slight underestimate is fixed by backtracking).
+// Lipschitz constant of the smooth part: 1/4 of the largest eigenvalue of A^T diag(w) A with
+// A = [F / s, 1], by power iteration (a slight underestimate is fixed by backtracking).
+double lipschitz_constant(const Eigen::Ref<const Eigen::MatrixXd>& features,
+                          const Eigen::VectorXd& weights, double inv_s, const StopCheck& stop) {
+  const Eigen::Index m = features.rows();
+  const Eigen::Index d = features.cols();
   double lip = 1.0;
-  {
-    Eigen::VectorXd v =
-        Eigen::VectorXd::Constant(d + 1, 1.0 / std::sqrt(static_cast<double>(d + 1)));
-    Eigen::VectorXd av(m), u(d + 1);
-    for (int it = 0; it < 30; ++it) {
-      stop.poll("estimating the step size of eq. 4");
-      av.noalias() = features * v.head(d) * inv_s;
-      av.array() += v(d);
-      av.array() *= weights.array();
-      u.head(d).noalias() = features.transpose() * av * inv_s;
-      u(d) = av.sum();
-      lip = u.norm();
-      if (!(lip > 0)) break;
-      v = u / lip;
+  Eigen::VectorXd v = Eigen::VectorXd::Constant(d + 1, 1.0 / std::sqrt(static_cast<double>(d + 1)));
+  Eigen::VectorXd av(m), u(d + 1);
+  for (int it = 0; it < 30; ++it) {
+    stop.poll("estimating the step size of eq. 4");
+    av.noalias() = features * v.head(d) * inv_s;
+    av.array() += v(d);
+    av.array() *= weights.array();
+    u.head(d).noalias() = features.transpose() * av * inv_s;
+    u(d) = av.sum();
+    lip = u.norm();
+    if (!(lip > 0)) break;
+    v = u / lip;
+  }
+  return std::max(0.25 * lip, 1e-12);
+}
+
+// The starting bias: the class prior b = log(n+/n-) (0 when a class has no weight).
+double prior_bias(const Eigen::VectorXd& labels, const Eigen::VectorXd& weights) {
+  const double wp = (labels.array() > 0).select(weights, 0.0).sum();
+  const double wm = weights.sum() - wp;
+  return wp > 0 && wm > 0 ? std::log(wp / wm) : 0.0;
+}
+
+// The state of the accelerated proximal-gradient (FISTA) loop of eq. 4: the iterate x = (xw, xb),
+// the extrapolated point y and the candidate step n, each with its activations a = F w / s + b,
+// the momentum t and the Lipschitz estimate the step and the stationarity measure divide by.
+class SpectralLogisticSolver {
+ public:
+  SpectralLogisticSolver(const Eigen::Ref<const Eigen::MatrixXd>& features,
+                         const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
+                         std::size_t n, double lambda, double inv_s, double lip, double bias)
+      : features_(features),
+        labels_(labels),
+        weights_(weights),
+        n_(n),
+        lambda_(lambda),
+        inv_s_(inv_s),
+        lip_(lip),
+        eig_(static_cast<Eigen::Index>(n)),
+        xw_(Eigen::VectorXd::Zero(features.cols())),
+        yw_(xw_),
+        nw_(features.cols()),
+        gw_(features.cols()),
+        sw_(features.cols()),
+        xb_(bias),
+        yb_(bias),
+        ax_(Eigen::VectorXd::Constant(features.rows(), bias)),
+        ay_(ax_),
+        an_(features.rows()),
+        g_(features.rows()),
+        gx_(features.rows()),
+        objective_x_(loss(ax_, labels, weights)) {}  // |W|_* = 0
+
+  double objective() const { return objective_x_; }
+  const Eigen::VectorXd& w() const { return xw_; }
+  double b() const { return xb_; }
+
+  // Stationarity: the gradient mapping L |x - prox(x - grad f(x) / L)| at the iterate x.
+  double stationarity() {
+    const Eigen::Index m = features_.rows();
+    for (Eigen::Index i = 0; i < m; ++i) {
+      gx_(i) = -weights_(i) * labels_(i) * probability_plus(-labels_(i) * ax_(i));
     }
-    lip = std::max(0.25 * lip, 1e-12);
+    sw_.noalias() = features_.transpose() * gx_ * inv_s_;
+    const double gbx = gx_.sum();
+    sw_ = xw_ - sw_ / lip_;
+    prox_nuclear(sw_, n_, lambda_ / lip_, eig_);
+    const double db = gbx / lip_;
+    return lip_ * std::sqrt((sw_ - xw_).squaredNorm() + db * db);
   }
 
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(static_cast<Eigen::Index>(n));
-  Eigen::VectorXd xw = Eigen::VectorXd::Zero(d), yw = xw, nw(d), gw(d);
-  double xb = 0, yb = 0, nb = 0;
-  // Start from the class prior: b = log(n+/n-), W = 0.
-  {
-    const double wp = (labels.array() > 0).select(weights, 0.0).sum();
-    const double wm = weights.sum() - wp;
-    if (wp > 0 && wm > 0) xb = yb = std::log(wp / wm);
-  }
-  Eigen::VectorXd ax = Eigen::VectorXd::Constant(m, xb), ay = ax, an(m), g(m);
-  double fx = loss(ax, labels, weights);
-  double objective_x = fx;  // |W|_* = 0
-  double t = 1.0;
-  SolverResult result;
-  Eigen::VectorXd sw(d), gx(m);
-  auto stationarity = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& w) {
+  // The proximal step from y into n, backtracking on the Lipschitz estimate until the smooth
+  // part's quadratic model bounds the loss; returns the objective at n.
+  double proximal_step() {
+    // Gradient of the smooth part at y.
+    const Eigen::Index m = features_.rows();
+    double fy = 0;
     for (Eigen::Index i = 0; i < m; ++i) {
-      gx(i) = -weights(i) * labels(i) * probability_plus(-labels(i) * a(i));
+      const double z = labels_(i) * ay_(i);
+      fy += weights_(i) * log1p_exp_neg(z);
+      g_(i) = -weights_(i) * labels_(i) * probability_plus(-z);
     }
-    sw.noalias() = features.transpose() * gx * inv_s;
-    const double gbx = gx.sum();
-    sw = w - sw / lip;
-    prox_nuclear(sw, n, lambda / lip, eig);
-    const double db = gbx / lip;
-    return lip * std::sqrt((sw - w).squaredNorm() + db * db);
-  };
-  const double residual0 = std::max(stationarity(ax, xw), 1e-300);
+    gw_.noalias() = features_.transpose() * g_ * inv_s_;
+    const double gb = g_.sum();
+    double fn = 0, nuclear = 0;
+    for (int bt = 0; bt < 60; ++bt) {
+      nw_ = yw_ - gw_ / lip_;
+      nb_ = yb_ - gb / lip_;
+      nuclear = prox_nuclear(nw_, n_, lambda_ / lip_, eig_);
+      an_.noalias() = features_ * nw_ * inv_s_;
+      an_.array() += nb_;
+      fn = loss(an_, labels_, weights_);
+      const double dw2 = (nw_ - yw_).squaredNorm() + (nb_ - yb_) * (nb_ - yb_);
+      const double model = fy + gw_.dot(nw_ - yw_) + gb * (nb_ - yb_) + 0.5 * lip_ * dw2;
+      if (fn <= model + 1e-12 * std::abs(fy)) break;
+      lip_ *= 2.0;
+    }
+    return fn + lambda_ * nuclear;
+  }
+
+  // Momentum overshoot (the step from a point with momentum raised J): restarts from x without
+  // momentum (keeps J monotone) and returns true; false when the step is to be accepted.
+  bool restart_on_overshoot(double objective_n) {
+    if (!(objective_n > objective_x_ && t_ > 1.0)) return false;
+    t_ = 1.0;
+    yw_ = xw_;
+    yb_ = xb_;
+    ay_ = ax_;
+    return true;
+  }
+
+  // Moves x to n and y past it by the momentum; returns whether the step was within `tolerance`
+  // of the new iterate's size.
+  bool accept(double objective_n, double tolerance) {
+    const double change = std::sqrt((nw_ - xw_).squaredNorm() + (nb_ - xb_) * (nb_ - xb_));
+    const double size = std::sqrt(nw_.squaredNorm() + nb_ * nb_);
+    const double t_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * t_ * t_));
+    const double beta = (t_ - 1.0) / t_next;
+    yw_ = nw_ + beta * (nw_ - xw_);
+    yb_ = nb_ + beta * (nb_ - xb_);
+    ay_ = an_ + beta * (an_ - ax_);
+    xw_.swap(nw_);
+    xb_ = nb_;
+    ax_.swap(an_);
+    objective_x_ = objective_n;
+    t_ = t_next;
+    lip_ *= 0.95;  // let the step grow again where the curvature is lower
+    return change <= tolerance * std::max(size, 1e-12);
+  }
+
+ private:
+  const Eigen::Ref<const Eigen::MatrixXd>& features_;
+  const Eigen::VectorXd& labels_;
+  const Eigen::VectorXd& weights_;
+  const std::size_t n_;
+  const double lambda_, inv_s_;
+  double lip_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
+  Eigen::VectorXd xw_, yw_, nw_, gw_, sw_;
+  double xb_, yb_, nb_ = 0;
+  Eigen::VectorXd ax_, ay_, an_, g_, gx_;
+  double objective_x_;
+  double t_ = 1.0;
+};
+
+}  // namespace
+
+SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& features,
+                                     const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
+                                     std::size_t n, double lambda, double feature_scale,
+                                     const SolverConfig& config, const StopCheck& stop) {
+  check_solver_inputs(features, labels, weights, n, lambda, feature_scale);
+  const double inv_s = 1.0 / feature_scale;
+  const double lip = lipschitz_constant(features, weights, inv_s, stop);
+  // Start from the class prior: b = log(n+/n-), W = 0.
+  SpectralLogisticSolver solver(features, labels, weights, n, lambda, inv_s, lip,
+                                prior_bias(labels, weights));
+  SolverResult result;
+  const double residual0 = std::max(solver.stationarity(), 1e-300);
   std::size_t it = 0;
   for (; it < config.max_iterations; ++it) {
     stop.poll("solving eq. 4");
-    // Gradient of the smooth part at y.
-    double fy = 0;
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const double z = labels(i) * ay(i);
-      fy += weights(i) * log1p_exp_neg(z);
-      g(i) = -weights(i) * labels(i) * probability_plus(-z);
-    }
-    gw.noalias() = features.transpose() * g * inv_s;
-    const double gb = g.sum();
-    double fn = 0, nuclear = 0;
-    for (int bt = 0; bt < 60; ++bt) {
-      nw = yw - gw / lip;
-      nb = yb - gb / lip;
-      nuclear = prox_nuclear(nw, n, lambda / lip, eig);
-      an.noalias() = features * nw * inv_s;
-      an.array() += nb;
-      fn = loss(an, labels, weights);
-      const double dw2 = (nw - yw).squaredNorm() + (nb - yb) * (nb - yb);
-      const double model = fy + gw.dot(nw - yw) + gb * (nb - yb) + 0.5 * lip * dw2;
-      if (fn <= model + 1e-12 * std::abs(fy)) break;
-      lip *= 2.0;
-    }
-    const double objective_n = fn + lambda * nuclear;
-    if (objective_n > objective_x && t > 1.0) {
-      // Momentum overshoot: restart from x without momentum (keeps J monotone).
-      t = 1.0;
-      yw = xw;
-      yb = xb;
-      ay = ax;
-      continue;
-    }
-    const double change = std::sqrt((nw - xw).squaredNorm() + (nb - xb) * (nb - xb));
-    const double size = std::sqrt(nw.squaredNorm() + nb * nb);
-    const double t_next = 0.5 * (1.0 + std::sqrt(1.0 + 4.0 * t * t));
-    const double beta = (t - 1.0) / t_next;
-    yw = nw + beta * (nw - xw);
-    yb = nb + beta * (nb - xb);
-    ay = an + beta * (an - ax);
-    xw.swap(nw);
-    xb = nb;
-    ax.swap(an);
-    objective_x = objective_n;
-    t = t_next;
-    lip *= 0.95;  // let the step grow again where the curvature is lower
-    if (change <= config.tolerance * std::max(size, 1e-12)) {
+    const double objective_n = solver.proximal_step();
+    if (solver.restart_on_overshoot(objective_n)) continue;
+    if (solver.accept(objective_n, config.tolerance)) {
       result.converged = true;
       ++it;
       break;
     }
-    if (it % 10 == 9) {
-      // Stationarity: the gradient mapping L |x - prox(x - grad f(x) / L)| at the iterate x,
-      // relative to its value at the start (x = 0, b = prior); unlike the step length it keeps
-      // shrinking when the objective sits at its rounding floor in a flat valley.
-      const double res = stationarity(ax, xw);
-      if (res <= config.optimality_tolerance * residual0) {
-        result.converged = true;
-        ++it;
-        break;
-      }
+    // The stationarity measure, relative to its value at the start (x = 0, b = prior); unlike
+    // the step length it keeps shrinking when the objective sits at its rounding floor in a flat
+    // valley.
+    if (it % 10 == 9 && solver.stationarity() <= config.optimality_tolerance * residual0) {
+      result.converged = true;
+      ++it;
+      break;
     }
   }
-  result.w = from_svec(xw, n);
-  result.b = xb;
+  result.w = from_svec(solver.w(), n);
+  result.b = solver.b();
   result.iterations = it;
-  result.objective = objective_x;
+  result.objective = solver.objective();
   return result;
 }
 
