@@ -463,36 +463,37 @@ std::string event_text(HDRTYPE* hdr, std::size_t i) {
   return buf;
 }
 
-Recording read_checked_recording(const std::filesystem::path& file) {
+// The size of a file that exists, is a regular file and is not empty.
+std::uint64_t checked_file_size(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) fail(file, "does not exist");
   if (!std::filesystem::is_regular_file(file, ec)) fail(file, "is not a regular file");
   const std::uint64_t file_size = std::filesystem::file_size(file, ec);
   if (ec) fail(file, "cannot get its size: " + ec.message());
   if (file_size == 0) fail(file, "is empty (0 bytes)");
+  return file_size;
+}
 
+// The format of the file's signature (its first bytes).
+Format detect_format(const std::filesystem::path& file) {
   const std::vector<char> magic = read_prefix(file, 8);
-  Format format;
-  if (magic.size() == 8 && std::string_view(magic.data(), 8) == "0       ") {
-    format = Format::Edf;
-  } else if (magic.size() == 8 && static_cast<unsigned char>(magic[0]) == 0xFF &&
-             std::string_view(magic.data() + 1, 7) == "BIOSEMI") {
-    format = Format::Bdf;
-  } else if (magic.size() >= 4 && std::string_view(magic.data(), 4) == "GDF ") {
-    format = Format::Gdf;
-  } else {
-    fail(file,
-         "unknown format: the first bytes are neither an EDF/EDF+ ('0       '), BDF/BDF+ "
-         "(0xFF 'BIOSEMI') nor a GDF ('GDF ') signature");
+  if (magic.size() == 8 && std::string_view(magic.data(), 8) == "0       ") return Format::Edf;
+  if (magic.size() == 8 && static_cast<unsigned char>(magic[0]) == 0xFF &&
+      std::string_view(magic.data() + 1, 7) == "BIOSEMI") {
+    return Format::Bdf;
   }
-  HeaderFacts facts = format == Format::Gdf ? validate_gdf(file, file_size)
-                                            : validate_edf_bdf(file, format, file_size);
+  if (magic.size() >= 4 && std::string_view(magic.data(), 4) == "GDF ") return Format::Gdf;
+  fail(file,
+       "unknown format: the first bytes are neither an EDF/EDF+ ('0       '), BDF/BDF+ "
+       "(0xFF 'BIOSEMI') nor a GDF ('GDF ') signature");
+}
 
-  static std::mutex biosig_mutex;
-  const std::lock_guard<std::mutex> lock(biosig_mutex);
-  VERBOSE_LEVEL = 0;
-  StderrCapture capture;
-  std::unique_ptr<HDRTYPE, HdrDeleter> hdr(constructHDR(0, 0));
+using Hdr = std::unique_ptr<HDRTYPE, HdrDeleter>;
+
+// Opens the file with libbiosig (under the caller's lock and stderr capture, which the failure
+// message quotes).
+Hdr open_with_biosig(const std::filesystem::path& file, Format format, StderrCapture& capture) {
+  Hdr hdr(constructHDR(0, 0));
   if (!hdr) fail(file, "libbiosig could not allocate a header");
   hdr->FLAG.UCAL = 0;               // calibrated physical values
   hdr->FLAG.OVERFLOWDETECTION = 0;  // keep clipped values rather than turning them into NaN
@@ -505,10 +506,23 @@ Recording read_checked_recording(const std::filesystem::path& file) {
     fail(file, "libbiosig cannot open it as " + std::string(format_name(format)) +
                    (msg.empty() ? "" : ": " + msg) + (noise.empty() ? "" : " [" + noise + "]"));
   }
+  return hdr;
+}
 
-  // Select data channels and the trigger channel; annotation signals are read by biosig as events.
+// The channels a Recording is made of, at one rate: the data channels and the first trigger
+// channel.
+struct ChannelSelection {
   std::vector<std::size_t> data_channels;
   std::optional<std::size_t> trigger_channel;
+  std::uint32_t spr = 0;  // samples per record
+};
+
+// Select data channels and the trigger channel; annotation signals are read by biosig as events.
+// Switches on (OnOff) the selected channels only.
+ChannelSelection select_channels(const std::filesystem::path& file, HDRTYPE* hdr) {
+  ChannelSelection s;
+  std::vector<std::size_t>& data_channels = s.data_channels;
+  std::optional<std::size_t>& trigger_channel = s.trigger_channel;
   for (std::size_t k = 0; k < hdr->NS; ++k) {
     CHANNEL_TYPE& ch = hdr->CHANNEL[k];
     const std::string label = trim(ch.Label);
@@ -537,13 +551,20 @@ Recording read_checked_recording(const std::filesystem::path& file) {
   }
   for (std::size_t k : data_channels) hdr->CHANNEL[k].OnOff = 1;
   if (trigger_channel) hdr->CHANNEL[*trigger_channel].OnOff = 1;
+  s.spr = spr;
+  return s;
+}
 
+// Reads all records of the selected channels (then ends the stderr capture); checks that
+// libbiosig agrees with the header on the record count and returns the rows of the sample block.
+std::size_t read_records(const std::filesystem::path& file, HDRTYPE* hdr, const HeaderFacts& facts,
+                         const ChannelSelection& selected, StderrCapture& capture) {
   if (hdr->NRec != facts.records) {
     fail(file, "libbiosig sees " + std::to_string(hdr->NRec) + " records, the header " +
                    std::to_string(facts.records));
   }
   const std::size_t records = static_cast<std::size_t>(facts.records);
-  const std::size_t got = records > 0 ? sread(nullptr, 0, records, hdr.get()) : 0;
+  const std::size_t got = records > 0 ? sread(nullptr, 0, records, hdr) : 0;
   const std::string noise = capture.finish();
   if (got != records || hdr->AS.B4C_ERRNUM != B4C_NO_ERROR) {
     const std::string msg = hdr->AS.B4C_ERRMSG ? hdr->AS.B4C_ERRMSG : "";
@@ -551,19 +572,23 @@ Recording read_checked_recording(const std::filesystem::path& file) {
                    " records" + (msg.empty() ? "" : ": " + msg) +
                    (noise.empty() ? "" : " [" + noise + "]"));
   }
-  const std::size_t n_out = data_channels.size() + (trigger_channel ? 1 : 0);
+  const std::uint32_t spr = selected.spr;
+  const std::size_t n_out = selected.data_channels.size() + (selected.trigger_channel ? 1 : 0);
   const std::size_t rows = records > 0 ? hdr->data.size[0] : 0;
   if (records > 0 && (hdr->data.size[1] != n_out || rows != records * spr)) {
     fail(file, "libbiosig returned " + std::to_string(rows) + " x " +
                    std::to_string(hdr->data.size[1]) + " samples, expected " +
                    std::to_string(records * spr) + " x " + std::to_string(n_out));
   }
+  return rows;
+}
 
-  Recording rec;
-  rec.source = file.filename().string();
-  rec.sample_rate_hz = spr / facts.record_duration_s;
-  rec.samples.resize(static_cast<Eigen::Index>(records * spr),
-                     static_cast<Eigen::Index>(data_channels.size()));
+// Copies the data channels' samples (finite only), labels and units into `rec`, whose sample
+// matrix is sized; returns the trigger channel's digital values (empty without one).
+std::vector<std::int64_t> copy_channels(const std::filesystem::path& file, HDRTYPE* hdr,
+                                        Format format, const ChannelSelection& selected,
+                                        std::size_t rows, Recording& rec) {
+  const std::optional<std::size_t>& trigger_channel = selected.trigger_channel;
   // biosig returns channel-major blocks (one column per enabled channel, in channel order).
   const double* block = hdr->data.block;
   std::size_t column = 0;
@@ -596,9 +621,14 @@ Recording read_checked_recording(const std::filesystem::path& file) {
     }
     ++column;
   }
+  return trigger;
+}
 
-  // Trigger channel: one annotation per change to a non-zero value, lasting until the next change.
-  // A value present from the first sample is the line's resting state, not an event.
+// Trigger channel: one annotation per change to a non-zero value, lasting until the next change.
+// A value present from the first sample is the line's resting state, not an event. Returns the
+// onsets (sample indices, ascending).
+std::vector<std::size_t> add_trigger_annotations(const std::vector<std::int64_t>& trigger,
+                                                 Recording& rec) {
   std::vector<std::size_t> trigger_onsets;
   for (std::size_t i = 1; i < trigger.size(); ++i) {
     if (trigger[i] == trigger[i - 1] || trigger[i] == 0) continue;
@@ -608,13 +638,20 @@ Recording read_checked_recording(const std::filesystem::path& file) {
                                "trigger:" + std::to_string(trigger[i])});
     trigger_onsets.push_back(i);
   }
+  return trigger_onsets;
+}
 
+// The file's events (EDF+/BDF+ annotations, GDF event table) as annotations, except those
+// libbiosig made from a BDF trigger channel that add_trigger_annotations decoded already.
+void add_event_annotations(HDRTYPE* hdr, Format format, bool has_trigger_channel,
+                           const std::vector<std::int64_t>& trigger,
+                           const std::vector<std::size_t>& trigger_onsets, Recording& rec) {
   const double event_rate = hdr->EVENT.SampleRate > 0 ? hdr->EVENT.SampleRate : rec.sample_rate_hz;
   for (std::size_t i = 0; i < hdr->EVENT.N; ++i) {
     const std::uint16_t typ = hdr->EVENT.TYP[i];
     const bool free_text = typ > 0 && typ < hdr->EVENT.LenCodeDesc;
     // libbiosig also turns a BDF Status channel into events; those we decoded ourselves above.
-    if (format == Format::Bdf && trigger_channel) {
+    if (format == Format::Bdf && has_trigger_channel) {
       if (!free_text) continue;
       const auto pos = static_cast<std::size_t>(
           std::llround(hdr->EVENT.POS[i] * rec.sample_rate_hz / event_rate));
@@ -624,8 +661,35 @@ Recording read_checked_recording(const std::filesystem::path& file) {
       }
     }
     const double dur = hdr->EVENT.DUR != nullptr ? hdr->EVENT.DUR[i] / event_rate : 0.0;
-    rec.annotations.push_back({hdr->EVENT.POS[i] / event_rate, dur, event_text(hdr.get(), i)});
+    rec.annotations.push_back({hdr->EVENT.POS[i] / event_rate, dur, event_text(hdr, i)});
   }
+}
+
+Recording read_checked_recording(const std::filesystem::path& file) {
+  const std::uint64_t file_size = checked_file_size(file);
+  const Format format = detect_format(file);
+  HeaderFacts facts = format == Format::Gdf ? validate_gdf(file, file_size)
+                                            : validate_edf_bdf(file, format, file_size);
+
+  static std::mutex biosig_mutex;
+  const std::lock_guard<std::mutex> lock(biosig_mutex);
+  VERBOSE_LEVEL = 0;
+  StderrCapture capture;
+  const Hdr hdr = open_with_biosig(file, format, capture);
+  const ChannelSelection selected = select_channels(file, hdr.get());
+  const std::size_t rows = read_records(file, hdr.get(), facts, selected, capture);
+
+  const std::size_t records = static_cast<std::size_t>(facts.records);
+  Recording rec;
+  rec.source = file.filename().string();
+  rec.sample_rate_hz = selected.spr / facts.record_duration_s;
+  rec.samples.resize(static_cast<Eigen::Index>(records * selected.spr),
+                     static_cast<Eigen::Index>(selected.data_channels.size()));
+  const std::vector<std::int64_t> trigger =
+      copy_channels(file, hdr.get(), format, selected, rows, rec);
+  const std::vector<std::size_t> trigger_onsets = add_trigger_annotations(trigger, rec);
+  add_event_annotations(hdr.get(), format, selected.trigger_channel.has_value(), trigger,
+                        trigger_onsets, rec);
   std::stable_sort(rec.annotations.begin(), rec.annotations.end(),
                    [](const Annotation& a, const Annotation& b) { return a.onset_s < b.onset_s; });
   return rec;
