@@ -57,6 +57,9 @@ void design_butterworth(Biquad& q, double cutoff_hz, double fs, bool highpass) {
   q.a2 = (1 - alpha) / a0;
 }
 
+// Where a generator sits: a 10-10 electrode's position (the labels used here are all known).
+Eigen::Vector3d electrode(const char* label) { return *position_10_10(label); }
+
 }  // namespace
 
 void SyntheticEegConfig::validate() const {
@@ -140,10 +143,16 @@ SyntheticEeg::SyntheticEeg(const SyntheticEegConfig& config)
       blink_rng_(config.seed ^ 0xb1b1b1b1b1b1b1b1ULL),
       emg_rng_(config.seed ^ 0xe3e3e3e3e3e3e3e3ULL),
       pop_rng_(config.seed ^ 0x9090909090909090ULL) {
-  const double fs = config_.sample_rate_hz;
-  const auto n_ch = static_cast<Eigen::Index>(montage_.size());
-  const int n_bg = config_.background_sources;
+  set_up_pinking();
+  set_up_mixing();
+  // The rhythm generators draw their start from rng_ before the background's warm-up does.
+  set_up_rhythms();
+  set_up_artifacts();
+  warm_up_background();
+}
 
+void SyntheticEeg::set_up_pinking() {
+  const double fs = config_.sample_rate_hz;
   // Pinking cascade: poles an octave apart from 0.5 Hz, zeros half an octave above each pole
   // (one fewer zero than poles), so the power falls as 1/f between the first pole and the last,
   // and as 1/f^2 above it.
@@ -170,8 +179,13 @@ SyntheticEeg::SyntheticEeg(const SyntheticEegConfig& config)
     }
     pink_gain_ = 1.0 / std::sqrt(energy);
   }
-  pink_state_ = Eigen::MatrixXd::Zero(2, static_cast<Eigen::Index>(pink_sections_.size()) * n_bg);
+  pink_state_ = Eigen::MatrixXd::Zero(
+      2, static_cast<Eigen::Index>(pink_sections_.size()) * config_.background_sources);
+}
 
+void SyntheticEeg::set_up_mixing() {
+  const auto n_ch = static_cast<Eigen::Index>(montage_.size());
+  const int n_bg = config_.background_sources;
   // Head model: background patches spread quasi-uniformly (Fibonacci spiral) over the scalp down
   // to 20 deg below the equator, each seen through a Gaussian kernel of great-circle angle.
   mixing_.resize(n_ch, n_bg + 6);
@@ -188,17 +202,19 @@ SyntheticEeg::SyntheticEeg(const SyntheticEegConfig& config)
     // Every electrode sees the same background RMS whatever the patch layout near it.
     mixing_.row(e).head(n_bg) *= norm > 0 ? config_.background_uV / norm : 0.0;
   }
-  const auto at = [](const char* label) { return *position_10_10(label); };
   const double sr = config_.rhythm_spread_rad;
-  mixing_.col(n_bg + 0) = config_.alpha_uV * kernel_column(at("O1"), sr);
-  mixing_.col(n_bg + 1) = config_.alpha_uV * kernel_column(at("O2"), sr);
-  mixing_.col(n_bg + 2) = config_.mu_uV * kernel_column(at("C3"), sr);
-  mixing_.col(n_bg + 3) = config_.mu_uV * kernel_column(at("C4"), sr);
-  mixing_.col(n_bg + 4) = config_.beta_uV * kernel_column(at("C3"), sr);
-  mixing_.col(n_bg + 5) = config_.beta_uV * kernel_column(at("C4"), sr);
+  mixing_.col(n_bg + 0) = config_.alpha_uV * kernel_column(electrode("O1"), sr);
+  mixing_.col(n_bg + 1) = config_.alpha_uV * kernel_column(electrode("O2"), sr);
+  mixing_.col(n_bg + 2) = config_.mu_uV * kernel_column(electrode("C3"), sr);
+  mixing_.col(n_bg + 3) = config_.mu_uV * kernel_column(electrode("C4"), sr);
+  mixing_.col(n_bg + 4) = config_.beta_uV * kernel_column(electrode("C3"), sr);
+  mixing_.col(n_bg + 5) = config_.beta_uV * kernel_column(electrode("C4"), sr);
   sources_ = Eigen::VectorXd::Zero(n_bg + 6);
   sample_ = Eigen::VectorXd::Zero(n_ch);
+}
 
+void SyntheticEeg::set_up_rhythms() {
+  const double fs = config_.sample_rate_hz;
   // Narrow-band generators: complex pole r e^{iw}, r = exp(-pi B / fs) gives a -3 dB width B.
   const double r = std::exp(-std::numbers::pi * config_.rhythm_bandwidth_hz / fs);
   auto init = [&](Resonator& g, double hz) {
@@ -214,11 +230,14 @@ SyntheticEeg::SyntheticEeg(const SyntheticEegConfig& config)
     init(beta_[h], config_.beta_hz);
   }
   gain_step_ = 1.0 - std::exp(-1.0 / (fs * config_.erd_time_constant_s));
+}
 
-  // Artifacts.
-  blink_weights_ = config_.blink_uV * kernel_column(at("Fpz"), 0.6);
-  emg_weights_[0] = config_.emg_uV * kernel_column(at("T7"), 0.35);
-  emg_weights_[1] = config_.emg_uV * kernel_column(at("T8"), 0.35);
+void SyntheticEeg::set_up_artifacts() {
+  const double fs = config_.sample_rate_hz;
+  const auto n_ch = static_cast<Eigen::Index>(montage_.size());
+  blink_weights_ = config_.blink_uV * kernel_column(electrode("Fpz"), 0.6);
+  emg_weights_[0] = config_.emg_uV * kernel_column(electrode("T7"), 0.35);
+  emg_weights_[1] = config_.emg_uV * kernel_column(electrode("T8"), 0.35);
   for (EmgSide& side : emg_) {
     design_butterworth(side.highpass, 20.0, fs, true);
     design_butterworth(side.lowpass, std::min(100.0, 0.4 * fs), fs, false);
@@ -233,7 +252,7 @@ SyntheticEeg::SyntheticEeg(const SyntheticEegConfig& config)
     for (auto& w : emg_weights_) w /= std::sqrt(energy);
   }
   line_weights_.resize(n_ch);
-  Random line_rng(config.seed ^ 0x5050505050505050ULL);
+  Random line_rng(config_.seed ^ 0x5050505050505050ULL);
   for (Eigen::Index e = 0; e < n_ch; ++e) {
     // Electrode impedances differ, so mains pick-up is not exactly common-mode.
     line_weights_(e) = config_.line_noise_uV * (0.7 + 0.6 * line_rng.uniform());
@@ -246,9 +265,12 @@ SyntheticEeg::SyntheticEeg(const SyntheticEegConfig& config)
     popping_index_ = static_cast<int>(*montage_.index_of(config_.popping_channel));
   }
   popping_decay_ = std::exp(-1.0 / (fs * config_.popping_decay_s));
+}
 
+void SyntheticEeg::warm_up_background() {
+  const int n_bg = config_.background_sources;
   // Let the slowest (0.5 Hz) background filter reach its stationary state before the first sample.
-  const auto warmup = static_cast<std::int64_t>(4.0 * fs);
+  const auto warmup = static_cast<std::int64_t>(4.0 * config_.sample_rate_hz);
   for (std::int64_t i = 0; i < warmup; ++i) {
     for (int j = 0; j < n_bg; ++j) {
       double v = rng_.gaussian();

@@ -143,6 +143,12 @@ class SyntheticEeg {
 
   static const SyntheticEegConfig& validated(const SyntheticEegConfig& config);
   Eigen::VectorXd kernel_column(const Eigen::Vector3d& centre, double spread_rad) const;
+  // Set-up, in this order (the rhythms draw their start from rng_ before the warm-up).
+  void set_up_pinking();      // the background's pinking cascade and its gain
+  void set_up_mixing();       // the head model: sources and rhythm generators to electrodes
+  void set_up_rhythms();      // the alpha, mu and beta resonators and the ERD/ERS time constant
+  void set_up_artifacts();    // blink, EMG, line noise, flat and popping channels
+  void warm_up_background();  // runs the pinking filters into their stationary state
 
   SyntheticEegConfig config_;
   Montage montage_;
