@@ -260,7 +260,7 @@ void Fsm::finish_transition(const FsmInput& in, FsmOutput& out) {
   begin_transition(in);
 }
 
-void Fsm::tick(const FsmInput& in, FsmOutput& out) {
+void Fsm::check_input_sizes(const FsmInput& in) const {
   const auto n = static_cast<Eigen::Index>(n_surfaces_);
   if (in.normal_force.size() != n || in.surface_position.size() != n_surfaces_ ||
       in.surface_velocity.size() != n_surfaces_ || in.surface_rotation.size() != n_surfaces_) {
@@ -271,24 +271,14 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
         std::to_string(in.surface_rotation.size()) + " rotations; the robot has " +
         std::to_string(n_surfaces_) + " surfaces");
   }
-  const double dt = last_tick_time_ < 0.0 ? 0.0 : std::max(0.0, in.time - last_tick_time_);
-  last_tick_time_ = in.time;
-  out.command = CommandResult::None;
-  out.waypoint_status = WaypointStatus{};
-  out.contact_removed = out.contact_added = -1;
-  out.threshold_crossed = out.stall_detected = out.forced = false;
+}
 
-  if (phase_ != FsmPhase::Done && !started_) {
-    begin_transition(in);
-  }
-  // The support measures of the transition in progress: its completion test reads them.
+void Fsm::update_support_measures(const FsmInput& in) {
   update_com_target(in);
   support_distance_ = phase_ == FsmPhase::ShiftCom ? capture_point_margin(in, k_) : 0.0;
-  const std::size_t k_before = k_;
-  const FsmPhase phase_before = phase_;
-  const bool moving = phase_ == FsmPhase::MoveToWaypoint || phase_ == FsmPhase::MoveToGoal;
-  const int m = moving ? moved_index_[k_] : -1;
+}
 
+void Fsm::take_pause_requests(const FsmInput& in, int m) {
   if (pause_request_ && !paused_ && phase_ != FsmPhase::Done) {
     paused_ = true;
     if (m >= 0) hold_position_ = in.surface_position[static_cast<std::size_t>(m)];
@@ -300,24 +290,127 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
     progress_since_ = -1.0;
   }
   pause_request_ = resume_request_ = false;
+}
 
-  if (in.has_command) {
-    if (paused_) {
-      out.command = CommandResult::Paused;
-    } else if (!moving) {
-      out.command = CommandResult::NotMoving;
-    } else {
-      out.waypoint_status = waypoint_.apply_command(in.command);
-      out.command = out.waypoint_status.clip == WaypointClip::InvalidCommand
-                        ? CommandResult::Invalid
-                        : CommandResult::Applied;
-      // A moved way-point is a new target: the stall window starts again from it.
-      if (out.command == CommandResult::Applied) {
-        progress_since_ = -1.0;
-        stalled_ = false;
-      }
+void Fsm::take_command(const FsmInput& in, bool moving, FsmOutput& out) {
+  if (!in.has_command) return;
+  if (paused_) {
+    out.command = CommandResult::Paused;
+  } else if (!moving) {
+    out.command = CommandResult::NotMoving;
+  } else {
+    out.waypoint_status = waypoint_.apply_command(in.command);
+    out.command = out.waypoint_status.clip == WaypointClip::InvalidCommand ? CommandResult::Invalid
+                                                                           : CommandResult::Applied;
+    // A moved way-point is a new target: the stall window starts again from it.
+    if (out.command == CommandResult::Applied) {
+      progress_since_ = -1.0;
+      stalled_ = false;
     }
   }
+}
+
+bool Fsm::shift_com_complete(const FsmInput& in) const {
+  return in.normal_force[moved_index_[k_]] < config_.release_force &&
+         (in.com - com_target_).norm() < config_.release_com_distance &&
+         support_distance_ >= config_.release_support_margin;
+}
+
+bool Fsm::move_contact_link(const FsmInput& in, int m, double dt, FsmOutput& out) {
+  const auto mi = static_cast<std::size_t>(m);
+  const Eigen::Vector3d& p = in.surface_position[mi];
+  const double speed = in.surface_velocity[mi].norm();
+  if (phase_ == FsmPhase::MoveToWaypoint && waypoint_.crossed(p)) {
+    phase_ = FsmPhase::MoveToGoal;
+    out.threshold_crossed = true;
+    progress_since_ = -1.0;  // a new target
+    stalled_ = false;
+  }
+  bool condition = false;
+  if (phase_ == FsmPhase::MoveToGoal) {
+    condition = in.normal_force[m] > config_.contact_force && speed < config_.contact_speed;
+    update_touchdown(in, m, dt);
+  }
+  update_stall(in, p, out);
+  return condition;
+}
+
+void Fsm::update_touchdown(const FsmInput& in, int m, double dt) {
+  const Eigen::Vector3d& p = in.surface_position[static_cast<std::size_t>(m)];
+  // Touch-down: over the placement, or touching the surface near it (a link can land a
+  // little off the placement, where friction holds it), the target goes beneath the
+  // surface; aiming above a link resting there would never establish the contact. A touch
+  // farther away (a corner grazing the step's edge) does not count, and a link that slides
+  // off its placement is lifted back above it.
+  const Eigen::Vector3d& n = moved_normal_[k_];
+  const Eigen::Vector3d offset = p - moved_goal_[k_].translation();
+  const double along_surface = (offset - offset.dot(n) * n).norm();
+  // A link stalled above its goal but near it (within 3 touchdown_radius) is set down
+  // where it is, and stays aimed down while it stays that near: on stair_kerb the second
+  // foot hovered 4 cm above the tread, 1.5 cm past its placement, unable to come back the
+  // last 5 mm to touchdown_radius (for 25 s in one DDS run).
+  const bool near = along_surface <= 3.0 * config_.touchdown_radius;
+  if (stalled_ && near) settle_ = true;
+  if (!near) settle_ = false;
+  touching_down_ = along_surface <= config_.touchdown_radius ||
+                   (in.normal_force[m] > config_.release_force && near) || settle_;
+  // Pressing on: a PD target a fixed depth beneath the surface pushes with only the
+  // moving limb's small effective mass times the tracking stiffness times that depth (a
+  // few N), and a contact added at that load lets the foot slip and spin once the weight
+  // comes onto it; the target therefore sinks further while the link touches but is not
+  // yet loaded to contact_force.
+  if (!touching_down_) {
+    press_depth_ = config_.touchdown_depth;
+  } else if (in.normal_force[m] > config_.release_force &&
+             in.normal_force[m] < config_.contact_force) {
+    press_depth_ =
+        std::min(press_depth_ + config_.touchdown_press_rate * dt, config_.touchdown_max_depth);
+  }
+}
+
+void Fsm::update_stall(const FsmInput& in, const Eigen::Vector3d& p, FsmOutput& out) {
+  const double distance = (p - stall_target()).norm();
+  if (progress_since_ < 0.0 ||
+      distance <= progress_distance_ - config_.stall_speed * config_.stall_time ||
+      distance <= config_.stall_distance) {
+    progress_since_ = in.time;
+    progress_distance_ = distance;
+    stalled_ = false;
+  } else if (!stalled_ && in.time - progress_since_ >= config_.stall_time) {
+    stalled_ = true;
+    out.stall_detected = true;
+  }
+}
+
+void Fsm::confirm_completion(bool condition, const FsmInput& in, FsmOutput& out) {
+  if (!condition) {
+    condition_since_ = -1.0;
+    return;
+  }
+  if (condition_since_ < 0.0) condition_since_ = in.time;
+  if (in.time - condition_since_ >= config_.confirm_time) finish_transition(in, out);
+}
+
+void Fsm::tick(const FsmInput& in, FsmOutput& out) {
+  check_input_sizes(in);
+  const double dt = last_tick_time_ < 0.0 ? 0.0 : std::max(0.0, in.time - last_tick_time_);
+  last_tick_time_ = in.time;
+  out.command = CommandResult::None;
+  out.waypoint_status = WaypointStatus{};
+  out.contact_removed = out.contact_added = -1;
+  out.threshold_crossed = out.stall_detected = out.forced = false;
+
+  if (phase_ != FsmPhase::Done && !started_) {
+    begin_transition(in);
+  }
+  // The support measures of the transition in progress: its completion test reads them.
+  update_support_measures(in);
+  const std::size_t k_before = k_;
+  const FsmPhase phase_before = phase_;
+  const bool moving = phase_ == FsmPhase::MoveToWaypoint || phase_ == FsmPhase::MoveToGoal;
+  const int m = moving ? moved_index_[k_] : -1;
+  take_pause_requests(in, m);
+  take_command(in, moving, out);
 
   if (next_step_request_ && phase_ != FsmPhase::Done) {
     next_step_request_ = false;
@@ -325,81 +418,14 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
     finish_transition(in, out);  // a new move latches its hold position in begin_transition
   } else if (!paused_ && phase_ != FsmPhase::Done) {
     next_step_request_ = false;
-    bool condition = false;
-    if (phase_ == FsmPhase::ShiftCom) {
-      condition = in.normal_force[moved_index_[k_]] < config_.release_force &&
-                  (in.com - com_target_).norm() < config_.release_com_distance &&
-                  support_distance_ >= config_.release_support_margin;
-    } else {
-      const auto mi = static_cast<std::size_t>(m);
-      const Eigen::Vector3d& p = in.surface_position[mi];
-      const double speed = in.surface_velocity[mi].norm();
-      if (phase_ == FsmPhase::MoveToWaypoint && waypoint_.crossed(p)) {
-        phase_ = FsmPhase::MoveToGoal;
-        out.threshold_crossed = true;
-        progress_since_ = -1.0;  // a new target
-        stalled_ = false;
-      }
-      if (phase_ == FsmPhase::MoveToGoal) {
-        condition = in.normal_force[m] > config_.contact_force && speed < config_.contact_speed;
-        // Touch-down: over the placement, or touching the surface near it (a link can land a
-        // little off the placement, where friction holds it), the target goes beneath the
-        // surface; aiming above a link resting there would never establish the contact. A touch
-        // farther away (a corner grazing the step's edge) does not count, and a link that slides
-        // off its placement is lifted back above it.
-        const Eigen::Vector3d& n = moved_normal_[k_];
-        const Eigen::Vector3d offset = p - moved_goal_[k_].translation();
-        const double along_surface = (offset - offset.dot(n) * n).norm();
-        // A link stalled above its goal but near it (within 3 touchdown_radius) is set down
-        // where it is, and stays aimed down while it stays that near: on stair_kerb the second
-        // foot hovered 4 cm above the tread, 1.5 cm past its placement, unable to come back the
-        // last 5 mm to touchdown_radius (for 25 s in one DDS run).
-        const bool near = along_surface <= 3.0 * config_.touchdown_radius;
-        if (stalled_ && near) settle_ = true;
-        if (!near) settle_ = false;
-        touching_down_ = along_surface <= config_.touchdown_radius ||
-                         (in.normal_force[m] > config_.release_force && near) || settle_;
-        // Pressing on: a PD target a fixed depth beneath the surface pushes with only the
-        // moving limb's small effective mass times the tracking stiffness times that depth (a
-        // few N), and a contact added at that load lets the foot slip and spin once the weight
-        // comes onto it; the target therefore sinks further while the link touches but is not
-        // yet loaded to contact_force.
-        if (!touching_down_) {
-          press_depth_ = config_.touchdown_depth;
-        } else if (in.normal_force[m] > config_.release_force &&
-                   in.normal_force[m] < config_.contact_force) {
-          press_depth_ = std::min(press_depth_ + config_.touchdown_press_rate * dt,
-                                  config_.touchdown_max_depth);
-        }
-      }
-      const double distance = (p - stall_target()).norm();
-      if (progress_since_ < 0.0 ||
-          distance <= progress_distance_ - config_.stall_speed * config_.stall_time ||
-          distance <= config_.stall_distance) {
-        progress_since_ = in.time;
-        progress_distance_ = distance;
-        stalled_ = false;
-      } else if (!stalled_ && in.time - progress_since_ >= config_.stall_time) {
-        stalled_ = true;
-        out.stall_detected = true;
-      }
-    }
-    if (condition) {
-      if (condition_since_ < 0.0) condition_since_ = in.time;
-      if (in.time - condition_since_ >= config_.confirm_time) {
-        finish_transition(in, out);
-      }
-    } else {
-      condition_since_ = -1.0;
-    }
+    const bool condition =
+        phase_ == FsmPhase::ShiftCom ? shift_com_complete(in) : move_contact_link(in, m, dt, out);
+    confirm_completion(condition, in, out);
   } else {
     next_step_request_ = false;
   }
   // A transition taken this tick: the output is about the one that has just begun.
-  if (k_ != k_before || phase_ != phase_before) {
-    update_com_target(in);
-    support_distance_ = phase_ == FsmPhase::ShiftCom ? capture_point_margin(in, k_) : 0.0;
-  }
+  if (k_ != k_before || phase_ != phase_before) update_support_measures(in);
   fill_output(in, out);
 }
 

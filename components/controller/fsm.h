@@ -231,6 +231,27 @@ class Fsm {
   void begin_transition(const FsmInput& in);
   void finish_transition(const FsmInput& in, FsmOutput& out);
   void fill_output(const FsmInput& in, FsmOutput& out) const;
+  // The steps of tick(), in its order.
+  /// Throws std::invalid_argument when `in` is not sized for the robot.
+  void check_input_sizes(const FsmInput& in) const;
+  /// com_target_ and support_distance_ for the transition in progress.
+  void update_support_measures(const FsmInput& in);
+  /// Operator pause and resume; `m` is the moving surface (-1 when none).
+  void take_pause_requests(const FsmInput& in, int m);
+  /// A decoder command: applied to the way-point while a link moves, or why not.
+  void take_command(const FsmInput& in, bool moving, FsmOutput& out);
+  /// "Shift CoM": whether the contact to remove is unloaded (this tick).
+  bool shift_com_complete(const FsmInput& in) const;
+  /// "Move contact link" on surface m: the threshold-plane switch to "to goal", the touch-down
+  /// aim and the stall test; returns whether the contact is established (this tick).
+  bool move_contact_link(const FsmInput& in, int m, double dt, FsmOutput& out);
+  /// "To goal": whether to aim beneath the goal surface, and how far (touching_down_, settle_,
+  /// press_depth_).
+  void update_touchdown(const FsmInput& in, int m, double dt);
+  /// The stall window of the moving link at `p` (stalled_, out.stall_detected).
+  void update_stall(const FsmInput& in, const Eigen::Vector3d& p, FsmOutput& out);
+  /// Finishes the transition once its completion condition has held for confirm_time.
+  void confirm_completion(bool condition, const FsmInput& in, FsmOutput& out);
   int robot_surface_index(const std::string& name) const;
   /// Signed distance of the measured capture point inside the support polygon of plan state k's
   /// contacts (FsmConfig::release_support_margin), m; +infinity when a contact does not face up.
