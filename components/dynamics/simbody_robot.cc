@@ -99,20 +99,7 @@ Eigen::Isometry3d joint_motion(const JointInfo& j, double q) {
   return X;
 }
 
-}  // namespace
-
-SimbodyRobot::SimbodyRobot(const robot::RobotModel& model, const SimbodyRobotOptions& options,
-                           const ForceInstaller& install_forces)
-    : model_(model), options_(options), matter_(system_), forces_(system_) {
-  build(install_forces);
-}
-
-SimbodyRobot::~SimbodyRobot() = default;
-
-void SimbodyRobot::build(const ForceInstaller& install_forces) {
-  const robot::RobotModel& m = model_;
-  const std::string where = describe(m);
-  const SimbodyRobotOptions& o = options_;
+void validate_options(const SimbodyRobotOptions& o) {
   if (!o.gravity.allFinite()) {
     throw std::invalid_argument("SimbodyRobotOptions.gravity: must be finite");
   }
@@ -136,6 +123,10 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
     throw std::invalid_argument("SimbodyRobotOptions.massless_link_mass: " +
                                 std::to_string(o.massless_link_mass) + " kg (expected >= 0)");
   }
+}
+
+// The URDF is there and has only joint types the Simbody model supports.
+void check_joint_types(const robot::RobotModel& m, const std::string& where) {
   if (!m.urdf) throw std::invalid_argument(where + ": RobotModel.urdf is null");
   for (const auto& [name, joint] : m.urdf->joints_) {
     if (!joint) continue;
@@ -150,11 +141,18 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
       throw std::invalid_argument(where + ": joint '" + name + "' has an unknown type");
     }
   }
+}
 
-  // ---- tree ----
+// The kinematic tree of RobotModel::joints (pointers into it), checked to be a tree.
+struct JointTree {
   std::unordered_map<std::string, const JointInfo*> parent_joint;
   std::unordered_map<std::string, std::vector<const JointInfo*>> child_joints;
   std::unordered_map<std::string, const JointInfo*> joint_by_name;
+  std::string root;
+};
+
+JointTree joint_tree(const robot::RobotModel& m, const std::string& where) {
+  JointTree tree;
   for (const JointInfo& j : m.joints) {
     if (!m.urdf->getLink(j.parent_link)) {
       throw std::invalid_argument(where + ": joint '" + j.name + "': unknown parent link '" +
@@ -164,28 +162,35 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
       throw std::invalid_argument(where + ": joint '" + j.name + "': unknown child link '" +
                                   j.child_link + "'");
     }
-    if (!parent_joint.emplace(j.child_link, &j).second) {
+    if (!tree.parent_joint.emplace(j.child_link, &j).second) {
       throw std::invalid_argument(where + ": link '" + j.child_link +
                                   "' is the child of two joints ('" +
-                                  parent_joint[j.child_link]->name + "' and '" + j.name +
+                                  tree.parent_joint[j.child_link]->name + "' and '" + j.name +
                                   "'); kinematic loops are not supported");
     }
-    child_joints[j.parent_link].push_back(&j);
-    joint_by_name[j.name] = &j;
+    tree.child_joints[j.parent_link].push_back(&j);
+    tree.joint_by_name[j.name] = &j;
     if (j.type != JointInfo::Type::Fixed && !(j.axis.norm() > 0.5)) {
       throw std::invalid_argument(where + ": joint '" + j.name + "': axis must be a unit vector");
     }
   }
-  const std::string root = m.root_link();
-  if (parent_joint.count(root)) {
-    throw std::invalid_argument(where + ": root link '" + root + "' has a parent joint");
+  tree.root = m.root_link();
+  if (tree.parent_joint.count(tree.root)) {
+    throw std::invalid_argument(where + ": root link '" + tree.root + "' has a parent joint");
   }
+  return tree;
+}
 
+// Index in actuated_joints of each actuated joint, checked to be exactly the movable joints that
+// are not mimic joints, and to be what every mimic joint follows.
+std::unordered_map<std::string, int> actuated_indices(const robot::RobotModel& m,
+                                                      const JointTree& tree,
+                                                      const std::string& where) {
   std::unordered_map<std::string, int> actuated;
   for (std::size_t i = 0; i < m.actuated_joints.size(); ++i) {
     const std::string& name = m.actuated_joints[i];
-    const auto it = joint_by_name.find(name);
-    if (it == joint_by_name.end()) {
+    const auto it = tree.joint_by_name.find(name);
+    if (it == tree.joint_by_name.end()) {
       throw std::invalid_argument(where + ": actuated joint '" + name + "' is not in the URDF");
     }
     if (it->second->type == JointInfo::Type::Fixed || it->second->mimic) {
@@ -207,24 +212,78 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
                                   "' is missing from actuated_joints");
     }
   }
+  return actuated;
+}
+
+SimTK::MassProperties mass_properties(const BodyInertia& b) {
+  if (b.mass <= 0.0) return SimTK::MassProperties(0.0, SimTK::Vec3(0), SimTK::Inertia(0));
+  SimTK::Mat33 I;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) I(r, c) = 0.5 * (b.inertia(r, c) + b.inertia(c, r));
+  }
+  return SimTK::MassProperties(b.mass, to_vec3(b.first_moment / b.mass), SimTK::Inertia(I));
+}
+
+}  // namespace
+
+// A body group: links welded together (fixed and locked-mimic joints) into one Simbody body.
+struct SimbodyRobot::BodyGroup {
+  std::string link;  // link whose frame is the body frame
+  int parent = -1;   // parent group
+  const JointInfo* joint = nullptr;
+  Eigen::Isometry3d X_PL = Eigen::Isometry3d::Identity();  // joint's parent link in parent body
+  BodyInertia inertia;
+  std::vector<int> children;
+  SimTK::MobilizedBodyIndex mobod;
+};
+
+SimbodyRobot::SimbodyRobot(const robot::RobotModel& model, const SimbodyRobotOptions& options,
+                           const ForceInstaller& install_forces)
+    : model_(model), options_(options), matter_(system_), forces_(system_) {
+  build(install_forces);
+}
+
+SimbodyRobot::~SimbodyRobot() = default;
+
+void SimbodyRobot::build(const ForceInstaller& install_forces) {
+  const robot::RobotModel& m = model_;
+  const std::string where = describe(m);
+  validate_options(options_);
+  check_joint_types(m, where);
+
+  // ---- tree ----
+  const JointTree tree = joint_tree(m, where);
+  const std::unordered_map<std::string, int> actuated = actuated_indices(m, tree, where);
   joint_names_ = m.actuated_joints;
   const int n = num_joints();
 
-  // ---- body groups: links welded together (fixed and locked-mimic joints) ----
-  struct Group {
-    std::string link;  // link whose frame is the body frame
-    int parent = -1;   // parent group
-    const JointInfo* joint = nullptr;
-    Eigen::Isometry3d X_PL = Eigen::Isometry3d::Identity();  // joint's parent link in parent body
-    BodyInertia inertia;
-    std::vector<int> children;
-    SimTK::MobilizedBodyIndex mobod;
-  };
-  std::vector<Group> groups;
-  std::vector<std::pair<int, Eigen::Isometry3d>> link_group;  // per entry of link_names_
+  // ---- body groups ----
+  std::vector<LinkPlacement> link_group;
+  std::vector<BodyGroup> groups = group_links(tree.child_joints, tree.root, link_group);
+  give_massless_bodies_mass(groups);
 
+  add_bodies(groups, link_group);
+  add_mimic_constraints(groups);
+  add_forces(install_forces);
+  system_.realizeTopology();
+  state_ = system_.getDefaultState();
+  system_.realizeModel(state_);
+  nu_tree_ = state_.getNU();
+
+  map_indices(groups, actuated);
+  set_passive_joint_forces(groups, actuated);
+  size_workspaces(groups);
+  set_state(FloatingBaseState::zero(n));
+}
+
+std::vector<SimbodyRobot::BodyGroup> SimbodyRobot::group_links(
+    const ChildJoints& child_joints, const std::string& root,
+    std::vector<LinkPlacement>& link_group) {
+  const robot::RobotModel& m = model_;
+  const std::string where = describe(m);
+  std::vector<BodyGroup> groups;
   const auto merged = [&](const JointInfo& j) {
-    return j.type == JointInfo::Type::Fixed || (j.mimic && o.mimic_mode == MimicMode::Lock);
+    return j.type == JointInfo::Type::Fixed || (j.mimic && options_.mimic_mode == MimicMode::Lock);
   };
   // Depth-first in URDF document order: parents always get their body before their children.
   std::function<void(const std::string&, int, const Eigen::Isometry3d&)> visit =
@@ -244,7 +303,7 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
             const double q_lock = j->mimic ? j->mimic->offset : 0.0;
             visit(j->child_link, group, X_BL * j->origin * joint_motion(*j, q_lock));
           } else {
-            Group g;
+            BodyGroup g;
             g.link = j->child_link;
             g.parent = group;
             g.joint = j;
@@ -256,11 +315,14 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
           }
         }
       };
-  Group root_group;
+  BodyGroup root_group;
   root_group.link = root;
   groups.push_back(root_group);
   visit(root, 0, Eigen::Isometry3d::Identity());
+  return groups;
+}
 
+void SimbodyRobot::give_massless_bodies_mass(std::vector<BodyGroup>& groups) const {
   // Massless bodies: allowed when something massive hangs below them (Simbody's articulated
   // inertias stay regular); otherwise they need a substitute mass or are an error.
   std::vector<double> subtree_mass(groups.size(), 0.0);
@@ -270,30 +332,25 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
   }
   for (std::size_t g = 0; g < groups.size(); ++g) {
     if (groups[g].inertia.mass > 0.0 || subtree_mass[g] - groups[g].inertia.mass > 0.0) continue;
-    if (o.massless_link_mass <= 0.0) {
+    if (options_.massless_link_mass <= 0.0) {
       throw std::invalid_argument(
-          where + ": link '" + groups[g].link + "' is moved by " +
+          describe(model_) + ": link '" + groups[g].link + "' is moved by " +
           (groups[g].joint ? "joint '" + groups[g].joint->name + "'"
                            : std::string("the free base")) +
           " but neither it nor anything below it has mass; give it an <inertial> or set "
           "SimbodyRobotOptions.massless_link_mass");
     }
-    const double mass = o.massless_link_mass;
+    const double mass = options_.massless_link_mass;
     groups[g].inertia.mass = mass;
     groups[g].inertia.inertia = Eigen::Matrix3d::Identity() * (0.4 * mass * 0.01 * 0.01);
   }
+}
 
+void SimbodyRobot::add_bodies(std::vector<BodyGroup>& groups,
+                              const std::vector<LinkPlacement>& link_group) {
   // ---- Simbody bodies and mobilizers ----
-  const auto mass_properties = [](const BodyInertia& b) {
-    if (b.mass <= 0.0) return SimTK::MassProperties(0.0, SimTK::Vec3(0), SimTK::Inertia(0));
-    SimTK::Mat33 I;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) I(r, c) = 0.5 * (b.inertia(r, c) + b.inertia(c, r));
-    }
-    return SimTK::MassProperties(b.mass, to_vec3(b.first_moment / b.mass), SimTK::Inertia(I));
-  };
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    Group& grp = groups[g];
+    BodyGroup& grp = groups[g];
     const SimTK::Body::Rigid body(mass_properties(grp.inertia));
     total_mass_ += grp.inertia.mass;
     if (g == 0) {
@@ -322,13 +379,15 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
   for (const auto& [group, X_BL] : link_group) {
     link_frames_.push_back(LinkFrame{groups[group].mobod, to_transform(X_BL)});
   }
+}
 
+void SimbodyRobot::add_mimic_constraints(const std::vector<BodyGroup>& groups) {
   // Mimic couplings q_mimic - multiplier*q_master - offset = 0.
   std::unordered_map<std::string, SimTK::MobilizedBodyIndex> joint_mobod;
-  for (const Group& g : groups) {
+  for (const BodyGroup& g : groups) {
     if (g.joint) joint_mobod[g.joint->name] = g.mobod;
   }
-  for (const Group& g : groups) {
+  for (const BodyGroup& g : groups) {
     if (!g.joint || !g.joint->mimic) continue;
     SimTK::Vector coefficients(3);
     coefficients[0] = -g.joint->mimic->multiplier;
@@ -342,23 +401,23 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
                                          coords);
     has_constraints_ = true;
   }
+}
 
-  // ---- forces ----
-  const double g_norm = o.gravity.norm();
+void SimbodyRobot::add_forces(const ForceInstaller& install_forces) {
+  const Eigen::Vector3d& gravity = options_.gravity;
+  const double g_norm = gravity.norm();
   if (g_norm > 0.0) {
-    SimTK::Force::Gravity(forces_, matter_, SimTK::UnitVec3(to_vec3(o.gravity / g_norm)), g_norm);
+    SimTK::Force::Gravity(forces_, matter_, SimTK::UnitVec3(to_vec3(gravity / g_norm)), g_norm);
   }
   torques_ = SimTK::Force::DiscreteForces(forces_, matter_);
   joint_forces_ = new JointForcesImpl({});
   SimTK::Force::Custom(forces_, joint_forces_);
   if (install_forces) install_forces(*this, forces_);
+}
 
-  system_.realizeTopology();
-  state_ = system_.getDefaultState();
-  system_.realizeModel(state_);
-  nu_tree_ = state_.getNU();
-
-  // ---- index maps ----
+void SimbodyRobot::map_indices(const std::vector<BodyGroup>& groups,
+                               const std::unordered_map<std::string, int>& actuated) {
+  const int n = num_joints();
   const SimTK::MobilizedBody& base = matter_.getMobilizedBody(base_body_);
   base_q_ = base.getFirstQIndex(state_);
   base_u_ = base.getFirstUIndex(state_);
@@ -366,7 +425,7 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
   joint_q_.assign(n, SimTK::QIndex());
   joint_u_.assign(n, SimTK::UIndex());
   effort_limits_.resize(n);
-  for (const Group& g : groups) {
+  for (const BodyGroup& g : groups) {
     if (!g.joint) continue;
     const SimTK::MobilizedBody& mob = matter_.getMobilizedBody(g.mobod);
     if (g.joint->mimic) {
@@ -383,8 +442,8 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
     joint_u_[j] = mob.getFirstUIndex(state_);
     couplings_.push_back(Coupling{joint_u_[j], 6 + j, 1.0});
     if (!(g.joint->effort > 0.0) || !std::isfinite(g.joint->effort)) {
-      throw std::invalid_argument(where + ": joint '" + g.joint->name + "': <limit effort> " +
-                                  std::to_string(g.joint->effort) +
+      throw std::invalid_argument(describe(model_) + ": joint '" + g.joint->name +
+                                  "': <limit effort> " + std::to_string(g.joint->effort) +
                                   " (an actuated joint needs a finite positive effort limit)");
     }
     effort_limits_[j] = g.joint->effort;
@@ -393,56 +452,65 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
     couplings_.push_back(Coupling{base_u_ + k, 3 + k, 1.0});  // omega
     couplings_.push_back(Coupling{base_u_ + 3 + k, k, 1.0});  // v
   }
+}
 
-  // ---- passive joint forces, with per-joint stability caps at the free-floating q = 0 ----
+void SimbodyRobot::set_passive_joint_forces(const std::vector<BodyGroup>& groups,
+                                            const std::unordered_map<std::string, int>& actuated) {
+  // Per-joint stability caps at the free-floating q = 0.
   system_.realize(state_, SimTK::Stage::Position);
   SimTK::Matrix Minv;
   matter_.calcMInv(state_, Minv);
-  const double h = o.time_step;
   std::vector<JointPassiveParameters> passive;
-  for (const Group& g : groups) {
+  for (const BodyGroup& g : groups) {
     if (!g.joint || g.joint->mimic) continue;
-    const JointInfo& ji = *g.joint;
-    const int j = actuated.at(ji.name);
-    const double inv_inertia = Minv(joint_u_[j], joint_u_[j]);
-    const double inertia = 1.0 / inv_inertia;
-    JointPassiveParameters p;
-    p.q = joint_q_[j];
-    p.u = joint_u_[j];
-    if (o.joint_dynamics) {
-      p.damping = ji.damping;
-      p.friction = ji.friction;
-      if (p.damping < 0.0 || p.friction < 0.0 || !std::isfinite(p.damping) ||
-          !std::isfinite(p.friction)) {
-        throw std::invalid_argument(where + ": joint '" + ji.name +
-                                    "': <dynamics> damping and friction must be >= 0");
-      }
-      if (h * p.damping * inv_inertia > 0.5) {
-        std::ostringstream msg;
-        msg << where << ": joint '" << ji.name << "': <dynamics damping=" << p.damping
-            << "> is too high for the " << h << " s step (h*d/I = " << h * p.damping * inv_inertia
-            << " with effective inertia " << inertia << "; the explicit step needs < 0.5)";
-        throw std::invalid_argument(msg.str());
-      }
-      p.friction_velocity = std::max(o.friction_velocity, 4.0 * p.friction * h * inv_inertia);
-    }
-    if (o.joint_limits && ji.type != JointInfo::Type::Continuous) {
-      if (!(ji.lower < ji.upper)) {
-        throw std::invalid_argument(where + ": joint '" + ji.name + "': limits lower " +
-                                    std::to_string(ji.lower) + " >= upper " +
-                                    std::to_string(ji.upper));
-      }
-      p.limited = true;
-      p.lower = ji.lower;
-      p.upper = ji.upper;
-      p.limit_stiffness = std::min(o.limit_stiffness, 0.25 * inertia / (h * h));
-      p.limit_damping = 2.0 * o.limit_damping_ratio * std::sqrt(p.limit_stiffness * inertia);
-    }
-    passive.push_back(p);
+    const int j = actuated.at(g.joint->name);
+    passive.push_back(passive_parameters(*g.joint, j, Minv(joint_u_[j], joint_u_[j])));
   }
   joint_forces_->set_joints(std::move(passive));
+}
 
-  // ---- workspaces ----
+JointPassiveParameters SimbodyRobot::passive_parameters(const JointInfo& ji, int j,
+                                                        double inv_inertia) const {
+  const SimbodyRobotOptions& o = options_;
+  const std::string where = describe(model_);
+  const double h = o.time_step;
+  const double inertia = 1.0 / inv_inertia;
+  JointPassiveParameters p;
+  p.q = joint_q_[j];
+  p.u = joint_u_[j];
+  if (o.joint_dynamics) {
+    p.damping = ji.damping;
+    p.friction = ji.friction;
+    if (p.damping < 0.0 || p.friction < 0.0 || !std::isfinite(p.damping) ||
+        !std::isfinite(p.friction)) {
+      throw std::invalid_argument(where + ": joint '" + ji.name +
+                                  "': <dynamics> damping and friction must be >= 0");
+    }
+    if (h * p.damping * inv_inertia > 0.5) {
+      std::ostringstream msg;
+      msg << where << ": joint '" << ji.name << "': <dynamics damping=" << p.damping
+          << "> is too high for the " << h << " s step (h*d/I = " << h * p.damping * inv_inertia
+          << " with effective inertia " << inertia << "; the explicit step needs < 0.5)";
+      throw std::invalid_argument(msg.str());
+    }
+    p.friction_velocity = std::max(o.friction_velocity, 4.0 * p.friction * h * inv_inertia);
+  }
+  if (o.joint_limits && ji.type != JointInfo::Type::Continuous) {
+    if (!(ji.lower < ji.upper)) {
+      throw std::invalid_argument(where + ": joint '" + ji.name + "': limits lower " +
+                                  std::to_string(ji.lower) + " >= upper " +
+                                  std::to_string(ji.upper));
+    }
+    p.limited = true;
+    p.lower = ji.lower;
+    p.upper = ji.upper;
+    p.limit_stiffness = std::min(o.limit_stiffness, 0.25 * inertia / (h * h));
+    p.limit_damping = 2.0 * o.limit_damping_ratio * std::sqrt(p.limit_stiffness * inertia);
+  }
+  return p;
+}
+
+void SimbodyRobot::size_workspaces(const std::vector<BodyGroup>& groups) {
   M_tree_.resize(nu_tree_, nu_tree_);
   J_tree_.resize(6, nu_tree_);
   residual_.resize(nu_tree_);
@@ -452,15 +520,13 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
   gravity_body_forces_.resize(matter_.getNumBodies());
   gravity_body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
   row_tree_.resize(nu_tree_);
-  for (const Group& g : groups) {
+  for (const BodyGroup& g : groups) {
     if (g.inertia.mass <= 0.0) continue;
     mass_bodies_.push_back(g.mobod);
     mass_centers_.push_back(to_vec3(g.inertia.first_moment / g.inertia.mass));
     body_masses_.push_back(g.inertia.mass);
   }
   Jcom_tree_.resize(3 * static_cast<int>(mass_bodies_.size()), nu_tree_);
-
-  set_state(FloatingBaseState::zero(n));
 }
 
 const std::vector<JointPassiveParameters>& SimbodyRobot::passive_joints() const {

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "dynamics/floating_base_state.h"
@@ -191,7 +192,35 @@ class SimbodyRobot {
     double multiplier, offset;
   };
 
+  struct BodyGroup;  // links welded together into one Simbody body (simbody_robot.cc)
+  using ChildJoints = std::unordered_map<std::string, std::vector<const robot::JointInfo*>>;
+  using LinkPlacement = std::pair<int, Eigen::Isometry3d>;  // body group, link frame in its body
+
   void build(const ForceInstaller& install_forces);
+  // The steps of build(), in its order. Depth-first from `root`, fills link_names_, link_lookup_
+  // and link_group (per link) and returns the body groups, parents before children.
+  std::vector<BodyGroup> group_links(const ChildJoints& child_joints, const std::string& root,
+                                     std::vector<LinkPlacement>& link_group);
+  // A substitute mass (SimbodyRobotOptions::massless_link_mass) for each massless body with
+  // nothing massive below it; throws when there is none.
+  void give_massless_bodies_mass(std::vector<BodyGroup>& groups) const;
+  // The Simbody bodies and mobilizers (a free base, pins and sliders) and link_frames_.
+  void add_bodies(std::vector<BodyGroup>& groups, const std::vector<LinkPlacement>& link_group);
+  // A CoordinateCoupler per coupled mimic joint.
+  void add_mimic_constraints(const std::vector<BodyGroup>& groups);
+  // Gravity, the joint torques, the passive joint forces (parameters set later) and the caller's.
+  void add_forces(const ForceInstaller& install_forces);
+  // The Simbody q and u indices of the base and of each joint, couplings_ and effort_limits_
+  // (the system realized to Model).
+  void map_indices(const std::vector<BodyGroup>& groups,
+                   const std::unordered_map<std::string, int>& actuated);
+  void set_passive_joint_forces(const std::vector<BodyGroup>& groups,
+                                const std::unordered_map<std::string, int>& actuated);
+  // The passive parameters of actuated joint j, whose diagonal entry of the inverse mass matrix
+  // is inv_inertia; validates the URDF <dynamics> and <limit>.
+  JointPassiveParameters passive_parameters(const robot::JointInfo& joint, int j,
+                                            double inv_inertia) const;
+  void size_workspaces(const std::vector<BodyGroup>& groups);
   void map_to_wire(const SimTK::Vector& tree, Eigen::Ref<Eigen::VectorXd> wire) const;
   void update_gravity_body_forces() const;
   // residual_ = M_tree udot_tree_ + C - gravity (tree, ignoring constraints).
