@@ -77,6 +77,42 @@ std::vector<Eigen::Vector3d> sphere_points(double radius) {
   return out;
 }
 
+void validate_config(const ContactConfig& c) {
+  require_positive(c.stiffness, "stiffness");
+  require_positive(c.tangential_stiffness, "tangential_stiffness");
+  if (!(c.dissipation >= 0.0))
+    throw std::invalid_argument("ContactConfig.dissipation: must be >= 0");
+  if (!(c.tangential_damping >= 0.0)) {
+    throw std::invalid_argument("ContactConfig.tangential_damping: must be >= 0");
+  }
+  if (!(c.default_friction >= 0.0)) {
+    throw std::invalid_argument("ContactConfig.default_friction: must be >= 0");
+  }
+  if (c.grid_x < 2 || c.grid_y < 2) {
+    throw std::invalid_argument("ContactConfig.grid_x/grid_y: " + std::to_string(c.grid_x) + "x" +
+                                std::to_string(c.grid_y) + " (expected >= 2 each)");
+  }
+  if (!(c.surface_exclusion >= 0.0)) {
+    throw std::invalid_argument("ContactConfig.surface_exclusion: must be >= 0");
+  }
+}
+
+// Every scene surface is on a scene body and has a friction >= 0.
+void check_scene_surfaces(const robot::Scene& scene) {
+  for (const robot::ContactSurface& s : scene.surfaces) {
+    const bool known = std::any_of(scene.bodies.begin(), scene.bodies.end(),
+                                   [&](const robot::SceneBody& b) { return b.name == s.frame; });
+    if (!known) {
+      throw std::invalid_argument("scene '" + scene.name + "': surface '" + s.name +
+                                  "' is on unknown body '" + s.frame + "'");
+    }
+    if (!(s.friction >= 0.0)) {
+      throw std::invalid_argument("scene '" + scene.name + "': surface '" + s.name +
+                                  "': friction must be >= 0");
+    }
+  }
+}
+
 }  // namespace
 
 /// The Simbody force element: computes contact at realizeVelocity into a cache entry, applies the
@@ -124,40 +160,58 @@ class ContactForceImpl : public SimTK::Force::Custom::Implementation {
   const ContactModel* model_;
 };
 
+// A robot surface's rectangle, whose half-space (within surface_exclusion) culls the collision
+// points of its link: the surface grid models that side of the link.
+struct ContactModel::SurfacePlane {
+  int link;
+  Eigen::Isometry3d pose;  // surface in link
+};
+
+// A collision shape (or an extra box) of a link, as its candidate contact points.
+struct ContactModel::Primitive {
+  std::string link;
+  Eigen::Isometry3d origin;
+  std::vector<Eigen::Vector3d> points;  // shape frame
+};
+
 ContactModel::ContactModel(const dynamics::SimbodyRobot& robot, const robot::Scene& scene,
                            const ContactConfig& config, SimTK::GeneralForceSubsystem& forces)
     : config_(config), matter_(&robot.matter()), forces_(&forces) {
   const ContactConfig& c = config_;
-  require_positive(c.stiffness, "stiffness");
-  require_positive(c.tangential_stiffness, "tangential_stiffness");
-  if (!(c.dissipation >= 0.0))
-    throw std::invalid_argument("ContactConfig.dissipation: must be >= 0");
-  if (!(c.tangential_damping >= 0.0)) {
-    throw std::invalid_argument("ContactConfig.tangential_damping: must be >= 0");
-  }
-  if (!(c.default_friction >= 0.0)) {
-    throw std::invalid_argument("ContactConfig.default_friction: must be >= 0");
-  }
-  if (c.grid_x < 2 || c.grid_y < 2) {
-    throw std::invalid_argument("ContactConfig.grid_x/grid_y: " + std::to_string(c.grid_x) + "x" +
-                                std::to_string(c.grid_y) + " (expected >= 2 each)");
-  }
-  if (!(c.surface_exclusion >= 0.0)) {
-    throw std::invalid_argument("ContactConfig.surface_exclusion: must be >= 0");
-  }
+  validate_config(c);
   dissipation_ = c.dissipation;
   num_bodies_ = robot.matter().getNumBodies();
-  const robot::RobotModel& model = robot.model();
 
   // ---- robot surfaces ----
   const int per_surface = c.grid_x * c.grid_y;
   const double k_point = c.stiffness / per_surface;
   const double kt_point = c.tangential_stiffness / per_surface;
   const double bt_point = c.tangential_damping / per_surface;
-  struct SurfacePlane {
-    int link;
-    Eigen::Isometry3d pose;  // surface in link
-  };
+  const std::vector<SurfacePlane> planes = add_surface_points(robot, k_point, kt_point, bt_point);
+
+  // ---- link collision primitives ----
+  if (c.link_collisions) {
+    const double kc = c.collision_point_stiffness > 0.0 ? c.collision_point_stiffness : k_point;
+    const double ktc = c.collision_point_tangential_stiffness > 0.0
+                           ? c.collision_point_tangential_stiffness
+                           : kt_point;
+    const double btc = c.collision_point_tangential_damping > 0.0
+                           ? c.collision_point_tangential_damping
+                           : bt_point;
+    add_collision_points(robot, collision_primitives(robot), planes, kc, ktc, btc);
+  }
+
+  // ---- scene boxes ----
+  add_scene_boxes(scene);
+  check_scene_surfaces(scene);
+
+  SimTK::Force::Custom(forces, new ContactForceImpl(this));
+}
+
+std::vector<ContactModel::SurfacePlane> ContactModel::add_surface_points(
+    const dynamics::SimbodyRobot& robot, double k_point, double kt_point, double bt_point) {
+  const ContactConfig& c = config_;
+  const robot::RobotModel& model = robot.model();
   std::vector<SurfacePlane> planes;
   for (const robot::ContactSurface& s : model.surfaces) {
     if (!(s.half_x > 0.0) || !(s.half_y > 0.0)) {
@@ -194,101 +248,104 @@ ContactModel::ContactModel(const dynamics::SimbodyRobot& robot, const robot::Sce
     surface_names_.push_back(s.name);
     planes.push_back(SurfacePlane{link, s.pose});
   }
+  return planes;
+}
 
-  // ---- link collision primitives ----
-  if (c.link_collisions) {
-    const double kc = c.collision_point_stiffness > 0.0 ? c.collision_point_stiffness : k_point;
-    const double ktc = c.collision_point_tangential_stiffness > 0.0
-                           ? c.collision_point_tangential_stiffness
-                           : kt_point;
-    const double btc = c.collision_point_tangential_damping > 0.0
-                           ? c.collision_point_tangential_damping
-                           : bt_point;
-    std::unordered_map<std::string, int> wanted;
-    for (const std::string& l : c.collision_links) {
-      try {
-        robot.link_index(l);
-      } catch (const std::out_of_range&) {
-        throw std::invalid_argument("ContactConfig.collision_links: unknown link '" + l + "'");
-      }
-      wanted[l] = 1;
+std::vector<ContactModel::Primitive> ContactModel::collision_primitives(
+    const dynamics::SimbodyRobot& robot) const {
+  const ContactConfig& c = config_;
+  std::unordered_map<std::string, int> wanted;
+  for (const std::string& l : c.collision_links) {
+    try {
+      robot.link_index(l);
+    } catch (const std::out_of_range&) {
+      throw std::invalid_argument("ContactConfig.collision_links: unknown link '" + l + "'");
     }
-    struct Primitive {
-      std::string link;
-      Eigen::Isometry3d origin;
-      std::vector<Eigen::Vector3d> points;  // shape frame
-    };
-    std::vector<Primitive> prims;
-    for (const robot::CollisionShape& s : robot::collision_shapes(model)) {
-      if (!wanted.empty() && !wanted.count(s.link)) continue;
-      switch (s.type) {
-        case robot::CollisionShape::Type::Box:
-          prims.push_back({s.link, s.origin, box_points(s.half_extents)});
-          break;
-        case robot::CollisionShape::Type::Cylinder:
-          prims.push_back({s.link, s.origin, cylinder_points(s.radius, s.length)});
-          break;
-        case robot::CollisionShape::Type::Sphere:
-          prims.push_back({s.link, s.origin, sphere_points(s.radius)});
-          break;
-        case robot::CollisionShape::Type::Mesh:
-          break;  // no mesh support: give such robots extra_link_boxes
-      }
-    }
-    for (const ContactConfig::LinkBox& b : c.extra_link_boxes) {
-      try {
-        robot.link_index(b.link);
-      } catch (const std::out_of_range&) {
-        throw std::invalid_argument("ContactConfig.extra_link_boxes: unknown link '" + b.link +
-                                    "'");
-      }
-      if (!(b.half_extents.minCoeff() > 0.0)) {
-        throw std::invalid_argument("ContactConfig.extra_link_boxes: box on '" + b.link +
-                                    "' needs positive half extents");
-      }
-      prims.push_back({b.link, b.pose, box_points(b.half_extents)});
-    }
-    std::unordered_map<std::string, int> link_slot;
-    for (const Primitive& p : prims) {
-      const int link = robot.link_index(p.link);
-      const dynamics::LinkFrame& lf = robot.link_frame(link);
-      Group g;
-      g.body = lf.body;
-      g.first = static_cast<int>(points_.size());
-      g.surface = -1;
-      const auto [it, inserted] =
-          link_slot.emplace(p.link, static_cast<int>(collision_link_names_.size()));
-      if (inserted) collision_link_names_.push_back(p.link);
-      g.link = it->second;
-      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-      std::vector<Eigen::Vector3d> kept;
-      for (const Eigen::Vector3d& ps : p.points) {
-        const Eigen::Vector3d pl = p.origin * ps;  // link frame
-        bool covered = false;
-        for (const SurfacePlane& sp : planes) {
-          if (sp.link != link) continue;
-          const double height = sp.pose.linear().col(2).dot(pl - sp.pose.translation());
-          if (height > -c.surface_exclusion) covered = true;
-        }
-        if (!covered) kept.push_back(pl);
-      }
-      if (kept.empty()) continue;
-      for (const Eigen::Vector3d& pl : kept) centre += pl;
-      centre /= static_cast<double>(kept.size());
-      double radius = 0.0;
-      for (const Eigen::Vector3d& pl : kept) {
-        radius = std::max(radius, (pl - centre).norm());
-        points_.push_back(Point{lf.body, lf.X_BL * to_vec3(pl), kc, ktc, btc});
-      }
-      g.centre = lf.X_BL * to_vec3(centre);
-      g.radius = radius;
-      g.surface_origin = SimTK::Vec3(0);
-      g.last = static_cast<int>(points_.size());
-      groups_.push_back(g);
+    wanted[l] = 1;
+  }
+  std::vector<Primitive> prims;
+  for (const robot::CollisionShape& s : robot::collision_shapes(robot.model())) {
+    if (!wanted.empty() && !wanted.count(s.link)) continue;
+    switch (s.type) {
+      case robot::CollisionShape::Type::Box:
+        prims.push_back({s.link, s.origin, box_points(s.half_extents)});
+        break;
+      case robot::CollisionShape::Type::Cylinder:
+        prims.push_back({s.link, s.origin, cylinder_points(s.radius, s.length)});
+        break;
+      case robot::CollisionShape::Type::Sphere:
+        prims.push_back({s.link, s.origin, sphere_points(s.radius)});
+        break;
+      case robot::CollisionShape::Type::Mesh:
+        break;  // no mesh support: give such robots extra_link_boxes
     }
   }
+  for (const ContactConfig::LinkBox& b : c.extra_link_boxes) {
+    try {
+      robot.link_index(b.link);
+    } catch (const std::out_of_range&) {
+      throw std::invalid_argument("ContactConfig.extra_link_boxes: unknown link '" + b.link + "'");
+    }
+    if (!(b.half_extents.minCoeff() > 0.0)) {
+      throw std::invalid_argument("ContactConfig.extra_link_boxes: box on '" + b.link +
+                                  "' needs positive half extents");
+    }
+    prims.push_back({b.link, b.pose, box_points(b.half_extents)});
+  }
+  return prims;
+}
 
-  // ---- scene boxes ----
+void ContactModel::add_collision_points(const dynamics::SimbodyRobot& robot,
+                                        const std::vector<Primitive>& prims,
+                                        const std::vector<SurfacePlane>& planes, double kc,
+                                        double ktc, double btc) {
+  std::unordered_map<std::string, int> link_slot;
+  for (const Primitive& p : prims) {
+    const int link = robot.link_index(p.link);
+    const dynamics::LinkFrame& lf = robot.link_frame(link);
+    Group g;
+    g.body = lf.body;
+    g.first = static_cast<int>(points_.size());
+    g.surface = -1;
+    const auto [it, inserted] =
+        link_slot.emplace(p.link, static_cast<int>(collision_link_names_.size()));
+    if (inserted) collision_link_names_.push_back(p.link);
+    g.link = it->second;
+    const std::vector<Eigen::Vector3d> kept = uncovered_points(p, link, planes);
+    if (kept.empty()) continue;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& pl : kept) centre += pl;
+    centre /= static_cast<double>(kept.size());
+    double radius = 0.0;
+    for (const Eigen::Vector3d& pl : kept) {
+      radius = std::max(radius, (pl - centre).norm());
+      points_.push_back(Point{lf.body, lf.X_BL * to_vec3(pl), kc, ktc, btc});
+    }
+    g.centre = lf.X_BL * to_vec3(centre);
+    g.radius = radius;
+    g.surface_origin = SimTK::Vec3(0);
+    g.last = static_cast<int>(points_.size());
+    groups_.push_back(g);
+  }
+}
+
+std::vector<Eigen::Vector3d> ContactModel::uncovered_points(
+    const Primitive& p, int link, const std::vector<SurfacePlane>& planes) const {
+  std::vector<Eigen::Vector3d> kept;
+  for (const Eigen::Vector3d& ps : p.points) {
+    const Eigen::Vector3d pl = p.origin * ps;  // link frame
+    bool covered = false;
+    for (const SurfacePlane& sp : planes) {
+      if (sp.link != link) continue;
+      const double height = sp.pose.linear().col(2).dot(pl - sp.pose.translation());
+      if (height > -config_.surface_exclusion) covered = true;
+    }
+    if (!covered) kept.push_back(pl);
+  }
+  return kept;
+}
+
+void ContactModel::add_scene_boxes(const robot::Scene& scene) {
   for (const robot::SceneBody& b : scene.bodies) {
     if (!(b.half_extents.minCoeff() > 0.0) || b.half_extents.hasNaN()) {
       throw std::invalid_argument("scene '" + scene.name + "': body '" + b.name +
@@ -302,7 +359,7 @@ ContactModel::ContactModel(const dynamics::SimbodyRobot& robot, const robot::Sce
       const int axis = f / 2;
       const double sign = (f % 2 == 0) ? 1.0 : -1.0;
       const Eigen::Vector3d n = sign * b.pose.linear().col(axis);
-      box.friction[f] = c.default_friction;
+      box.friction[f] = config_.default_friction;
       for (const robot::ContactSurface& s : scene.surfaces) {
         if (s.frame != b.name) continue;
         const Eigen::Vector3d ns = b.pose.linear() * s.pose.linear().col(2);
@@ -312,20 +369,6 @@ ContactModel::ContactModel(const dynamics::SimbodyRobot& robot, const robot::Sce
     boxes_.push_back(box);
   }
   near_.assign(boxes_.size(), 0);
-  for (const robot::ContactSurface& s : scene.surfaces) {
-    const bool known = std::any_of(scene.bodies.begin(), scene.bodies.end(),
-                                   [&](const robot::SceneBody& b) { return b.name == s.frame; });
-    if (!known) {
-      throw std::invalid_argument("scene '" + scene.name + "': surface '" + s.name +
-                                  "' is on unknown body '" + s.frame + "'");
-    }
-    if (!(s.friction >= 0.0)) {
-      throw std::invalid_argument("scene '" + scene.name + "': surface '" + s.name +
-                                  "': friction must be >= 0");
-    }
-  }
-
-  SimTK::Force::Custom(forces, new ContactForceImpl(this));
 }
 
 const ContactResult& ContactModel::result(const SimTK::State& state) const {

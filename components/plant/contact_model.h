@@ -158,6 +158,26 @@ class ContactModel {
 
  private:
   friend class ContactForceImpl;
+  struct SurfacePlane;
+  struct Primitive;
+  // The set-up steps of the constructor, in its order. A grid of points per robot surface, with
+  // the given per-point parameters; returns the surfaces' planes.
+  std::vector<SurfacePlane> add_surface_points(const dynamics::SimbodyRobot& robot, double k_point,
+                                               double kt_point, double bt_point);
+  // The collision shapes of ContactConfig::collision_links (all links when empty) and the extra
+  // link boxes; validates both lists.
+  std::vector<Primitive> collision_primitives(const dynamics::SimbodyRobot& robot) const;
+  // A group per primitive of the points no robot surface of its link covers, with the given
+  // per-point parameters.
+  void add_collision_points(const dynamics::SimbodyRobot& robot,
+                            const std::vector<Primitive>& prims,
+                            const std::vector<SurfacePlane>& planes, double kc, double ktc,
+                            double btc);
+  // A primitive's points (link frame) outside every surface plane of `link`.
+  std::vector<Eigen::Vector3d> uncovered_points(const Primitive& p, int link,
+                                                const std::vector<SurfacePlane>& planes) const;
+  // The scene's boxes, with each face's friction from the scene surface facing its way.
+  void add_scene_boxes(const robot::Scene& scene);
   void compute(const SimTK::State& state, ContactResult& out) const;
   const ContactResult::Anchor* anchors(const SimTK::State& state) const;
 
