@@ -6,17 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "controller/config_check.h"
 #include "controller/support_polygon.h"
 
 namespace mindstep::controller {
 
 namespace {
-void require(bool ok, const char* field, double value, const char* expected) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("FsmConfig.") + field + " = " + std::to_string(value) +
-                                ": expected " + expected);
-  }
-}
 bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
 bool finite_pos(double v) { return std::isfinite(v) && v > 0.0; }
 // m: below this the releasing contact is under the capture point and the moment balance of
@@ -25,30 +20,39 @@ constexpr double kMinReleaseLever = 0.05;
 }  // namespace
 
 void FsmConfig::validate() const {
-  require(finite_nonneg(release_force), "release_force", release_force, "a finite value >= 0 (N)");
-  require(finite_pos(release_com_distance), "release_com_distance", release_com_distance,
-          "a finite value > 0 (m)");
-  require(finite_nonneg(release_support_margin), "release_support_margin", release_support_margin,
-          "a finite value >= 0 (m)");
-  require(std::isfinite(com_support_margin) && com_support_margin >= release_support_margin,
-          "com_support_margin", com_support_margin, "a finite value >= release_support_margin (m)");
-  require(finite_nonneg(touchdown_press_rate), "touchdown_press_rate", touchdown_press_rate,
-          "a finite value >= 0 (m/s)");
-  require(std::isfinite(touchdown_max_depth) && touchdown_max_depth >= touchdown_depth,
-          "touchdown_max_depth", touchdown_max_depth, "a finite value >= touchdown_depth (m)");
-  require(finite_pos(contact_force) && contact_force > release_force, "contact_force",
-          contact_force, "a finite value > release_force (N)");
-  require(finite_pos(contact_speed), "contact_speed", contact_speed, "a finite value > 0 (m/s)");
-  require(finite_nonneg(touchdown_depth), "touchdown_depth", touchdown_depth,
-          "a finite value >= 0 (m)");
-  require(finite_pos(touchdown_radius), "touchdown_radius", touchdown_radius,
-          "a finite value > 0 (m)");
-  require(finite_nonneg(touchdown_clearance), "touchdown_clearance", touchdown_clearance,
-          "a finite value >= 0 (m)");
-  require(finite_nonneg(confirm_time), "confirm_time", confirm_time, "a finite value >= 0 (s)");
-  require(finite_pos(stall_speed), "stall_speed", stall_speed, "a finite value > 0 (m/s)");
-  require(finite_pos(stall_time), "stall_time", stall_time, "a finite value > 0 (s)");
-  require(finite_pos(stall_distance), "stall_distance", stall_distance, "a finite value > 0 (m)");
+  require_field("FsmConfig", finite_nonneg(release_force), "release_force", release_force,
+                "a finite value >= 0 (N)");
+  require_field("FsmConfig", finite_pos(release_com_distance), "release_com_distance",
+                release_com_distance, "a finite value > 0 (m)");
+  require_field("FsmConfig", finite_nonneg(release_support_margin), "release_support_margin",
+                release_support_margin, "a finite value >= 0 (m)");
+  require_field("FsmConfig",
+                std::isfinite(com_support_margin) && com_support_margin >= release_support_margin,
+                "com_support_margin", com_support_margin,
+                "a finite value >= release_support_margin (m)");
+  require_field("FsmConfig", finite_nonneg(touchdown_press_rate), "touchdown_press_rate",
+                touchdown_press_rate, "a finite value >= 0 (m/s)");
+  require_field(
+      "FsmConfig", std::isfinite(touchdown_max_depth) && touchdown_max_depth >= touchdown_depth,
+      "touchdown_max_depth", touchdown_max_depth, "a finite value >= touchdown_depth (m)");
+  require_field("FsmConfig", finite_pos(contact_force) && contact_force > release_force,
+                "contact_force", contact_force, "a finite value > release_force (N)");
+  require_field("FsmConfig", finite_pos(contact_speed), "contact_speed", contact_speed,
+                "a finite value > 0 (m/s)");
+  require_field("FsmConfig", finite_nonneg(touchdown_depth), "touchdown_depth", touchdown_depth,
+                "a finite value >= 0 (m)");
+  require_field("FsmConfig", finite_pos(touchdown_radius), "touchdown_radius", touchdown_radius,
+                "a finite value > 0 (m)");
+  require_field("FsmConfig", finite_nonneg(touchdown_clearance), "touchdown_clearance",
+                touchdown_clearance, "a finite value >= 0 (m)");
+  require_field("FsmConfig", finite_nonneg(confirm_time), "confirm_time", confirm_time,
+                "a finite value >= 0 (s)");
+  require_field("FsmConfig", finite_pos(stall_speed), "stall_speed", stall_speed,
+                "a finite value > 0 (m/s)");
+  require_field("FsmConfig", finite_pos(stall_time), "stall_time", stall_time,
+                "a finite value > 0 (s)");
+  require_field("FsmConfig", finite_pos(stall_distance), "stall_distance", stall_distance,
+                "a finite value > 0 (m)");
   waypoint.validate();
 }
 

@@ -9,27 +9,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "controller/config_check.h"
 #include "controller/damper_parameters.h"
 #include "robot/collision_geometry.h"
 #include "robot/fcl_geometry.h"
 
 namespace mindstep::controller {
 
-namespace {
-
-void require(bool ok, const char* field, double value, const char* expected) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("SceneCollisionConfig.") + field + " = " +
-                                std::to_string(value) + ": expected " + expected);
-  }
-}
-
-}  // namespace
-
 void SceneCollisionConfig::validate() const {
   validate_damper_parameters("SceneCollisionConfig", influence_distance, safety_distance, gain,
                              max_acceleration);
-  require(
+  require_field(
+      "SceneCollisionConfig",
       std::isfinite(landing_cone) && landing_cone > 0.0 && landing_cone < 0.5 * std::numbers::pi,
       "landing_cone", landing_cone, "in (0, pi/2) rad");
   for (std::size_t i = 0; i < links.size(); ++i) {

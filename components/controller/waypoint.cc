@@ -4,32 +4,30 @@
 #include <stdexcept>
 #include <string>
 
+#include "controller/config_check.h"
+
 namespace mindstep::controller {
 
 namespace {
-void require(bool ok, const char* field, double value, const char* expected) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("WaypointConfig.") + field + " = " +
-                                std::to_string(value) + ": expected " + expected);
-  }
-}
 constexpr double kTiny = 1e-9;  // m (or unit-vector norm) below which a direction is undefined
 }  // namespace
 
 void WaypointConfig::validate() const {
-  require(std::isfinite(height), "height", height, "a finite number (m)");
-  require(std::isfinite(height_step) && height_step > 0.0, "height_step", height_step,
-          "a finite positive number (m)");
-  require(std::isfinite(min_height), "min_height", min_height, "a finite number (m)");
-  require(std::isfinite(max_height) && max_height > min_height, "max_height", max_height,
-          "a finite number > min_height (m)");
-  require(height >= min_height && height <= max_height, "height", height,
-          "a value within [min_height, max_height]");
-  require(
+  require_field("WaypointConfig", std::isfinite(height), "height", height, "a finite number (m)");
+  require_field("WaypointConfig", std::isfinite(height_step) && height_step > 0.0, "height_step",
+                height_step, "a finite positive number (m)");
+  require_field("WaypointConfig", std::isfinite(min_height), "min_height", min_height,
+                "a finite number (m)");
+  require_field("WaypointConfig", std::isfinite(max_height) && max_height > min_height,
+                "max_height", max_height, "a finite number > min_height (m)");
+  require_field("WaypointConfig", height >= min_height && height <= max_height, "height", height,
+                "a value within [min_height, max_height]");
+  require_field(
+      "WaypointConfig",
       std::isfinite(threshold_fraction) && threshold_fraction > 0.0 && threshold_fraction <= 1.0,
       "threshold_fraction", threshold_fraction, "a value in (0, 1]");
-  require(gravity.allFinite() && gravity.norm() > kTiny, "gravity", gravity.norm(),
-          "a finite non-zero vector (m/s²)");
+  require_field("WaypointConfig", gravity.allFinite() && gravity.norm() > kTiny, "gravity",
+                gravity.norm(), "a finite non-zero vector (m/s²)");
 }
 
 const char* waypoint_clip_name(WaypointClip clip) {

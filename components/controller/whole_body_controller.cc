@@ -7,16 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "controller/config_check.h"
+
 namespace mindstep::controller {
 
 namespace {
-
-void require(bool ok, const char* field, double value, const char* expected) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("WholeBodyControllerConfig.") + field + " = " +
-                                std::to_string(value) + ": expected " + expected);
-  }
-}
 
 std::string format(const char* fmt, double a, double b, double c) {
   char buffer[160];
@@ -30,10 +25,13 @@ void WholeBodyControllerConfig::validate() const {
   fsm.validate();
   shaper.validate();
   qp.validate();
-  require(std::isfinite(start_position_tolerance) && start_position_tolerance > 0.0,
-          "start_position_tolerance", start_position_tolerance, "a finite value > 0 (m)");
-  require(std::isfinite(start_orientation_tolerance) && start_orientation_tolerance > 0.0,
-          "start_orientation_tolerance", start_orientation_tolerance, "a finite value > 0 (rad)");
+  require_field("WholeBodyControllerConfig",
+                std::isfinite(start_position_tolerance) && start_position_tolerance > 0.0,
+                "start_position_tolerance", start_position_tolerance, "a finite value > 0 (m)");
+  require_field("WholeBodyControllerConfig",
+                std::isfinite(start_orientation_tolerance) && start_orientation_tolerance > 0.0,
+                "start_orientation_tolerance", start_orientation_tolerance,
+                "a finite value > 0 (rad)");
 }
 
 const char* to_string(ControllerStatus status) {

@@ -7,18 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "controller/config_check.h"
+
 namespace mindstep::controller {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-void require(bool ok, const char* field, double value, const char* expected) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("WholeBodyQpConfig.") + field + " = " +
-                                std::to_string(value) + ": expected " + expected);
-  }
-}
 
 bool finite(const Eigen::Ref<const Eigen::MatrixXd>& m) { return m.allFinite(); }
 
@@ -84,10 +79,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 void WholeBodyQpConfig::validate() const {
-  require(std::isfinite(time_step) && time_step > 0.0, "time_step", time_step, "> 0 s");
-  require(max_contacts >= 0 && max_contacts <= 16, "max_contacts", max_contacts, "in [0, 16]");
+  require_field("WholeBodyQpConfig", std::isfinite(time_step) && time_step > 0.0, "time_step",
+                time_step, "> 0 s");
+  require_field("WholeBodyQpConfig", max_contacts >= 0 && max_contacts <= 16, "max_contacts",
+                max_contacts, "in [0, 16]");
   const auto non_negative = [](const char* field, double v) {
-    require(std::isfinite(v) && v >= 0.0, field, v, "finite and >= 0");
+    require_field("WholeBodyQpConfig", std::isfinite(v) && v >= 0.0, field, v, "finite and >= 0");
   };
   non_negative("com_weight", com_weight);
   non_negative("com_kp", com_kp);
@@ -106,26 +103,34 @@ void WholeBodyQpConfig::validate() const {
   non_negative("contact_damping", contact_damping);
   non_negative("contact_tilt_gain", contact_tilt_gain);
   // Strict positivity of the regularisation makes H positive definite whatever the tasks are.
-  require(std::isfinite(acceleration_regularization) && acceleration_regularization > 0.0,
-          "acceleration_regularization", acceleration_regularization, "> 0");
-  require(std::isfinite(force_regularization) && force_regularization > 0.0, "force_regularization",
-          force_regularization, "> 0");
-  require(std::isfinite(force_scale_fraction) && force_scale_fraction > 0.0, "force_scale_fraction",
-          force_scale_fraction, "> 0");
-  require(std::isfinite(friction_margin) && friction_margin > 0.0 && friction_margin <= 1.0,
-          "friction_margin", friction_margin, "in (0, 1]");
-  require(std::isfinite(limit_safety_distance) && limit_safety_distance >= 0.0,
-          "limit_safety_distance", limit_safety_distance, ">= 0");
-  require(
+  require_field("WholeBodyQpConfig",
+                std::isfinite(acceleration_regularization) && acceleration_regularization > 0.0,
+                "acceleration_regularization", acceleration_regularization, "> 0");
+  require_field("WholeBodyQpConfig",
+                std::isfinite(force_regularization) && force_regularization > 0.0,
+                "force_regularization", force_regularization, "> 0");
+  require_field("WholeBodyQpConfig",
+                std::isfinite(force_scale_fraction) && force_scale_fraction > 0.0,
+                "force_scale_fraction", force_scale_fraction, "> 0");
+  require_field("WholeBodyQpConfig",
+                std::isfinite(friction_margin) && friction_margin > 0.0 && friction_margin <= 1.0,
+                "friction_margin", friction_margin, "in (0, 1]");
+  require_field("WholeBodyQpConfig",
+                std::isfinite(limit_safety_distance) && limit_safety_distance >= 0.0,
+                "limit_safety_distance", limit_safety_distance, ">= 0");
+  require_field(
+      "WholeBodyQpConfig",
       std::isfinite(limit_influence_distance) && limit_influence_distance > limit_safety_distance,
       "limit_influence_distance", limit_influence_distance, "> limit_safety_distance");
-  require(std::isfinite(limit_damper_gain) && limit_damper_gain > 0.0, "limit_damper_gain",
-          limit_damper_gain, "> 0");
-  require(std::isfinite(limit_max_acceleration) && limit_max_acceleration > 0.0,
-          "limit_max_acceleration", limit_max_acceleration, "> 0");
-  require(std::isfinite(torque_limit_fraction) && torque_limit_fraction > 0.0 &&
-              torque_limit_fraction <= 1.0,
-          "torque_limit_fraction", torque_limit_fraction, "in (0, 1]");
+  require_field("WholeBodyQpConfig", std::isfinite(limit_damper_gain) && limit_damper_gain > 0.0,
+                "limit_damper_gain", limit_damper_gain, "> 0");
+  require_field("WholeBodyQpConfig",
+                std::isfinite(limit_max_acceleration) && limit_max_acceleration > 0.0,
+                "limit_max_acceleration", limit_max_acceleration, "> 0");
+  require_field("WholeBodyQpConfig",
+                std::isfinite(torque_limit_fraction) && torque_limit_fraction > 0.0 &&
+                    torque_limit_fraction <= 1.0,
+                "torque_limit_fraction", torque_limit_fraction, "in (0, 1]");
 }
 
 const char* to_string(WbcStatus status) {
