@@ -101,8 +101,8 @@ TEST(ControllerRunSummary, FileHoldsTheCountersThePoseAndTheConfiguration) {
   s.failures = 1;
   s.relaxed = 2;
   s.bad_states = 3;
-  s.commands_applied = 5;
-  s.commands_clipped = 1;
+  s.commands.applied = 5;
+  s.commands.clipped = 1;
   s.tick_sum_us = 10.0;
   s.tick_max_us = 4.0;
   s.qp_iterations_max = 9;

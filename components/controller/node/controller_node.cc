@@ -312,10 +312,10 @@ void ControllerNode::account(int command) {
   summary_.qp_iterations_max = std::max(summary_.qp_iterations_max, out_.qp.iterations);
   const FsmOutput& f = out_.fsm;
   if (f.command == CommandResult::Applied) {
-    ++commands_.applied;
-    commands_.last = command;
+    ++summary_.commands.applied;
+    summary_.commands.last = command;
     if (f.waypoint_status.clipped()) {
-      ++commands_.clipped;
+      ++summary_.commands.clipped;
       spdlog::info("command {:+d} clipped ({}): way-point height {:.3f} m instead of {:.3f} m",
                    command, waypoint_clip_name(f.waypoint_status.clip), f.waypoint_status.height,
                    f.waypoint_status.requested_height);
@@ -353,7 +353,7 @@ void ControllerNode::publish_torques(const msg::RobotState& state) {
 void ControllerNode::publish_status(const msg::RobotState& state) {
   status_msg_.source_time_ns(state.source_time_ns());
   status_msg_.publish_time_ns(common::wall_time_ns());
-  fill_status(out_, model_, commands_, status_msg_);
+  fill_status(out_, model_, summary_.commands, status_msg_);
   status_writer_.write(status_msg_);
 }
 
@@ -377,8 +377,6 @@ std::optional<int> ControllerNode::end_of_run() {
 
 void ControllerNode::finish() {
   if (summary_.outcome.empty()) summary_.outcome = summary_.done_time >= 0.0 ? "done" : "stopped";
-  summary_.commands_applied = commands_.applied;
-  summary_.commands_clipped = commands_.clipped;
   {
     std::lock_guard lock(inbox_.mutex);
     summary_.states_received = inbox_.states_received;

@@ -110,7 +110,6 @@ class ControllerNode {
   msg::JointTorques torque_msg_;
   msg::ControllerStatus status_msg_;
   RunSummary summary_;
-  CommandCounts commands_;
   double next_status_time_ = 0.0;
   bool first_ = true;
 };

@@ -35,7 +35,7 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& s,
                (unsigned long long)s.ticks, (unsigned long long)s.failures,
                (unsigned long long)s.relaxed, (unsigned long long)s.bad_states);
   std::fprintf(f, "commands_applied: %llu\ncommands_clipped: %llu\nwaypoint_height: %.6f\n",
-               (unsigned long long)s.commands_applied, (unsigned long long)s.commands_clipped,
+               (unsigned long long)s.commands.applied, (unsigned long long)s.commands.clipped,
                out.fsm.waypoint_height);
   std::fprintf(f, "tick_mean_us: %.3f\ntick_max_us: %.3f\nqp_iterations_max: %d\n",
                s.tick_mean_us(), s.tick_max_us, s.qp_iterations_max);
@@ -60,7 +60,7 @@ std::string run_summary_line(const RunSummary& s, const std::string& plan_id, in
       s.outcome, plan_id, target_state, plan_states - 1, s.done_time >= 0 ? "done" : "ended",
       s.done_time >= 0 ? s.done_time : s.end_time, s.ticks, s.failures, s.relaxed, s.tick_mean_us(),
       s.tick_max_us, s.qp_iterations_max, s.states_received, s.states_dropped, s.decoder_outputs,
-      s.commands_applied, s.commands_clipped, pose.com.x(), pose.com.y(), pose.com.z());
+      s.commands.applied, s.commands.clipped, pose.com.x(), pose.com.y(), pose.com.z());
 }
 
 }  // namespace mindstep::controller

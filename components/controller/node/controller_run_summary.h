@@ -15,12 +15,18 @@
 
 namespace mindstep::controller {
 
+/// Decoder commands applied to the way-point; the status message reports them too.
+struct CommandCounts {
+  int last = 0;  ///< the last applied c_t
+  std::uint64_t applied = 0, clipped = 0;
+};
+
 struct RunSummary {
   std::string outcome;  ///< done | stalled | not done | stopped | state lost
   double done_time = -1.0;
   double end_time = 0.0;
-  std::uint64_t ticks = 0, failures = 0, relaxed = 0, bad_states = 0, commands_applied = 0,
-                commands_clipped = 0;
+  std::uint64_t ticks = 0, failures = 0, relaxed = 0, bad_states = 0;
+  CommandCounts commands;
   double tick_sum_us = 0.0, tick_max_us = 0.0;
   int qp_iterations_max = 0;
   std::string stall_report;
