@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/exit_code.h"
@@ -99,9 +100,14 @@ void add_options(CLI::App& app, Args& a) {
   app.add_flag("--no-grid", a.no_grid, "do not draw the ground grid");
 }
 
+struct Request {
+  mindstep::render::RenderOptions options;
+  std::optional<Eigen::Vector3d> eye, target;  ///< the camera's, when given
+};
+
 // Everything read from the command line's values alone, so that a malformed one is reported as a
 // command-line mistake (exit 3) before any file is read.
-mindstep::render::RenderOptions render_options(const Args& a) {
+Request parse_request(const Args& a) {
   if (a.run_file.empty() == a.out_file.empty()) {
     throw mindstep::common::UsageError(
         "give either --out (one frame) or --run with --out-dir (frames)");
@@ -109,7 +115,8 @@ mindstep::render::RenderOptions render_options(const Args& a) {
   if (!a.run_file.empty() && a.out_dir.empty()) {
     throw mindstep::common::UsageError("--run needs --out-dir");
   }
-  mindstep::render::RenderOptions options;
+  Request r;
+  mindstep::render::RenderOptions& options = r.options;
   options.width = a.width;
   options.height = a.height;
   options.fov_y_deg = a.fov;
@@ -125,9 +132,9 @@ mindstep::render::RenderOptions render_options(const Args& a) {
     line.b = {v[3], v[4], v[5]};
     options.lines.push_back(line);
   }
-  if (!a.eye.empty()) parse_vector3("--eye", a.eye);
-  if (!a.target.empty()) parse_vector3("--target", a.target);
-  return options;
+  if (!a.eye.empty()) r.eye = parse_vector3("--eye", a.eye);
+  if (!a.target.empty()) r.target = parse_vector3("--target", a.target);
+  return r;
 }
 
 std::vector<RobotState> load_states(const Args& a, const mindstep::robot::RobotModel& robot,
@@ -143,13 +150,14 @@ std::vector<RobotState> load_states(const Args& a, const mindstep::robot::RobotM
 }
 
 void render_frames(const Args& a, const mindstep::render::SceneRenderer& renderer,
-                   const std::vector<RobotState>& states, mindstep::render::RenderOptions options) {
+                   const std::vector<RobotState>& states, Request request) {
+  mindstep::render::RenderOptions& options = request.options;
   // One camera for all frames (framed on the first), so a sequence does not jitter.
   mindstep::render::CameraConfig camera =
       renderer.default_camera(states.front().base_pose, states.front().q, a.width, a.height, a.fov);
-  if (!a.eye.empty()) camera.eye = parse_vector3("--eye", a.eye);
-  if (!a.target.empty()) camera.target = parse_vector3("--target", a.target);
-  if (!a.eye.empty() || !a.target.empty()) {
+  if (request.eye) camera.eye = *request.eye;
+  if (request.target) camera.target = *request.target;
+  if (request.eye || request.target) {
     camera.near = std::max(1e-3, 0.01 * (camera.target - camera.eye).norm());
   }
   options.camera = camera;
@@ -184,9 +192,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return common::usage_exit_code(app.exit(e));
   }
-  mindstep::render::RenderOptions options;
+  Request request;
   try {
-    options = render_options(args);
+    request = parse_request(args);
   } catch (const std::exception& e) {
     std::cerr << "mindstep-render: " << e.what() << "\n";
     return common::kExitUsage;
@@ -212,7 +220,7 @@ int main(int argc, char** argv) {
               << " mesh collision shapes are not drawn (no mesh loader)\n";
   }
   try {
-    render_frames(args, *renderer, states, options);
+    render_frames(args, *renderer, states, std::move(request));
   } catch (const std::exception& e) {
     std::cerr << "mindstep-render: " << e.what() << "\n";
     return common::kExitRuntime;
