@@ -39,6 +39,12 @@ void FsmConfig::validate() const {
                 "contact_force", contact_force, "a finite value > release_force (N)");
   require_field("FsmConfig", finite_pos(contact_speed), "contact_speed", contact_speed,
                 "a finite value > 0 (m/s)");
+  require_field("FsmConfig", finite_pos(placement_distance), "placement_distance",
+                placement_distance, "a finite value > 0 (m)");
+  require_field("FsmConfig", finite_pos(placement_height), "placement_height", placement_height,
+                "a finite value > 0 (m)");
+  require_field("FsmConfig", finite_pos(placement_tilt) && placement_tilt < M_PI, "placement_tilt",
+                placement_tilt, "a finite value in (0, pi) (rad)");
   require_field("FsmConfig", finite_nonneg(touchdown_depth), "touchdown_depth", touchdown_depth,
                 "a finite value >= 0 (m)");
   require_field("FsmConfig", finite_pos(touchdown_radius), "touchdown_radius", touchdown_radius,
@@ -320,6 +326,30 @@ bool Fsm::shift_com_complete(const FsmInput& in) const {
          support_distance_ >= config_.release_support_margin;
 }
 
+bool Fsm::on_placement(const FsmInput& in, int s, const Eigen::Isometry3d& placement) const {
+  const auto si = static_cast<std::size_t>(s);
+  const Eigen::Vector3d n = placement.linear().col(2);
+  const Eigen::Vector3d offset = in.surface_position[si] - placement.translation();
+  const double height = offset.dot(n);
+  return std::abs(height) <= config_.placement_height &&
+         (offset - height * n).norm() <= config_.placement_distance &&
+         in.surface_rotation[si].col(2).dot(n) >= std::cos(config_.placement_tilt);
+}
+
+bool Fsm::contacts_established(const FsmInput& in, std::size_t k, int& surface) const {
+  for (const ActiveContact& c : state_contacts_[k].contacts) {
+    const auto s = static_cast<std::size_t>(c.robot_surface);
+    if (in.normal_force[c.robot_surface] <= config_.release_force ||
+        in.surface_velocity[s].norm() >= config_.contact_speed ||
+        !on_placement(in, c.robot_surface, c.pose)) {
+      surface = c.robot_surface;
+      return false;
+    }
+  }
+  surface = -1;
+  return true;
+}
+
 bool Fsm::move_contact_link(const FsmInput& in, int m, double dt, FsmOutput& out) {
   const auto mi = static_cast<std::size_t>(m);
   const Eigen::Vector3d& p = in.surface_position[mi];
@@ -332,7 +362,8 @@ bool Fsm::move_contact_link(const FsmInput& in, int m, double dt, FsmOutput& out
   }
   bool condition = false;
   if (phase_ == FsmPhase::MoveToGoal) {
-    condition = in.normal_force[m] > config_.contact_force && speed < config_.contact_speed;
+    condition = in.normal_force[m] > config_.contact_force && speed < config_.contact_speed &&
+                on_placement(in, m, moved_goal_[k_]);
     update_touchdown(in, m, dt);
   }
   update_stall(in, p, out);
@@ -403,6 +434,7 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
   out.waypoint_status = WaypointStatus{};
   out.contact_removed = out.contact_added = -1;
   out.threshold_crossed = out.stall_detected = out.forced = false;
+  out.unestablished_surface = -1;
 
   if (phase_ != FsmPhase::Done && !started_) {
     begin_transition(in);
@@ -422,8 +454,13 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
     finish_transition(in, out);  // a new move latches its hold position in begin_transition
   } else if (!paused_ && phase_ != FsmPhase::Done) {
     next_step_request_ = false;
-    const bool condition =
+    bool condition =
         phase_ == FsmPhase::ShiftCom ? shift_com_complete(in) : move_contact_link(in, m, dt, out);
+    // The plan is Done only on a final state that stands as planned: every contact on its
+    // placement, loaded and still (a contact kept from earlier may have slipped off).
+    if (condition && k_ + 1 == plan_.states.size()) {
+      condition = contacts_established(in, k_, out.unestablished_surface);
+    }
     confirm_completion(condition, in, out);
   } else {
     next_step_request_ = false;

@@ -49,8 +49,17 @@ struct FsmConfig {
   double com_support_margin = 0.03;
   /// "Move contact link" ends when the normal force on the moving surface stays above this, N ...
   double contact_force = 20.0;
-  /// ... while the moving surface's speed stays below this, m/s.
+  /// ... while the moving surface's speed stays below this, m/s ...
   double contact_speed = 0.02;
+  /// ... and the surface lies on its planned placement: its origin within placement_distance (m)
+  /// of the placement along the scene surface and placement_height (m) of it along the normal,
+  /// its normal within placement_tilt (rad) of the placement's. Force and speed alone let the
+  /// Figure 9 run declare the step done with the sole resting tilted on the kerb, 7.6 cm short
+  /// of its placement and 7 cm above the tread. The distance allows a foot set down up to
+  /// 3 touchdown_radius off and its slip as the weight comes onto it (2-3 cm measured).
+  double placement_distance = 0.05;
+  double placement_height = 0.02;
+  double placement_tilt = 0.1;
   /// Touching down, "to goal" first aims this far beneath the goal surface, m (the press of
   /// touchdown_press_rate starts from here): a target exactly on the surface would bring the
   /// link to rest touching it with no force, and the contact would never count as established.
@@ -91,7 +100,9 @@ enum class FsmPhase {
   ShiftCom,        ///< removing transition: track the next CoM until the contact unloads
   MoveToWaypoint,  ///< adding transition, lift-off: track the way-point
   MoveToGoal,      ///< adding transition, touch-down: track the planned placement
-  Done,            ///< the last plan state is reached
+  /// The last plan state is reached: every contact of it lies on its placement (placement_*),
+  /// carries more than release_force and moves slower than contact_speed.
+  Done,
 };
 const char* fsm_phase_name(FsmPhase phase);
 
@@ -190,6 +201,9 @@ struct FsmOutput {
   bool threshold_crossed = false;  ///< switched to "to goal" this tick
   bool stall_detected = false;     ///< became stalled this tick
   bool forced = false;             ///< a transition was forced by "next step" this tick
+  /// The last transition's own condition holds, but this contact of the final state (robot
+  /// surface index) is not established, so the plan is not Done; -1 otherwise.
+  int unestablished_surface = -1;
 };
 
 class Fsm {
@@ -250,6 +264,12 @@ class Fsm {
   void update_touchdown(const FsmInput& in, int m, double dt);
   /// The stall window of the moving link at `p` (stalled_, out.stall_detected).
   void update_stall(const FsmInput& in, const Eigen::Vector3d& p, FsmOutput& out);
+  /// Whether robot surface s lies on `placement` (FsmConfig placement_*), as measured.
+  bool on_placement(const FsmInput& in, int s, const Eigen::Isometry3d& placement) const;
+  /// Whether every contact of plan state k lies on its placement, carries more than
+  /// release_force and moves slower than contact_speed; else the first that does not, in
+  /// `surface` (robot surface index).
+  bool contacts_established(const FsmInput& in, std::size_t k, int& surface) const;
   /// Finishes the transition once its completion condition has held for confirm_time.
   void confirm_completion(bool condition, const FsmInput& in, FsmOutput& out);
   int robot_surface_index(const std::string& name) const;

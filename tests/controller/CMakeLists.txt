@@ -40,12 +40,12 @@ if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
   mindstep_add_test(controller_whole_body_qp_allocation_test SOURCES whole_body_qp_allocation_test.cc
     LIBS mindstep_controller mindstep_allocation_counter)
 endif()
-if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
+if(TARGET mindstep_climb)
   # In-process closed loop of the controller and the plant (stair climb, Figure 8/9, pushes).
-  add_library(mindstep_closed_loop STATIC closed_loop.cc)
-  target_include_directories(mindstep_closed_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(mindstep_closed_loop PUBLIC mindstep_controller mindstep_plant
-    mindstep_test_support PRIVATE mindstep_options)
+  # closed_loop.h: tools/climb's harness on the repository's models.
+  add_library(mindstep_closed_loop INTERFACE)
+  target_include_directories(mindstep_closed_loop INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(mindstep_closed_loop INTERFACE mindstep_climb mindstep_test_support)
   mindstep_add_test(controller_stair_climb_test SOURCES stair_climb_test.cc
     LIBS mindstep_closed_loop TIMEOUT 300 LABELS closed_loop)
   mindstep_add_test(controller_brain_command_test SOURCES brain_command_test.cc

@@ -705,6 +705,80 @@ TEST(Fsm, RejectsMisSizedInputAndBadConfig) {
   EXPECT_THROW(Fsm(broken, w.robot, w.scene), std::invalid_argument);
 }
 
+// Figure 9 as it failed in a real-time run: the last foot's contact force and speed said
+// "established" while the sole rested tilted on the kerb, 7 cm above the tread. Done needs every
+// final contact on its placement: a sole on the kerb, or the other sole slipped off its own
+// placement, keeps the plan open (and names the surface); both soles placed and loaded end it.
+TEST(Fsm, DoneOnlyWithEveryFinalContactOnItsPlacement) {
+  const World w("stair_kerb");
+  const FsmConfig config;
+  Fsm fsm(w.plan, w.robot, w.scene, config);
+  FsmInput in(w.robot);
+  FsmOutput out = fsm.make_output();
+  const std::size_t last = w.plan.states.size() - 1;
+  const std::string moved = w.plan.states[last].moved_surface;
+  const std::string other = moved == "RightSole" ? "LeftSole" : "RightSole";
+  const int m = w.surface(moved), o = w.surface(other);
+  const auto placement = [&](const std::string& surface) {
+    return plans::placement_pose(w.scene, *w.plan.states[last].find_contact(surface));
+  };
+  const auto put = [&](int s, const Eigen::Isometry3d& pose, double force) {
+    in.surface_position[static_cast<std::size_t>(s)] = pose.translation();
+    in.surface_rotation[static_cast<std::size_t>(s)] = pose.linear();
+    in.normal_force[s] = force;
+  };
+  const auto run_for = [&](double seconds) {
+    for (int k = 0; k < static_cast<int>(seconds / 1e-3) && out.phase != FsmPhase::Done; ++k) {
+      in.time += 1e-3;
+      fsm.tick(in, out);
+    }
+  };
+  // Forced ("next step") through every transition but the last, to its "to way-point".
+  place_initial_contacts(w, in);
+  fsm.tick(in, out);
+  while (out.target_state < static_cast<int>(last)) {
+    fsm.request_next_step();
+    in.time += 1e-3;
+    fsm.tick(in, out);
+  }
+  ASSERT_EQ(out.phase, FsmPhase::MoveToWaypoint);
+  ASSERT_EQ(out.moving_surface, m);
+  put(o, placement(other), 300.0);
+  // Over its goal, untouched: past the threshold plane, "to goal".
+  put(m, placement(moved), 0.0);
+  run_for(0.01);
+  ASSERT_EQ(out.phase, FsmPhase::MoveToGoal);
+  // On the kerb: 0.12 m short of the goal, 0.076 m above the tread, pitched 0.35 rad, loaded
+  // and still for 2 s.
+  Eigen::Isometry3d on_kerb = placement(moved);
+  on_kerb.translation() += Eigen::Vector3d(-0.12, 0.0, 0.076);
+  on_kerb.linear() = on_kerb.linear() * Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitY());
+  put(m, on_kerb, 250.0);
+  run_for(2.0);
+  EXPECT_EQ(out.phase, FsmPhase::MoveToGoal) << "Done with the sole on the kerb";
+  // Flat on the tread but 0.12 m short of its placement: still not done.
+  Eigen::Isometry3d short_of = placement(moved);
+  short_of.translation().x() -= 0.12;
+  put(m, short_of, 250.0);
+  run_for(2.0);
+  EXPECT_EQ(out.phase, FsmPhase::MoveToGoal) << "Done with the sole off its placement";
+  // On its placement, but the other sole slipped 7.6 cm off its own: not done, and it says which.
+  put(m, placement(moved), 250.0);
+  Eigen::Isometry3d slipped = placement(other);
+  slipped.translation() += Eigen::Vector3d(0.031, 0.070, 0.0);
+  put(o, slipped, 300.0);
+  run_for(2.0);
+  EXPECT_EQ(out.phase, FsmPhase::MoveToGoal) << "Done with the other sole off its placement";
+  EXPECT_EQ(out.unestablished_surface, o);
+  // Within placement_distance, flat, loaded: Done.
+  Eigen::Isometry3d near = placement(other);
+  near.translation().x() += 0.5 * config.placement_distance;
+  put(o, near, 300.0);
+  run_for(0.1);
+  EXPECT_EQ(out.phase, FsmPhase::Done);
+  EXPECT_EQ(out.unestablished_surface, -1);
+}
+
 TEST(Fsm, SingleStatePlanIsDoneAtOnce) {
   const World w("stair");
   plans::ContactPlan plan = w.plan;

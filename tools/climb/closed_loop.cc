@@ -1,37 +1,23 @@
-#include "closed_loop.h"
+#include "climb/closed_loop.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "support/shared_data.h"
+namespace mindstep::climb {
 
-namespace mindstep::controller::test {
-
-namespace {
-std::filesystem::path models() { return mindstep::test::source_dir() / "models"; }
-}  // namespace
-
-ClosedLoop::ClosedLoop(const std::string& scene_name, const std::string& plan_file,
-                       const WholeBodyControllerConfig& config)
-    : robot(robot::load_robot(models() / "hrp2/robot.yaml")),
-      scene(robot::load_scene(models() / "scenes" / (scene_name + ".yaml"), robot)),
-      plan(plans::load_contact_plan(models() / "plans" / plan_file)),
-      sim(robot, scene),
-      controller(plan, robot, scene, config),
-      in(robot),
-      out(controller.make_output()) {}
-
-ClosedLoop::ClosedLoop(const std::string& scene_name, const plans::ContactPlan& contact_plan,
-                       const WholeBodyControllerConfig& config)
-    : robot(robot::load_robot(models() / "hrp2/robot.yaml")),
-      scene(robot::load_scene(models() / "scenes" / (scene_name + ".yaml"), robot)),
+ClosedLoop::ClosedLoop(const std::filesystem::path& models_dir, const std::string& scene_name,
+                       const plans::ContactPlan& contact_plan,
+                       const controller::WholeBodyControllerConfig& config,
+                       const plant::PlantConfig& plant_config)
+    : robot(robot::load_robot(models_dir / "hrp2/robot.yaml")),
+      scene(robot::load_scene(models_dir / "scenes" / (scene_name + ".yaml"), robot)),
       plan(contact_plan),
-      sim(robot, scene),
+      sim(robot, scene, plant_config),
       controller(plan, robot, scene, config),
       in(robot),
       out(controller.make_output()) {}
 
-void ClosedLoop::step(int command) {
+plant::StepStatus ClosedLoop::step(int command) {
   const plant::PlantState& s = sim.state();
   in.time = s.time;
   in.state = s.robot;
@@ -39,19 +25,29 @@ void ClosedLoop::step(int command) {
   in.has_command = command != 0;
   in.command = command;
   controller.update(in, out);
-  if (out.status != ControllerStatus::kOk) ++failures;
+  if (out.status != controller::ControllerStatus::kOk) ++failures;
   if (out.qp.dampers_relaxed) ++relaxed;
   max_iterations = std::max(max_iterations, out.qp.iterations);
   max_tick_time = std::max(max_tick_time, out.tick_time);
   if (out.fsm.moving_surface >= 0) {
     max_moving_error = std::max(max_moving_error, out.qp.moving_position_error);
   }
-  sim.step(out.qp.torque);
+  return advance(out.qp.torque);
+}
+
+plant::StepStatus ClosedLoop::hold() {
+  ++held;
+  return advance(out.qp.torque);
+}
+
+plant::StepStatus ClosedLoop::advance(const Eigen::VectorXd& torque) {
+  const plant::StepStatus status = sim.step(torque);
   const Eigen::Vector3d up = sim.state().robot.base_orientation * Eigen::Vector3d::UnitZ();
   max_tilt = std::max(max_tilt, std::acos(std::clamp(up.z(), -1.0, 1.0)));
   for (const plant::SurfaceContactState& c : sim.state().contacts) {
     max_penetration = std::max(max_penetration, c.max_penetration);
   }
+  return status;
 }
 
 Eigen::Isometry3d surface_pose(const plant::PlantSimulation& sim, const robot::RobotModel& robot,
@@ -61,4 +57,4 @@ Eigen::Isometry3d surface_pose(const plant::PlantSimulation& sim, const robot::R
   return model.link_pose(model.link_index(s.frame)) * s.pose;
 }
 
-}  // namespace mindstep::controller::test
+}  // namespace mindstep::climb
