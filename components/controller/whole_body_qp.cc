@@ -228,6 +228,7 @@ bool WholeBodyQp::targets_valid(const FsmOutput& t) const {
   if (t.posture_joint_target.size() != n_ || !t.posture_joint_target.allFinite()) return false;
   if (t.moving_surface >= n_robot || t.moving_surface < -1) return false;
   if (t.moving_scene_surface >= n_scene || t.moving_scene_surface < -1) return false;
+  if (t.moving_origin_scene_surface >= n_scene || t.moving_origin_scene_surface < -1) return false;
   if (t.moving_surface >= 0 &&
       (!t.moving_target_position.allFinite() || !t.moving_target_velocity.allFinite() ||
        !t.moving_target_orientation.coeffs().allFinite() ||

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -51,7 +52,15 @@ std::string moving_detail(const ClosedLoop& loop) {
          fmt(", normal force %.1f N", loop.sim.state().contacts[m].force.z());
 }
 
-void trace_events(const ClosedLoop& loop, const std::string& label) {
+std::string contact_load(const plant::SurfaceContactState& c) {
+  // Centre of pressure relative to the surface origin (world axes; ground contacts).
+  const double fz = std::max(1e-6, c.force.z());
+  return fmt(" %.0f N (tangential %.0f N", c.force.z(), c.force.head<2>().norm()) +
+         fmt(", yaw %.1f N m, cop (%.3f, %.3f))", c.torque.z(), -c.torque.y() / fz,
+             c.torque.x() / fz);
+}
+
+void trace_events(const ClosedLoop& loop, const std::string& label, double period) {
   const controller::FsmOutput& f = loop.out.fsm;
   const double t = loop.sim.state().time;
   const auto name = [&loop](int s) {
@@ -69,18 +78,34 @@ void trace_events(const ClosedLoop& loop, const std::string& label) {
     std::printf("%s t = %.3f: stalled %.3f m from its target (%s)\n", label.c_str(), t,
                 f.stall_distance, controller::fsm_phase_name(f.phase));
   }
-  // Once a second: how far each active contact is from its planned placement (slip).
-  if (loop.sim.state().step % 1000 == 0) {
+  // Every period: how far each active contact is from its planned placement (slip), the CoM
+  // against its target and the base's tilt.
+  const auto every =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(period * 1000.0)));
+  if (loop.sim.state().step % every == 0) {
     std::string line;
     for (const controller::ActiveContact& c : f.active_contacts) {
       const Eigen::Vector3d p =
           surface_pose(loop.sim, loop.robot, name(c.robot_surface)).translation();
       const Eigen::Vector3d d = p - c.pose.translation();
-      line +=
-          "  " + name(c.robot_surface) + fmt(" off (%.3f, %.3f, %.3f)", d.x(), d.y(), d.z()) +
-          fmt(" %.0f N",
-              loop.sim.state().contacts[static_cast<std::size_t>(c.robot_surface)].force.norm());
+      line += "  " + name(c.robot_surface) + fmt(" off (%.3f, %.3f, %.3f)", d.x(), d.y(), d.z()) +
+              contact_load(loop.sim.state().contacts[static_cast<std::size_t>(c.robot_surface)]);
     }
+    const Eigen::Vector3d com = loop.sim.robot().center_of_mass() - f.com_target;
+    const Eigen::Vector3d up = loop.sim.state().robot.base_orientation * Eigen::Vector3d::UnitZ();
+    line += fmt("  CoM-target (%.3f, %.3f, %.3f)", com.x(), com.y(), com.z()) +
+            fmt(" tilt %.3f", std::acos(std::clamp(up.z(), -1.0, 1.0)));
+    if (f.moving_surface >= 0) {
+      line += "  " + name(f.moving_surface) + fmt(" to target %.3f m", f.moving_distance) +
+              contact_load(loop.sim.state().contacts[static_cast<std::size_t>(f.moving_surface)]);
+    }
+    const controller::WholeBodyQpOutput& qp = loop.out.qp;
+    line += fmt("  scene %.3f m", qp.min_scene_distance) + " (" +
+            (qp.scene_closest_link ? *qp.scene_closest_link : "") + "/" +
+            (qp.scene_closest_body ? *qp.scene_closest_body : "") + ")" +
+            fmt("  relaxed %.0f, failures %.0f", loop.relaxed, loop.failures) +
+            fmt("  |tau| %.1f N m, QP normal force %.0f N", qp.torque.norm(),
+                qp.num_contacts > 0 ? qp.contacts[0].force.z() : 0.0);
     std::printf("%s t = %.3f:%s\n", label.c_str(), t, line.c_str());
   }
   static thread_local int last_unestablished = -1;
@@ -97,6 +122,7 @@ void record_state(const ClosedLoop& loop, ClimbResult& r) {
   r.phase = controller::fsm_phase_name(loop.out.fsm.phase);
   r.stalled = loop.out.fsm.stalled;
   r.failures = loop.failures;
+  r.relaxed = loop.relaxed;
   r.max_tilt = loop.max_tilt;
   r.max_penetration = loop.max_penetration;
 }
@@ -175,7 +201,7 @@ ClimbResult run_climb(ClosedLoop& loop, const ClimbOptions& options) {
     }
     record_state(loop, r);
     r.missed = disturbance.missed();
-    if (options.trace && answered) trace_events(loop, options.trace_label);
+    if (options.trace && answered) trace_events(loop, options.trace_label, options.trace_period);
     if (status == plant::StepStatus::Diverged) {
       r.outcome = ClimbOutcome::Diverged;
       r.detail = "the plant's state became non-finite";

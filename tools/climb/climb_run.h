@@ -30,6 +30,8 @@ struct ClimbOptions {
   RealTimeDisturbanceConfig disturbance;
   /// Print a line per FSM event (transition, stall, threshold crossing) to stdout.
   bool trace = false;
+  /// Period of the trace's contact lines, s.
+  double trace_period = 1.0;
   std::string trace_label;  ///< printed first on each trace line (scene and seed)
 };
 
@@ -52,6 +54,7 @@ struct ClimbResult {
   int commands = 0;  ///< "up" commands applied
   int missed = 0;    ///< plant steps without an answer (disturbance)
   int failures = 0;  ///< controller ticks that were not kOk
+  int relaxed = 0;   ///< controller ticks solved without the collision dampers (infeasible)
   double max_tilt = 0.0;
   double max_penetration = 0.0;
   std::string detail;  ///< what was wrong, for anything but Climbed

@@ -79,6 +79,10 @@ void add_options(CLI::App& app, Args& args) {
       ->capture_default_str();
   app.add_flag("--verbose", args.verbose, "a line per run, not only failures");
   app.add_flag("--trace", args.options.trace, "a line per FSM event of every run");
+  app.add_option("--trace-period", args.options.trace_period,
+                 "period of the trace's state lines, s")
+      ->check(CLI::Range(0.001, 100.0))
+      ->capture_default_str();
 }
 
 fs::path models_folder(const Args& args) {
@@ -125,9 +129,9 @@ void print_run(const SceneJob& job, const Run& run) {
   const climb::ClimbResult& r = run.result;
   std::printf(
       "  %s seed %d: %s at t = %.2f s, state %d (%s%s), %d stalls, %d commands, %d "
-      "missed steps%s%s\n",
+      "missed steps, %d ticks without dampers%s%s\n",
       job.scene.c_str(), run.seed, climb::to_string(r.outcome), r.time, r.target_state,
-      r.phase.c_str(), r.stalled ? ", stalled" : "", r.stalls, r.commands, r.missed,
+      r.phase.c_str(), r.stalled ? ", stalled" : "", r.stalls, r.commands, r.missed, r.relaxed,
       r.detail.empty() ? "" : ": ", r.detail.c_str());
   if (!run.error.empty())
     std::printf("  %s seed %d: error: %s\n", job.scene.c_str(), run.seed, run.error.c_str());
