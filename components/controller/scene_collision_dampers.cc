@@ -11,6 +11,7 @@
 
 #include "controller/config_check.h"
 #include "controller/damper_parameters.h"
+#include "controller/shape_box_distance.h"
 #include "robot/collision_geometry.h"
 #include "robot/fcl_geometry.h"
 
@@ -229,12 +230,6 @@ int SceneCollisionDampers::assemble(const dynamics::SimbodyRobot& robot,
   const double ds = config_.safety_distance;
   closest_ = ClosestPair{};
   int rows = 0;
-  fcl::DistanceRequestd request;
-  request.enable_nearest_points = true;
-  // Signed: a standing sole or a foot landing slightly into a box still gets a meaningful
-  // separating direction (the unsigned query returns -1 and no witness points in contact).
-  request.enable_signed_distance = true;
-  request.gjk_solver_type = fcl::GST_LIBCCD;
   auto note = [&](const Impl::Shape& s, int body, double d) {
     if (d < closest_.distance) {
       closest_.distance = d;
@@ -258,33 +253,21 @@ int SceneCollisionDampers::assemble(const dynamics::SimbodyRobot& robot,
         note(s, b, bound);
         continue;
       }
-      const fcl::Transform3d ts(shape.matrix());
-      fcl::DistanceResultd result;
-      fcl::distance(s.geometry.get(), ts, body.geometry.get(), body.transform, request, result);
-      const double d = result.min_distance;
+      // Signed: a standing sole or a foot landing slightly into a box still gets a meaningful
+      // separating direction. shape_box_distance never aborts in penetration (FCL's EPA can).
+      ShapeBoxDistance result;
+      if (!shape_box_distance(*s.geometry, shape, *body.geometry, body.pose, body.half_extents,
+                              result)) {
+        continue;
+      }
+      const double d = result.distance;
       if (d >= di) {
         note(s, b, d);
         continue;
       }
-      const Eigen::Vector3d p = result.nearest_points[0];  // on the link
-      const Eigen::Vector3d q = result.nearest_points[1];  // on the box
+      const Eigen::Vector3d& p = result.on_shape;
       // n points from the link toward the box, so that d = nᵀ(q − p) on both sides of contact.
-      const double gap = (q - p).norm();
-      Eigen::Vector3d n;
-      if (gap > 1e-9) {
-        n = (d >= 0.0 ? (q - p) : (p - q)) / gap;
-      } else {
-        // Exactly touching (a sole resting on the floor): the witness points coincide, so take
-        // the inward normal of the box face the contact point lies on.
-        const Eigen::Vector3d local = body.inverse * q;
-        Eigen::Index axis = 0;
-        (local.cwiseAbs() - body.half_extents).maxCoeff(&axis);
-        n = -(local[axis] >= 0.0 ? 1.0 : -1.0) * body.pose.linear().col(axis);
-      }
-      if (!n.allFinite()) {
-        note(s, b, d);
-        continue;
-      }
+      const Eigen::Vector3d& n = result.direction;
       // A landing foot coming down onto its goal surface: no row, and not "the closest pair".
       const int landing = exclusions.landing(s.slot, b);
       if (landing >= 0 &&
@@ -314,7 +297,7 @@ int SceneCollisionDampers::assemble(const dynamics::SimbodyRobot& robot,
       info.body = &m.body_names[static_cast<std::size_t>(b)];
       info.distance = d;
       info.link_point = p;
-      info.body_point = q;
+      info.body_point = result.on_box;
       info.normal = n;
       ++rows;
       m.num_rows = rows;

@@ -63,6 +63,9 @@ if(TARGET mindstep_closed_loop AND TARGET mindstep_planner)
     LIBS mindstep_closed_loop mindstep_planner TIMEOUT 300 LABELS closed_loop)
 endif()
 if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
+  # Includes a state that aborts FCL's libccd EPA (checked in a forked child).
+  mindstep_add_test(controller_shape_box_distance_test SOURCES shape_box_distance_test.cc
+    LIBS mindstep_controller fcl)
   mindstep_add_test(controller_scene_collision_dampers_test SOURCES scene_collision_dampers_test.cc
     LIBS mindstep_controller GTest::gmock)
 endif()
