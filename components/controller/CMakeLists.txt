@@ -12,7 +12,7 @@ target_link_libraries(mindstep_controller
 # Whole-body QP (paper §3): needs the controller's own Simbody model and the dense QP solver.
 if(TARGET mindstep_dynamics AND TARGET mindstep_qp)
   target_sources(mindstep_controller PRIVATE whole_body_qp.cc damper_parameters.cc self_collision_dampers.cc
-    reference_shaper.cc whole_body_controller.cc scene_collision_dampers.cc shape_box_distance.cc
+    reference_shaper.cc whole_body_controller.cc scene_collision_dampers.cc shape_box_distance.cc balance_monitor.cc
     # The QP's terms (TSID-style): shared layout and storage, tasks, constraint assemblers.
     whole_body_qp_problem.cc surface_frame.cc
     tasks/regularization_task.cc tasks/posture_task.cc tasks/orientation_error.cc

@@ -24,6 +24,7 @@ std::string format(const char* fmt, double a, double b, double c) {
 void WholeBodyControllerConfig::validate() const {
   fsm.validate();
   shaper.validate();
+  balance.validate();
   qp.validate();
   require_field("WholeBodyControllerConfig",
                 std::isfinite(start_position_tolerance) && start_position_tolerance > 0.0,
@@ -59,6 +60,7 @@ WholeBodyController::WholeBodyController(const plans::ContactPlan& plan,
       config_((config.validate(), config)),
       fsm_(plan, robot_, scene_, config_.fsm),
       shaper_(config_.shaper),
+      balance_(plan, config_.balance),
       qp_(std::make_unique<WholeBodyQp>(robot_, scene_, config_.qp)),
       measure_(std::make_unique<dynamics::SimbodyRobot>(robot_)),
       fsm_in_(robot_),
@@ -150,6 +152,8 @@ void WholeBodyController::update(const WholeBodyControllerInput& in,
     last_time_ = in.time;
   }
   fsm_.tick(fsm_in_, out.fsm);
+  balance_.check(fsm_in_, in.state.base_orientation * Eigen::Vector3d::UnitZ(), out.fsm);
+  out.balance = balance_.report();
   if (config_.upright_base) {
     const Eigen::Matrix3d& r = out.fsm.posture_base_target.linear();
     const double yaw = std::atan2(r(1, 0), r(0, 0));

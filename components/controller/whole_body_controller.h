@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/balance_monitor.h"
 #include "controller/fsm.h"
 #include "controller/reference_shaper.h"
 #include "controller/whole_body_qp.h"
@@ -28,6 +29,7 @@ struct WholeBodyControllerConfig {
   FsmConfig fsm;
   ReferenceShaperConfig shaper;
   WholeBodyQpConfig qp;
+  BalanceMonitorConfig balance;
   /// Track an upright base (the plan posture's yaw only) instead of the plan posture's full base
   /// orientation. A posture generator is free to tilt the pelvis by tens of degrees to satisfy
   /// its contacts; tracking that tilt swings the trunk through the transition, while the CoM and
@@ -69,6 +71,8 @@ struct WholeBodyControllerOutput {
   FsmOutput fsm;           ///< FSM status and the shaped targets the QP tracked
   WholeBodyQpOutput qp;    ///< torques (qp.torque), QP statistics and task errors
   double tick_time = 0.0;  ///< s, measurement + FSM + shaping + QP
+  /// The run's first loss of balance (latched; BalanceReport::lost() false while balanced).
+  BalanceReport balance;
 };
 
 class WholeBodyController {
@@ -110,6 +114,7 @@ class WholeBodyController {
   WholeBodyControllerConfig config_;
   Fsm fsm_;
   ReferenceShaper shaper_;
+  BalanceMonitor balance_;
   std::unique_ptr<WholeBodyQp> qp_;
   std::unique_ptr<dynamics::SimbodyRobot> measure_;  // forward kinematics of the measured state
   std::vector<int> surface_link_;                    // per robot surface: SimbodyRobot link index

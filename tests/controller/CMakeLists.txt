@@ -61,6 +61,8 @@ if(TARGET mindstep_closed_loop AND TARGET mindstep_planner)
   # The planner's stair plan (made in the test) climbed in closed loop.
   mindstep_add_test(controller_planned_stair_climb_test SOURCES planned_stair_climb_test.cc
     LIBS mindstep_closed_loop mindstep_planner TIMEOUT 300 LABELS closed_loop)
+  mindstep_add_test(controller_balance_monitor_test SOURCES balance_monitor_test.cc
+    LIBS mindstep_closed_loop TIMEOUT 120 LABELS closed_loop)
   # Each shipped scene planned and climbed to its final contacts (about 30 s of CPU), and the
   # plain stairs under emulated real-time misses.
   mindstep_add_test(controller_scene_climb_test SOURCES scene_climb_test.cc

@@ -210,6 +210,13 @@ ClimbResult run_climb(ClosedLoop& loop, const ClimbOptions& options) {
     if (const std::string fall = fall_reason(loop, lowest_com); !fall.empty()) {
       r.outcome = ClimbOutcome::Fell;
       r.detail = fall;
+      const controller::BalanceReport& b = loop.out.balance;
+      if (b.lost()) {
+        r.detail += "; the controller reported at t = " + fmt("%.3f s", b.time) + " in state " +
+                    std::to_string(b.target_state) + ": " + controller::to_string(b.loss);
+        if (b.surface >= 0)
+          r.detail += " (" + loop.robot.surfaces[static_cast<std::size_t>(b.surface)].name + ")";
+      }
       return r;
     }
     if (loop.out.fsm.phase == controller::FsmPhase::Done && done_time < 0.0) done_time = t;

@@ -358,6 +358,22 @@ void ControllerNode::publish_status(const msg::RobotState& state) {
 }
 
 std::optional<int> ControllerNode::end_of_run() {
+  if (out_.balance.lost()) {
+    // A fall ends the run at once: the plan cannot go on, and the user must hear why now.
+    const BalanceReport& b = out_.balance;
+    summary_.outcome = "fell";
+    summary_.end_time = in_.time;
+    summary_.fall_report = fmt::format(
+        "{} at t = {:.3f} s in plan state {} ({}): {}", to_string(b.loss), b.time, b.target_state,
+        fsm_phase_name(b.phase),
+        b.loss == BalanceLoss::BaseTilted ? fmt::format("base tilted {:.2f} rad", b.value)
+        : b.loss == BalanceLoss::ComDropped
+            ? fmt::format("CoM {:.3f} m below the plan's lowest", b.value)
+            : fmt::format("{} {:.3f} m from its placement",
+                          model_.surfaces[static_cast<std::size_t>(b.surface)].name, b.value));
+    spdlog::error("robot fell: {}", summary_.fall_report);
+    return 1;
+  }
   if (out_.fsm.phase == FsmPhase::Done && summary_.done_time < 0.0) {
     summary_.done_time = in_.time;
     spdlog::info("plan '{}' done at t = {:.3f} s", plan_.plan_id, in_.time);
@@ -387,6 +403,7 @@ void ControllerNode::finish() {
   spdlog::info("{}", run_summary_line(summary_, plan_.plan_id, out_.fsm.target_state,
                                       plan_.states.size(), pose));
   if (!summary_.stall_report.empty()) spdlog::info("stall: {}", summary_.stall_report);
+  if (!summary_.fall_report.empty()) spdlog::info("fall: {}", summary_.fall_report);
   if (!cfg_.summary_file.empty()) {
     YAML::Node effective = dump_controller_node_config(cfg_);
     effective["dds"] = runtime::dump_dds_settings(ctx_.dds);

@@ -58,6 +58,20 @@ void Serialize(Archive* a, FsmConfig& f) {
            "stall: mean approach speed to the target below this, m/s ...");
   a->Visit("stall_time", &f.stall_time, "... over this long, s ...");
   a->Visit("stall_distance", &f.stall_distance, "... farther than this from the target, m");
+  a->Visit("placement_distance", &f.placement_distance,
+           "a contact is established within this of its placement along the surface, m ...");
+  a->Visit("placement_height", &f.placement_height, "... and this along its normal, m ...");
+  a->Visit("placement_tilt", &f.placement_tilt, "... and its normal within this, rad");
+}
+
+/// `controller.balance`: when the robot counts as fallen (the run ends with outcome "fell").
+template <class Archive>
+void Serialize(Archive* a, BalanceMonitorConfig& b) {
+  a->Visit("max_tilt", &b.max_tilt, "fallen: the base tilted more than this, rad");
+  a->Visit("max_com_drop", &b.max_com_drop,
+           "fallen: the CoM more than this below the plan's lowest CoM, m");
+  a->Visit("max_contact_offset", &b.max_contact_offset,
+           "fallen: an active contact more than this from its placement, m");
 }
 
 /// `controller.shaper`: the reference shaping of CoM, posture and moving link.
@@ -159,6 +173,7 @@ struct ControllerNodeConfig {
     a->Visit("waypoint", &core.fsm.waypoint, "way-point of eq. 8-9");
     a->Visit("fsm", &core.fsm, "FSM transition thresholds");
     a->Visit("shaper", &core.shaper, "reference shaping");
+    a->Visit("balance", &core.balance, "fall detection");
     a->Visit("qp", &core.qp, "whole-body QP weights and gains");
     a->Visit("upright_base", &core.upright_base,
              "track an upright base (the plan posture's yaw only)");

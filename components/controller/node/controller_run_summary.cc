@@ -46,6 +46,7 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& s,
                  p.z());
   }
   if (!s.stall_report.empty()) std::fprintf(f, "stall: \"%s\"\n", s.stall_report.c_str());
+  if (!s.fall_report.empty()) std::fprintf(f, "fall: \"%s\"\n", s.fall_report.c_str());
   std::fprintf(f, "%s\n", config_line.c_str());
   std::fclose(f);
 }

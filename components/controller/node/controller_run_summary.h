@@ -22,7 +22,7 @@ struct CommandCounts {
 };
 
 struct RunSummary {
-  std::string outcome;  ///< done | stalled | not done | stopped | state lost
+  std::string outcome;  ///< done | stalled | not done | stopped | state lost | fell
   double done_time = -1.0;
   double end_time = 0.0;
   std::uint64_t ticks = 0, failures = 0, relaxed = 0, bad_states = 0;
@@ -30,6 +30,8 @@ struct RunSummary {
   double tick_sum_us = 0.0, tick_max_us = 0.0;
   int qp_iterations_max = 0;
   std::string stall_report;
+  /// How the robot fell (BalanceReport, in words); empty while it has not.
+  std::string fall_report;
   /// Stream counters, copied from the node's inbox at the end.
   std::uint64_t states_received = 0, states_dropped = 0, decoder_outputs = 0;
 
