@@ -136,17 +136,6 @@ Fsm::Fsm(const plans::ContactPlan& plan, const robot::RobotModel& robot, const r
       moved_x_.push_back(Eigen::Vector3d::UnitX());
     }
   }
-  // Where each added surface was last in contact before it moved (its take-off surface).
-  for (std::size_t k = 0; k < plan_.states.size(); ++k) {
-    int origin = -1;
-    for (std::size_t j = k; j-- > 0 && moved_index_[k] >= 0 && origin < 0;) {
-      for (const ActiveContact& c : state_contacts_[j].contacts) {
-        if (c.robot_surface == moved_index_[k]) origin = c.scene_surface;
-      }
-    }
-    moved_origin_.push_back(plan_.states[k].transition == plans::TransitionType::AddContact ? origin
-                                                                                            : -1);
-  }
   corners_.resize(4 * max_contacts_);
   hull_.resize(4 * max_contacts_ + 1);
   if (plan_.states.size() > 1) {
@@ -502,7 +491,6 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
   out.moving_surface = moving ? moved_index_[k_] : -1;
   out.moving_target_velocity.setZero();
   out.moving_scene_surface = moving ? moved_scene_[k_] : -1;
-  out.moving_origin_scene_surface = phase_ == FsmPhase::MoveToWaypoint ? moved_origin_[k_] : -1;
   out.releasing_surface = phase_ == FsmPhase::ShiftCom ? moved_index_[k_] : -1;
   out.release_load_fraction = 1.0;
   if (phase_ == FsmPhase::ShiftCom) {

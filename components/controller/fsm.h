@@ -181,13 +181,7 @@ struct FsmOutput {
   Eigen::Vector3d moving_target_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d moving_goal_position = Eigen::Vector3d::Zero();  ///< P_g, world, m
   int moving_scene_surface = -1;  ///< scene surface (Scene::surfaces index) of the goal placement
-  /// "To way-point": the scene surface the moving link took off from (-1 otherwise, or when the
-  /// plan never had it in contact). The collision dampers let the link leave it: a sole lifted
-  /// 3 mm off the floor is inside their safety distance, and the row that pushes it out within
-  /// one tick made the whole QP infeasible at every lift-off (solved without dampers, with
-  /// torques jumping between the two solutions, until the foot was clear).
-  int moving_origin_scene_surface = -1;
-  double moving_distance = 0.0;  ///< m, moving surface to its current target
+  double moving_distance = 0.0;   ///< m, moving surface to its current target
   /// m, moving surface to the point the stall test measures progress towards: the way-point,
   /// or in "to goal" the goal placement itself (not the aim above or beneath it).
   double stall_distance = 0.0;
@@ -300,13 +294,12 @@ class Fsm {
   std::vector<std::string> robot_surfaces_;
   std::size_t n_surfaces_ = 0;
   std::size_t max_contacts_ = 0;
-  std::vector<StateContacts> state_contacts_;  // per plan state
-  std::vector<int> moved_index_;               // per plan state: robot surface index or -1
-  std::vector<Eigen::Isometry3d> moved_goal_;  // per plan state: placement pose of the moved one
-  std::vector<Eigen::Vector3d> moved_normal_;  // per plan state: scene surface normal (world)
-  std::vector<Eigen::Vector3d> moved_x_;       // per plan state: scene surface x axis (world)
-  std::vector<int> moved_scene_;               // per plan state: scene surface of the moved one
-  std::vector<int> moved_origin_;  // per plan state: scene surface the moved one last left, or -1
+  std::vector<StateContacts> state_contacts_;    // per plan state
+  std::vector<int> moved_index_;                 // per plan state: robot surface index or -1
+  std::vector<Eigen::Isometry3d> moved_goal_;    // per plan state: placement pose of the moved one
+  std::vector<Eigen::Vector3d> moved_normal_;    // per plan state: scene surface normal (world)
+  std::vector<Eigen::Vector3d> moved_x_;         // per plan state: scene surface x axis (world)
+  std::vector<int> moved_scene_;                 // per plan state: scene surface of the moved one
   std::vector<Eigen::Vector2d> surface_half_;    // per robot surface: rectangle half sizes, m
   std::vector<Eigen::Vector2d> corners_, hull_;  // support polygon workspace (4 per contact)
   double support_distance_ = 0.0;  // m, capture_point_margin of the current "Shift CoM"

@@ -228,7 +228,6 @@ bool WholeBodyQp::targets_valid(const FsmOutput& t) const {
   if (t.posture_joint_target.size() != n_ || !t.posture_joint_target.allFinite()) return false;
   if (t.moving_surface >= n_robot || t.moving_surface < -1) return false;
   if (t.moving_scene_surface >= n_scene || t.moving_scene_surface < -1) return false;
-  if (t.moving_origin_scene_surface >= n_scene || t.moving_origin_scene_surface < -1) return false;
   if (t.moving_surface >= 0 &&
       (!t.moving_target_position.allFinite() || !t.moving_target_velocity.allFinite() ||
        !t.moving_target_orientation.coeffs().allFinite() ||
@@ -347,11 +346,34 @@ const qp::QpResult& WholeBodyQp::solve(const QpLayout& layout, int m_in, WholeBo
   const auto t_solve = std::chrono::steady_clock::now();
   const qp::QpResult* solved = &solver.solve(problem);
   out.dampers_relaxed = false;
+  out.dampers_softened = false;
   if (!solved->optimal() && m_in > n) {
     // The damper rows can contradict the torque limits (a link already inside its safety
-    // distance asks for more separating acceleration than the motors give). Holding a stale
-    // torque through a dynamic phase drops the robot, so the tick is solved again with the torque
-    // limits only: collision avoidance is lost for one tick instead of control.
+    // distance asks for more separating acceleration than the motors give). First the rows
+    // keep only their "no faster approach" half: a row asking for separation is lowered to
+    // asking for none. It happens at every lift-off (the sole, 3 mm off the floor, is inside the
+    // 1-cm safety distance) and while a foot is held against the kerb; dropping every row at
+    // once (below) made the torques alternate tick by tick between two solutions 130-440 N·m
+    // apart, and the stance foot walked 7 cm off its placement.
+    auto damper_lower = qp_.c_lower.segment(n, m_in - n);
+    bool separating = false;
+    for (Eigen::Index i = 0; i < damper_lower.size(); ++i) {
+      if (damper_lower[i] > 0.0) {
+        damper_lower[i] = 0.0;
+        separating = true;
+      }
+    }
+    if (separating) {
+      const int iterations = solved->iterations();
+      solved = &solver.solve(problem);
+      out.iterations_relaxed_first = iterations;
+      out.dampers_softened = true;
+    }
+  }
+  if (!solved->optimal() && m_in > n) {
+    // Still infeasible. Holding a stale torque through a dynamic phase drops the robot, so the
+    // tick is solved again with the torque limits only: collision avoidance is lost for one
+    // tick instead of control.
     const int iterations = solved->iterations();
     const qp::QpProblem relaxed{H,
                                 g,

@@ -206,6 +206,10 @@ struct WholeBodyQpOutput {
   /// (torque limits only); iterations_relaxed_first: iterations of the failed first solve.
   bool dampers_relaxed = false;
   int iterations_relaxed_first = 0;
+  /// The full QP was infeasible and this tick was solved with the damper rows that ask for
+  /// separation lowered to asking for none (only "no faster approach" kept); dampers_relaxed
+  /// stays false when that was feasible.
+  bool dampers_softened = false;
   /// Even that was infeasible: solved without any general inequality (torque limits dropped; the
   /// torque may exceed the effort limits and the plant saturates it).
   bool torque_limits_relaxed = false;

@@ -779,32 +779,6 @@ TEST(Fsm, DoneOnlyWithEveryFinalContactOnItsPlacement) {
   EXPECT_EQ(out.unestablished_surface, -1);
 }
 
-// The take-off surface travels with "to way-point" only: the collision dampers let the link
-// leave it (it lifts off inside their safety distance), but not come back down onto it.
-TEST(Fsm, TheTakeOffSurfaceIsReportedWhileTheLinkHeadsForItsWaypoint) {
-  const World w("stair");
-  Fsm fsm(w.plan, w.robot, w.scene, synthetic_config());
-  SyntheticRobot robot(w, 0.005);
-  FsmOutput out = fsm.make_output();
-  int floor = -1, step = -1;
-  for (std::size_t i = 0; i < w.scene.surfaces.size(); ++i) {
-    if (w.scene.surfaces[i].name == "floor_top") floor = static_cast<int>(i);
-    if (w.scene.surfaces[i].name == "step_top") step = static_cast<int>(i);
-  }
-  int to_waypoint = 0;
-  run(w, fsm, robot, out, 20000, [&](int, Fsm&, SyntheticRobot&, const FsmOutput& o) {
-    if (o.phase == FsmPhase::MoveToWaypoint) {
-      ++to_waypoint;
-      ASSERT_EQ(o.moving_origin_scene_surface, floor) << "state " << o.target_state;
-      ASSERT_EQ(o.moving_scene_surface, step);
-    } else {
-      ASSERT_EQ(o.moving_origin_scene_surface, -1) << fsm_phase_name(o.phase);
-    }
-  });
-  EXPECT_EQ(out.phase, FsmPhase::Done);
-  EXPECT_GT(to_waypoint, 0);
-}
-
 TEST(Fsm, SingleStatePlanIsDoneAtOnce) {
   const World w("stair");
   plans::ContactPlan plan = w.plan;

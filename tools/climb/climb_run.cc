@@ -103,7 +103,7 @@ void trace_events(const ClosedLoop& loop, const std::string& label, double perio
     line += fmt("  scene %.3f m", qp.min_scene_distance) + " (" +
             (qp.scene_closest_link ? *qp.scene_closest_link : "") + "/" +
             (qp.scene_closest_body ? *qp.scene_closest_body : "") + ")" +
-            fmt("  relaxed %.0f, failures %.0f", loop.relaxed, loop.failures) +
+            fmt("  relaxed %.0f, softened %.0f", loop.relaxed, loop.softened) +
             fmt("  |tau| %.1f N m, QP normal force %.0f N", qp.torque.norm(),
                 qp.num_contacts > 0 ? qp.contacts[0].force.z() : 0.0);
     std::printf("%s t = %.3f:%s\n", label.c_str(), t, line.c_str());

@@ -27,6 +27,7 @@ plant::StepStatus ClosedLoop::step(int command) {
   controller.update(in, out);
   if (out.status != controller::ControllerStatus::kOk) ++failures;
   if (out.qp.dampers_relaxed) ++relaxed;
+  if (out.qp.dampers_softened) ++softened;
   max_iterations = std::max(max_iterations, out.qp.iterations);
   max_tick_time = std::max(max_tick_time, out.tick_time);
   if (out.fsm.moving_surface >= 0) {

@@ -42,6 +42,7 @@ struct ClosedLoop {
   // Statistics over the run.
   int failures = 0;               ///< ticks whose status was not kOk
   int relaxed = 0;                ///< ticks solved without the collision dampers
+  int softened = 0;               ///< ticks solved with the dampers' separation demands dropped
   int held = 0;                   ///< plant steps without a control tick (hold())
   double max_tilt = 0.0;          ///< rad, base z axis to vertical
   double max_penetration = 0.0;   ///< m, deepest robot surface into the scene

@@ -49,11 +49,6 @@ int CollisionConstraints::assemble(const QpLayout& layout, const RobotDynamics& 
     if (targets.moving_surface >= 0 && targets.moving_scene_surface >= 0) {
       scene_->allow_landing(exclusions_, targets.moving_surface, targets.moving_scene_surface);
     }
-    if (targets.moving_surface >= 0 && targets.moving_origin_scene_surface >= 0) {
-      // Leaving a surface is the way back of landing on it: the same rows are left out.
-      scene_->allow_landing(exclusions_, targets.moving_surface,
-                            targets.moving_origin_scene_surface);
-    }
     const int free_rows = static_cast<int>(qp.C.rows()) - m_in;
     const int rows =
         scene_->assemble(*dynamics.model, dynamics.nu, time_step_, exclusions_,
