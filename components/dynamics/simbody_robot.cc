@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "dynamics/simbody_robot_internals.h"
+
 namespace mindstep::dynamics {
 namespace {
 
@@ -224,7 +226,87 @@ SimTK::MassProperties mass_properties(const BodyInertia& b) {
   return SimTK::MassProperties(b.mass, to_vec3(b.first_moment / b.mass), SimTK::Inertia(I));
 }
 
+struct Coupling {  // u_tree[tree_u] += coefficient * nu[wire]
+  int tree_u;
+  int wire;
+  double coefficient;
+};
+
+struct MimicCoordinate {
+  SimTK::QIndex q;
+  int master;  // actuated index
+  double multiplier, offset;
+};
+
 }  // namespace
+
+// The Simbody objects and everything typed by them (hidden from simbody_robot.h, so that its
+// includers do not parse Simbody). Members in the order they had in SimbodyRobot: the system
+// outlives the working state and the force elements it owns.
+struct SimbodyRobot::Impl {
+  explicit Impl(const Eigen::Vector3d& gravity)
+      : matter_(system_), forces_(system_), gravity_(to_vec3(gravity)) {}
+
+  void map_to_wire(const SimTK::Vector& tree, Eigen::Ref<Eigen::VectorXd> wire) const;
+  void update_gravity_body_forces() const;
+  // residual_ = M_tree udot_tree_ + C - gravity (tree, ignoring constraints).
+  void inverse_dynamics_tree() const;
+
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  SimTK::Force::DiscreteForces torques_;
+  JointForcesImpl* joint_forces_ = nullptr;  // owned by the force subsystem
+  SimTK::MobilizedBodyIndex base_body_;
+  SimTK::State state_;
+  SimTK::Vec3 gravity_;  // SimbodyRobotOptions::gravity
+
+  std::vector<LinkFrame> link_frames_;
+  std::vector<SimTK::MobilizedBodyIndex> joint_body_;  // mobilizer of actuated joint j
+  std::vector<SimTK::QIndex> joint_q_;
+  std::vector<SimTK::UIndex> joint_u_;
+  std::vector<MimicCoordinate> mimic_q_;
+  std::vector<Coupling> couplings_;
+  SimTK::QIndex base_q_;
+  SimTK::UIndex base_u_;
+  int nu_tree_ = 0;
+
+  // Workspaces (sized once).
+  mutable SimTK::Matrix M_tree_;
+  mutable SimTK::Matrix J_tree_;
+  mutable SimTK::Matrix Jcom_tree_;
+  mutable SimTK::Vector residual_;
+  mutable SimTK::Vector udot_tree_;
+  mutable SimTK::Vector mobility_torques_;
+  SimTK::Vector empty_;  // "no applied mobility forces"
+  mutable SimTK::Vector_<SimTK::SpatialVec> gravity_body_forces_;
+  mutable SimTK::Vector row_tree_;  // frame_jacobian_row, tree order
+  SimTK::Array_<SimTK::MobilizedBodyIndex> mass_bodies_;
+  SimTK::Array_<SimTK::Vec3> mass_centers_;
+  std::vector<double> body_masses_;  // per entry of mass_bodies_
+};
+
+void SimbodyRobot::Impl::map_to_wire(const SimTK::Vector& tree,
+                                     Eigen::Ref<Eigen::VectorXd> wire) const {
+  wire.setZero();
+  for (const Coupling& c : couplings_) wire[c.wire] += c.coefficient * tree[c.tree_u];
+}
+
+void SimbodyRobot::Impl::update_gravity_body_forces() const {
+  const SimTK::Vec3& g = gravity_;
+  for (std::size_t k = 0; k < mass_bodies_.size(); ++k) {
+    const SimTK::MobilizedBody& mob = matter_.getMobilizedBody(mass_bodies_[k]);
+    const SimTK::Vec3 f = body_masses_[k] * g;
+    const SimTK::Vec3 r = mob.getBodyRotation(state_) * mass_centers_[k];
+    gravity_body_forces_[mass_bodies_[k]] = SimTK::SpatialVec(r % f, f);
+  }
+}
+
+void SimbodyRobot::Impl::inverse_dynamics_tree() const {
+  update_gravity_body_forces();
+  matter_.calcResidualForceIgnoringConstraints(state_, empty_, gravity_body_forces_, udot_tree_,
+                                               residual_);
+}
 
 // A body group: links welded together (fixed and locked-mimic joints) into one Simbody body.
 struct SimbodyRobot::BodyGroup {
@@ -239,11 +321,27 @@ struct SimbodyRobot::BodyGroup {
 
 SimbodyRobot::SimbodyRobot(const robot::RobotModel& model, const SimbodyRobotOptions& options,
                            const ForceInstaller& install_forces)
-    : model_(model), options_(options), matter_(system_), forces_(system_) {
+    : model_(model), options_(options), impl_(std::make_unique<Impl>(options.gravity)) {
   build(install_forces);
 }
 
 SimbodyRobot::~SimbodyRobot() = default;
+
+const LinkFrame& SimbodyRobot::link_frame(int link) const { return impl_->link_frames_.at(link); }
+
+void SimbodyRobot::get_state(FloatingBaseState& out) const { from_simbody(impl_->state_, out); }
+
+const SimTK::MultibodySystem& SimbodyRobot::system() const { return impl_->system_; }
+
+const SimTK::SimbodyMatterSubsystem& SimbodyRobot::matter() const { return impl_->matter_; }
+
+const SimTK::State& SimbodyRobot::state() const { return impl_->state_; }
+
+SimTK::State& SimbodyRobot::upd_state() { return impl_->state_; }
+
+SimTK::UIndex SimbodyRobot::joint_u_index(int j) const { return impl_->joint_u_[j]; }
+
+SimTK::QIndex SimbodyRobot::joint_q_index(int j) const { return impl_->joint_q_[j]; }
 
 void SimbodyRobot::build(const ForceInstaller& install_forces) {
   const robot::RobotModel& m = model_;
@@ -265,10 +363,10 @@ void SimbodyRobot::build(const ForceInstaller& install_forces) {
   add_bodies(groups, link_group);
   add_mimic_constraints(groups);
   add_forces(install_forces);
-  system_.realizeTopology();
-  state_ = system_.getDefaultState();
-  system_.realizeModel(state_);
-  nu_tree_ = state_.getNU();
+  impl_->system_.realizeTopology();
+  impl_->state_ = impl_->system_.getDefaultState();
+  impl_->system_.realizeModel(impl_->state_);
+  impl_->nu_tree_ = impl_->state_.getNU();
 
   map_indices(groups, actuated);
   set_passive_joint_forces(groups, actuated);
@@ -354,14 +452,14 @@ void SimbodyRobot::add_bodies(std::vector<BodyGroup>& groups,
     const SimTK::Body::Rigid body(mass_properties(grp.inertia));
     total_mass_ += grp.inertia.mass;
     if (g == 0) {
-      SimTK::MobilizedBody::Free base(matter_.Ground(), SimTK::Transform(), body,
+      SimTK::MobilizedBody::Free base(impl_->matter_.Ground(), SimTK::Transform(), body,
                                       SimTK::Transform());
       grp.mobod = base.getMobilizedBodyIndex();
-      base_body_ = grp.mobod;
+      impl_->base_body_ = grp.mobod;
       continue;
     }
     const JointInfo& j = *grp.joint;
-    SimTK::MobilizedBody& parent = matter_.updMobilizedBody(groups[grp.parent].mobod);
+    SimTK::MobilizedBody& parent = impl_->matter_.updMobilizedBody(groups[grp.parent].mobod);
     const Eigen::Vector3d axis = j.axis.normalized();
     if (j.type == JointInfo::Type::Prismatic) {
       const SimTK::Rotation R(SimTK::UnitVec3(to_vec3(axis)), SimTK::XAxis);
@@ -375,9 +473,9 @@ void SimbodyRobot::add_bodies(std::vector<BodyGroup>& groups,
       grp.mobod = mob.getMobilizedBodyIndex();
     }
   }
-  link_frames_.reserve(link_group.size());
+  impl_->link_frames_.reserve(link_group.size());
   for (const auto& [group, X_BL] : link_group) {
-    link_frames_.push_back(LinkFrame{groups[group].mobod, to_transform(X_BL)});
+    impl_->link_frames_.push_back(LinkFrame{groups[group].mobod, to_transform(X_BL)});
   }
 }
 
@@ -397,8 +495,8 @@ void SimbodyRobot::add_mimic_constraints(const std::vector<BodyGroup>& groups) {
                                                         g.mobod};
     const std::vector<SimTK::MobilizerQIndex> coords{SimTK::MobilizerQIndex(0),
                                                      SimTK::MobilizerQIndex(0)};
-    SimTK::Constraint::CoordinateCoupler(matter_, new SimTK::Function::Linear(coefficients), bodies,
-                                         coords);
+    SimTK::Constraint::CoordinateCoupler(impl_->matter_, new SimTK::Function::Linear(coefficients),
+                                         bodies, coords);
     has_constraints_ = true;
   }
 }
@@ -407,40 +505,42 @@ void SimbodyRobot::add_forces(const ForceInstaller& install_forces) {
   const Eigen::Vector3d& gravity = options_.gravity;
   const double g_norm = gravity.norm();
   if (g_norm > 0.0) {
-    SimTK::Force::Gravity(forces_, matter_, SimTK::UnitVec3(to_vec3(gravity / g_norm)), g_norm);
+    SimTK::Force::Gravity(impl_->forces_, impl_->matter_,
+                          SimTK::UnitVec3(to_vec3(gravity / g_norm)), g_norm);
   }
-  torques_ = SimTK::Force::DiscreteForces(forces_, matter_);
-  joint_forces_ = new JointForcesImpl({});
-  SimTK::Force::Custom(forces_, joint_forces_);
-  if (install_forces) install_forces(*this, forces_);
+  impl_->torques_ = SimTK::Force::DiscreteForces(impl_->forces_, impl_->matter_);
+  impl_->joint_forces_ = new JointForcesImpl({});
+  SimTK::Force::Custom(impl_->forces_, impl_->joint_forces_);
+  if (install_forces) install_forces(*this, impl_->forces_);
 }
 
 void SimbodyRobot::map_indices(const std::vector<BodyGroup>& groups,
                                const std::unordered_map<std::string, int>& actuated) {
   const int n = num_joints();
-  const SimTK::MobilizedBody& base = matter_.getMobilizedBody(base_body_);
-  base_q_ = base.getFirstQIndex(state_);
-  base_u_ = base.getFirstUIndex(state_);
-  joint_body_.assign(n, SimTK::MobilizedBodyIndex());
-  joint_q_.assign(n, SimTK::QIndex());
-  joint_u_.assign(n, SimTK::UIndex());
+  const SimTK::MobilizedBody& base = impl_->matter_.getMobilizedBody(impl_->base_body_);
+  impl_->base_q_ = base.getFirstQIndex(impl_->state_);
+  impl_->base_u_ = base.getFirstUIndex(impl_->state_);
+  impl_->joint_body_.assign(n, SimTK::MobilizedBodyIndex());
+  impl_->joint_q_.assign(n, SimTK::QIndex());
+  impl_->joint_u_.assign(n, SimTK::UIndex());
   effort_limits_.resize(n);
   for (const BodyGroup& g : groups) {
     if (!g.joint) continue;
-    const SimTK::MobilizedBody& mob = matter_.getMobilizedBody(g.mobod);
+    const SimTK::MobilizedBody& mob = impl_->matter_.getMobilizedBody(g.mobod);
     if (g.joint->mimic) {
       const int master = actuated.at(g.joint->mimic->joint);
-      mimic_q_.push_back(MimicCoordinate{mob.getFirstQIndex(state_), master,
-                                         g.joint->mimic->multiplier, g.joint->mimic->offset});
-      couplings_.push_back(
-          Coupling{mob.getFirstUIndex(state_), 6 + master, g.joint->mimic->multiplier});
+      impl_->mimic_q_.push_back(MimicCoordinate{mob.getFirstQIndex(impl_->state_), master,
+                                                g.joint->mimic->multiplier,
+                                                g.joint->mimic->offset});
+      impl_->couplings_.push_back(
+          Coupling{mob.getFirstUIndex(impl_->state_), 6 + master, g.joint->mimic->multiplier});
       continue;
     }
     const int j = actuated.at(g.joint->name);
-    joint_body_[j] = g.mobod;
-    joint_q_[j] = mob.getFirstQIndex(state_);
-    joint_u_[j] = mob.getFirstUIndex(state_);
-    couplings_.push_back(Coupling{joint_u_[j], 6 + j, 1.0});
+    impl_->joint_body_[j] = g.mobod;
+    impl_->joint_q_[j] = mob.getFirstQIndex(impl_->state_);
+    impl_->joint_u_[j] = mob.getFirstUIndex(impl_->state_);
+    impl_->couplings_.push_back(Coupling{impl_->joint_u_[j], 6 + j, 1.0});
     if (!(g.joint->effort > 0.0) || !std::isfinite(g.joint->effort)) {
       throw std::invalid_argument(describe(model_) + ": joint '" + g.joint->name +
                                   "': <limit effort> " + std::to_string(g.joint->effort) +
@@ -449,24 +549,25 @@ void SimbodyRobot::map_indices(const std::vector<BodyGroup>& groups,
     effort_limits_[j] = g.joint->effort;
   }
   for (int k = 0; k < 3; ++k) {
-    couplings_.push_back(Coupling{base_u_ + k, 3 + k, 1.0});  // omega
-    couplings_.push_back(Coupling{base_u_ + 3 + k, k, 1.0});  // v
+    impl_->couplings_.push_back(Coupling{impl_->base_u_ + k, 3 + k, 1.0});  // omega
+    impl_->couplings_.push_back(Coupling{impl_->base_u_ + 3 + k, k, 1.0});  // v
   }
 }
 
 void SimbodyRobot::set_passive_joint_forces(const std::vector<BodyGroup>& groups,
                                             const std::unordered_map<std::string, int>& actuated) {
   // Per-joint stability caps at the free-floating q = 0.
-  system_.realize(state_, SimTK::Stage::Position);
+  impl_->system_.realize(impl_->state_, SimTK::Stage::Position);
   SimTK::Matrix Minv;
-  matter_.calcMInv(state_, Minv);
+  impl_->matter_.calcMInv(impl_->state_, Minv);
   std::vector<JointPassiveParameters> passive;
   for (const BodyGroup& g : groups) {
     if (!g.joint || g.joint->mimic) continue;
     const int j = actuated.at(g.joint->name);
-    passive.push_back(passive_parameters(*g.joint, j, Minv(joint_u_[j], joint_u_[j])));
+    passive.push_back(
+        passive_parameters(*g.joint, j, Minv(impl_->joint_u_[j], impl_->joint_u_[j])));
   }
-  joint_forces_->set_joints(std::move(passive));
+  impl_->joint_forces_->set_joints(std::move(passive));
 }
 
 JointPassiveParameters SimbodyRobot::passive_parameters(const JointInfo& ji, int j,
@@ -476,8 +577,8 @@ JointPassiveParameters SimbodyRobot::passive_parameters(const JointInfo& ji, int
   const double h = o.time_step;
   const double inertia = 1.0 / inv_inertia;
   JointPassiveParameters p;
-  p.q = joint_q_[j];
-  p.u = joint_u_[j];
+  p.q = impl_->joint_q_[j];
+  p.u = impl_->joint_u_[j];
   if (o.joint_dynamics) {
     p.damping = ji.damping;
     p.friction = ji.friction;
@@ -511,26 +612,26 @@ JointPassiveParameters SimbodyRobot::passive_parameters(const JointInfo& ji, int
 }
 
 void SimbodyRobot::size_workspaces(const std::vector<BodyGroup>& groups) {
-  M_tree_.resize(nu_tree_, nu_tree_);
-  J_tree_.resize(6, nu_tree_);
-  residual_.resize(nu_tree_);
-  udot_tree_.resize(nu_tree_);
-  mobility_torques_.resize(nu_tree_);
-  mobility_torques_ = 0.0;
-  gravity_body_forces_.resize(matter_.getNumBodies());
-  gravity_body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-  row_tree_.resize(nu_tree_);
+  impl_->M_tree_.resize(impl_->nu_tree_, impl_->nu_tree_);
+  impl_->J_tree_.resize(6, impl_->nu_tree_);
+  impl_->residual_.resize(impl_->nu_tree_);
+  impl_->udot_tree_.resize(impl_->nu_tree_);
+  impl_->mobility_torques_.resize(impl_->nu_tree_);
+  impl_->mobility_torques_ = 0.0;
+  impl_->gravity_body_forces_.resize(impl_->matter_.getNumBodies());
+  impl_->gravity_body_forces_ = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  impl_->row_tree_.resize(impl_->nu_tree_);
   for (const BodyGroup& g : groups) {
     if (g.inertia.mass <= 0.0) continue;
-    mass_bodies_.push_back(g.mobod);
-    mass_centers_.push_back(to_vec3(g.inertia.first_moment / g.inertia.mass));
-    body_masses_.push_back(g.inertia.mass);
+    impl_->mass_bodies_.push_back(g.mobod);
+    impl_->mass_centers_.push_back(to_vec3(g.inertia.first_moment / g.inertia.mass));
+    impl_->body_masses_.push_back(g.inertia.mass);
   }
-  Jcom_tree_.resize(3 * static_cast<int>(mass_bodies_.size()), nu_tree_);
+  impl_->Jcom_tree_.resize(3 * static_cast<int>(impl_->mass_bodies_.size()), impl_->nu_tree_);
 }
 
 const std::vector<JointPassiveParameters>& SimbodyRobot::passive_joints() const {
-  return joint_forces_->joints();
+  return impl_->joint_forces_->joints();
 }
 
 int SimbodyRobot::link_index(std::string_view link) const {
@@ -553,18 +654,18 @@ void SimbodyRobot::to_simbody(const FloatingBaseState& in, SimTK::State& s) cons
   }
   SimTK::Vector& q = s.updQ();
   const Eigen::Quaterniond quat = in.base_orientation.normalized();
-  q[base_q_ + 0] = quat.w();
-  q[base_q_ + 1] = quat.x();
-  q[base_q_ + 2] = quat.y();
-  q[base_q_ + 3] = quat.z();
-  for (int k = 0; k < 3; ++k) q[base_q_ + 4 + k] = in.base_position[k];
-  for (int j = 0; j < n; ++j) q[joint_q_[j]] = in.joint_positions[j];
-  for (const MimicCoordinate& mc : mimic_q_) {
+  q[impl_->base_q_ + 0] = quat.w();
+  q[impl_->base_q_ + 1] = quat.x();
+  q[impl_->base_q_ + 2] = quat.y();
+  q[impl_->base_q_ + 3] = quat.z();
+  for (int k = 0; k < 3; ++k) q[impl_->base_q_ + 4 + k] = in.base_position[k];
+  for (int j = 0; j < n; ++j) q[impl_->joint_q_[j]] = in.joint_positions[j];
+  for (const MimicCoordinate& mc : impl_->mimic_q_) {
     q[mc.q] = mc.multiplier * in.joint_positions[mc.master] + mc.offset;
   }
   SimTK::Vector& u = s.updU();
   u = 0.0;
-  for (const Coupling& c : couplings_) {
+  for (const Coupling& c : impl_->couplings_) {
     double value;
     if (c.wire < 3) {
       value = in.base_linear_velocity[c.wire];
@@ -581,31 +682,34 @@ void SimbodyRobot::from_simbody(const SimTK::State& s, FloatingBaseState& out) c
   const int n = num_joints();
   const SimTK::Vector& q = s.getQ();
   const SimTK::Vector& u = s.getU();
-  out.base_orientation =
-      Eigen::Quaterniond(q[base_q_], q[base_q_ + 1], q[base_q_ + 2], q[base_q_ + 3]).normalized();
+  out.base_orientation = Eigen::Quaterniond(q[impl_->base_q_], q[impl_->base_q_ + 1],
+                                            q[impl_->base_q_ + 2], q[impl_->base_q_ + 3])
+                             .normalized();
   for (int k = 0; k < 3; ++k) {
-    out.base_position[k] = q[base_q_ + 4 + k];
-    out.base_angular_velocity[k] = u[base_u_ + k];
-    out.base_linear_velocity[k] = u[base_u_ + 3 + k];
+    out.base_position[k] = q[impl_->base_q_ + 4 + k];
+    out.base_angular_velocity[k] = u[impl_->base_u_ + k];
+    out.base_linear_velocity[k] = u[impl_->base_u_ + 3 + k];
   }
   if (out.joint_positions.size() != n) out.joint_positions.resize(n);
   if (out.joint_velocities.size() != n) out.joint_velocities.resize(n);
   for (int j = 0; j < n; ++j) {
-    out.joint_positions[j] = q[joint_q_[j]];
-    out.joint_velocities[j] = u[joint_u_[j]];
+    out.joint_positions[j] = q[impl_->joint_q_[j]];
+    out.joint_velocities[j] = u[impl_->joint_u_[j]];
   }
 }
 
 void SimbodyRobot::normalize_base_quaternion(SimTK::State& s) const {
   SimTK::Vector& q = s.updQ();
-  const double norm = std::sqrt(q[base_q_] * q[base_q_] + q[base_q_ + 1] * q[base_q_ + 1] +
-                                q[base_q_ + 2] * q[base_q_ + 2] + q[base_q_ + 3] * q[base_q_ + 3]);
-  for (int k = 0; k < 4; ++k) q[base_q_ + k] /= norm;
+  const double norm = std::sqrt(q[impl_->base_q_] * q[impl_->base_q_] +
+                                q[impl_->base_q_ + 1] * q[impl_->base_q_ + 1] +
+                                q[impl_->base_q_ + 2] * q[impl_->base_q_ + 2] +
+                                q[impl_->base_q_ + 3] * q[impl_->base_q_ + 3]);
+  for (int k = 0; k < 4; ++k) q[impl_->base_q_ + k] /= norm;
 }
 
 void SimbodyRobot::set_state(const FloatingBaseState& s) {
-  to_simbody(s, state_);
-  system_.realize(state_, SimTK::Stage::Velocity);
+  to_simbody(s, impl_->state_);
+  impl_->system_.realize(impl_->state_, SimTK::Stage::Velocity);
 }
 
 void SimbodyRobot::apply_joint_torques(SimTK::State& s,
@@ -614,13 +718,8 @@ void SimbodyRobot::apply_joint_torques(SimTK::State& s,
     throw std::invalid_argument("SimbodyRobot::apply_joint_torques: " + std::to_string(tau.size()) +
                                 " torques for " + std::to_string(num_joints()) + " joints");
   }
-  for (int j = 0; j < num_joints(); ++j) mobility_torques_[joint_u_[j]] = tau[j];
-  torques_.setAllMobilityForces(s, mobility_torques_);
-}
-
-void SimbodyRobot::map_to_wire(const SimTK::Vector& tree, Eigen::Ref<Eigen::VectorXd> wire) const {
-  wire.setZero();
-  for (const Coupling& c : couplings_) wire[c.wire] += c.coefficient * tree[c.tree_u];
+  for (int j = 0; j < num_joints(); ++j) impl_->mobility_torques_[impl_->joint_u_[j]] = tau[j];
+  impl_->torques_.setAllMobilityForces(s, impl_->mobility_torques_);
 }
 
 void SimbodyRobot::mass_matrix(Eigen::Ref<Eigen::MatrixXd> M) const {
@@ -630,11 +729,11 @@ void SimbodyRobot::mass_matrix(Eigen::Ref<Eigen::MatrixXd> M) const {
                                 "x" + std::to_string(M.cols()) + ", expected " +
                                 std::to_string(nv) + "x" + std::to_string(nv));
   }
-  matter_.calcM(state_, M_tree_);
+  impl_->matter_.calcM(impl_->state_, impl_->M_tree_);
   M.setZero();
-  for (const Coupling& a : couplings_) {
-    for (const Coupling& b : couplings_) {
-      M(a.wire, b.wire) += a.coefficient * b.coefficient * M_tree_(a.tree_u, b.tree_u);
+  for (const Coupling& a : impl_->couplings_) {
+    for (const Coupling& b : impl_->couplings_) {
+      M(a.wire, b.wire) += a.coefficient * b.coefficient * impl_->M_tree_(a.tree_u, b.tree_u);
     }
   }
 }
@@ -645,9 +744,9 @@ void SimbodyRobot::bias_forces(Eigen::Ref<Eigen::VectorXd> h) const {
                                 std::to_string(h.size()) + " entries, expected " +
                                 std::to_string(num_velocities()));
   }
-  udot_tree_ = 0.0;
-  inverse_dynamics_tree();
-  map_to_wire(residual_, h);
+  impl_->udot_tree_ = 0.0;
+  impl_->inverse_dynamics_tree();
+  impl_->map_to_wire(impl_->residual_, h);
 }
 
 void SimbodyRobot::gravity_forces(Eigen::Ref<Eigen::VectorXd> g) const {
@@ -656,9 +755,10 @@ void SimbodyRobot::gravity_forces(Eigen::Ref<Eigen::VectorXd> g) const {
                                 std::to_string(g.size()) + " entries, expected " +
                                 std::to_string(num_velocities()));
   }
-  update_gravity_body_forces();
-  matter_.multiplyBySystemJacobianTranspose(state_, gravity_body_forces_, residual_);
-  map_to_wire(residual_, g);
+  impl_->update_gravity_body_forces();
+  impl_->matter_.multiplyBySystemJacobianTranspose(impl_->state_, impl_->gravity_body_forces_,
+                                                   impl_->residual_);
+  impl_->map_to_wire(impl_->residual_, g);
   g = -g;
 }
 
@@ -670,31 +770,17 @@ void SimbodyRobot::inverse_dynamics(const Eigen::Ref<const Eigen::VectorXd>& nud
         "SimbodyRobot::inverse_dynamics: nudot has " + std::to_string(nudot.size()) + " and tau " +
         std::to_string(tau.size()) + " entries, expected " + std::to_string(nv));
   }
-  udot_tree_ = 0.0;
-  for (const Coupling& c : couplings_) udot_tree_[c.tree_u] += c.coefficient * nudot[c.wire];
-  inverse_dynamics_tree();
-  map_to_wire(residual_, tau);
-}
-
-void SimbodyRobot::update_gravity_body_forces() const {
-  const SimTK::Vec3 g = to_vec3(options_.gravity);
-  for (std::size_t k = 0; k < mass_bodies_.size(); ++k) {
-    const SimTK::MobilizedBody& mob = matter_.getMobilizedBody(mass_bodies_[k]);
-    const SimTK::Vec3 f = body_masses_[k] * g;
-    const SimTK::Vec3 r = mob.getBodyRotation(state_) * mass_centers_[k];
-    gravity_body_forces_[mass_bodies_[k]] = SimTK::SpatialVec(r % f, f);
-  }
-}
-
-void SimbodyRobot::inverse_dynamics_tree() const {
-  update_gravity_body_forces();
-  matter_.calcResidualForceIgnoringConstraints(state_, empty_, gravity_body_forces_, udot_tree_,
-                                               residual_);
+  impl_->udot_tree_ = 0.0;
+  for (const Coupling& c : impl_->couplings_)
+    impl_->udot_tree_[c.tree_u] += c.coefficient * nudot[c.wire];
+  impl_->inverse_dynamics_tree();
+  impl_->map_to_wire(impl_->residual_, tau);
 }
 
 Eigen::Isometry3d SimbodyRobot::link_pose(int link) const {
-  const LinkFrame& f = link_frames_.at(link);
-  return to_isometry(matter_.getMobilizedBody(f.body).getBodyTransform(state_) * f.X_BL);
+  const LinkFrame& f = impl_->link_frames_.at(link);
+  return to_isometry(impl_->matter_.getMobilizedBody(f.body).getBodyTransform(impl_->state_) *
+                     f.X_BL);
 }
 
 void SimbodyRobot::frame_jacobian(int link, const Eigen::Vector3d& point,
@@ -705,13 +791,13 @@ void SimbodyRobot::frame_jacobian(int link, const Eigen::Vector3d& point,
                                 std::to_string(J.rows()) + "x" + std::to_string(J.cols()) +
                                 ", expected 6x" + std::to_string(nv));
   }
-  const LinkFrame& f = link_frames_.at(link);
-  matter_.calcFrameJacobian(state_, f.body, f.X_BL * to_vec3(point), J_tree_);
+  const LinkFrame& f = impl_->link_frames_.at(link);
+  impl_->matter_.calcFrameJacobian(impl_->state_, f.body, f.X_BL * to_vec3(point), impl_->J_tree_);
   J.setZero();
-  for (const Coupling& c : couplings_) {
+  for (const Coupling& c : impl_->couplings_) {
     for (int r = 0; r < 3; ++r) {
-      J(r, c.wire) += c.coefficient * J_tree_(3 + r, c.tree_u);  // linear
-      J(3 + r, c.wire) += c.coefficient * J_tree_(r, c.tree_u);  // angular
+      J(r, c.wire) += c.coefficient * impl_->J_tree_(3 + r, c.tree_u);  // linear
+      J(3 + r, c.wire) += c.coefficient * impl_->J_tree_(r, c.tree_u);  // angular
     }
   }
 }
@@ -725,36 +811,37 @@ void SimbodyRobot::frame_jacobian_row(
                                 std::to_string(row.size()) + " entries, expected " +
                                 std::to_string(nv));
   }
-  const LinkFrame& f = link_frames_.at(link);
-  const SimTK::MobilizedBody& body = matter_.getMobilizedBody(f.body);
+  const LinkFrame& f = impl_->link_frames_.at(link);
+  const SimTK::MobilizedBody& body = impl_->matter_.getMobilizedBody(f.body);
   // Only the mobilities between the body and ground move the point: walk that path. A mobility
   // of mobilizer C whose hinge-matrix column (Simbody's H_PC_G: angular w, linear v of C's origin,
   // world) is (w, v) moves the point p by v + w × (p − o_C), so its entry is
   // dᵀv + (p − o_C) × d · w. O(path length) and allocation-free, where Simbody's transposed
   // products (multiplyByStationJacobianTranspose, multiplyBySystemJacobianTranspose) build
   // temporaries on every call.
-  const SimTK::Vec3 p =
-      body.getBodyOriginLocation(state_) + body.getBodyRotation(state_) * (f.X_BL * to_vec3(point));
+  const SimTK::Vec3 p = body.getBodyOriginLocation(impl_->state_) +
+                        body.getBodyRotation(impl_->state_) * (f.X_BL * to_vec3(point));
   const SimTK::Vec3 d = to_vec3(direction_world);
-  row_tree_ = 0.0;
+  impl_->row_tree_ = 0.0;
   for (const SimTK::MobilizedBody* c = &body; !c->isGround(); c = &c->getParentMobilizedBody()) {
-    const SimTK::Vec3 r_cross_d = (p - c->getBodyOriginLocation(state_)) % d;
-    const int first = c->getFirstUIndex(state_);
-    const int nu = c->getNumU(state_);
+    const SimTK::Vec3 r_cross_d = (p - c->getBodyOriginLocation(impl_->state_)) % d;
+    const int first = c->getFirstUIndex(impl_->state_);
+    const int nu = c->getNumU(impl_->state_);
     for (int k = 0; k < nu; ++k) {
-      const SimTK::SpatialVec h = c->getHCol(state_, SimTK::MobilizerUIndex(k));
-      row_tree_[first + k] = SimTK::dot(d, h[1]) + SimTK::dot(r_cross_d, h[0]);
+      const SimTK::SpatialVec h = c->getHCol(impl_->state_, SimTK::MobilizerUIndex(k));
+      impl_->row_tree_[first + k] = SimTK::dot(d, h[1]) + SimTK::dot(r_cross_d, h[0]);
     }
   }
   row.setZero();
-  for (const Coupling& c : couplings_) row[c.wire] += c.coefficient * row_tree_[c.tree_u];
+  for (const Coupling& c : impl_->couplings_)
+    row[c.wire] += c.coefficient * impl_->row_tree_[c.tree_u];
 }
 
 Eigen::Matrix<double, 6, 1> SimbodyRobot::frame_bias_acceleration(
     int link, const Eigen::Vector3d& point) const {
-  const LinkFrame& f = link_frames_.at(link);
+  const LinkFrame& f = impl_->link_frames_.at(link);
   const SimTK::SpatialVec a =
-      matter_.calcBiasForFrameJacobian(state_, f.body, f.X_BL * to_vec3(point));
+      impl_->matter_.calcBiasForFrameJacobian(impl_->state_, f.body, f.X_BL * to_vec3(point));
   Eigen::Matrix<double, 6, 1> out;
   out << to_eigen(a[1]), to_eigen(a[0]);
   return out;
@@ -762,21 +849,21 @@ Eigen::Matrix<double, 6, 1> SimbodyRobot::frame_bias_acceleration(
 
 Eigen::Matrix<double, 6, 1> SimbodyRobot::frame_velocity(int link,
                                                          const Eigen::Vector3d& point) const {
-  const LinkFrame& f = link_frames_.at(link);
-  const SimTK::MobilizedBody& mob = matter_.getMobilizedBody(f.body);
-  const SimTK::SpatialVec& V = mob.getBodyVelocity(state_);
-  const SimTK::Vec3 r = mob.getBodyRotation(state_) * (f.X_BL * to_vec3(point));
+  const LinkFrame& f = impl_->link_frames_.at(link);
+  const SimTK::MobilizedBody& mob = impl_->matter_.getMobilizedBody(f.body);
+  const SimTK::SpatialVec& V = mob.getBodyVelocity(impl_->state_);
+  const SimTK::Vec3 r = mob.getBodyRotation(impl_->state_) * (f.X_BL * to_vec3(point));
   Eigen::Matrix<double, 6, 1> out;
   out << to_eigen(V[1] + V[0] % r), to_eigen(V[0]);
   return out;
 }
 
 Eigen::Vector3d SimbodyRobot::center_of_mass() const {
-  return to_eigen(matter_.calcSystemMassCenterLocationInGround(state_));
+  return to_eigen(impl_->matter_.calcSystemMassCenterLocationInGround(impl_->state_));
 }
 
 Eigen::Vector3d SimbodyRobot::center_of_mass_velocity() const {
-  return to_eigen(matter_.calcSystemMassCenterVelocityInGround(state_));
+  return to_eigen(impl_->matter_.calcSystemMassCenterVelocityInGround(impl_->state_));
 }
 
 void SimbodyRobot::com_jacobian(Eigen::Ref<Eigen::MatrixXd> J) const {
@@ -786,22 +873,26 @@ void SimbodyRobot::com_jacobian(Eigen::Ref<Eigen::MatrixXd> J) const {
                                 std::to_string(J.rows()) + "x" + std::to_string(J.cols()) +
                                 ", expected 3x" + std::to_string(nv));
   }
-  matter_.calcStationJacobian(state_, mass_bodies_, mass_centers_, Jcom_tree_);
+  impl_->matter_.calcStationJacobian(impl_->state_, impl_->mass_bodies_, impl_->mass_centers_,
+                                     impl_->Jcom_tree_);
   J.setZero();
-  for (std::size_t k = 0; k < mass_bodies_.size(); ++k) {
-    const double w = body_masses_[k] / total_mass_;
+  for (std::size_t k = 0; k < impl_->mass_bodies_.size(); ++k) {
+    const double w = impl_->body_masses_[k] / total_mass_;
     const int row = 3 * static_cast<int>(k);
-    for (const Coupling& c : couplings_) {
-      for (int r = 0; r < 3; ++r) J(r, c.wire) += w * c.coefficient * Jcom_tree_(row + r, c.tree_u);
+    for (const Coupling& c : impl_->couplings_) {
+      for (int r = 0; r < 3; ++r)
+        J(r, c.wire) += w * c.coefficient * impl_->Jcom_tree_(row + r, c.tree_u);
     }
   }
 }
 
-double SimbodyRobot::kinetic_energy() const { return matter_.calcKineticEnergy(state_); }
+double SimbodyRobot::kinetic_energy() const {
+  return impl_->matter_.calcKineticEnergy(impl_->state_);
+}
 
 double SimbodyRobot::potential_energy() const {
-  system_.realize(state_, SimTK::Stage::Dynamics);
-  return system_.calcPotentialEnergy(state_);
+  impl_->system_.realize(impl_->state_, SimTK::Stage::Dynamics);
+  return impl_->system_.calcPotentialEnergy(impl_->state_);
 }
 
 }  // namespace mindstep::dynamics

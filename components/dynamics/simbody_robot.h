@@ -3,6 +3,11 @@
 // the dynamics queries a whole-body controller needs (mass matrix, bias forces, Jacobians, CoM),
 // in the wire convention of FloatingBaseState. Used by the plant (which adds contact forces) and by
 // the controller (queries only). Knows nothing of DDS or of the scene.
+//
+// This header does not include Simbody (~5 s of parsing per translation unit): the Simbody objects
+// live in a private implementation, and the SimTK types of the plant's part of the interface are
+// only declared. Code that works with them (the plant, tests of the Simbody model) includes
+// dynamics/simbody_robot_internals.h, which brings Simbody and LinkFrame.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -15,11 +20,21 @@
 #include <vector>
 
 #include "dynamics/floating_base_state.h"
-#include "dynamics/joint_forces.h"
-#include "dynamics/simbody.h"
 #include "robot/robot_model.h"
 
+namespace SimTK {  // dynamics/simbody.h; declared only, for the Simbody access below
+class State;
+class MultibodySystem;
+class SimbodyMatterSubsystem;
+class GeneralForceSubsystem;
+class QIndex;
+class UIndex;
+}  // namespace SimTK
+
 namespace mindstep::dynamics {
+
+struct LinkFrame;               // dynamics/simbody_robot_internals.h
+struct JointPassiveParameters;  // dynamics/joint_forces.h
 
 /// How URDF <mimic> joints are modelled.
 enum class MimicMode {
@@ -61,12 +76,6 @@ struct SimbodyRobotOptions {
   double massless_link_mass = 0.0;
 };
 
-/// Where a URDF link sits in the Simbody model (fixed links are merged into their parent's body).
-struct LinkFrame {
-  SimTK::MobilizedBodyIndex body;  ///< Simbody body carrying the link.
-  SimTK::Transform X_BL;           ///< Link frame in the body frame.
-};
-
 /// A Simbody model of the robot plus one working State (the "data" of the model/data split).
 /// Queries read the current state; set_state() changes it. Not thread-safe; not copyable.
 ///
@@ -103,7 +112,8 @@ class SimbodyRobot {
   double total_mass() const { return total_mass_; }
   /// Index of a URDF link for the link queries; throws std::out_of_range naming it.
   int link_index(std::string_view link) const;
-  const LinkFrame& link_frame(int link) const { return link_frames_.at(link); }
+  /// Where the link sits in the Simbody model (LinkFrame: dynamics/simbody_robot_internals.h).
+  const LinkFrame& link_frame(int link) const;
   const std::vector<std::string>& link_names() const { return link_names_; }
 
   // ---- state ----
@@ -111,7 +121,7 @@ class SimbodyRobot {
   /// The quaternion is normalised. Throws std::invalid_argument on size mismatch.
   void set_state(const FloatingBaseState& state);
   /// Reads the working state in the wire convention (resizes `out` only when needed).
-  void get_state(FloatingBaseState& out) const { from_simbody(state_, out); }
+  void get_state(FloatingBaseState& out) const;
   /// Writes a wire state into a Simbody state of this system (q and u only; mimic coordinates
   /// follow their masters). Does not realize.
   void to_simbody(const FloatingBaseState& in, SimTK::State& s) const;
@@ -166,32 +176,22 @@ class SimbodyRobot {
   /// Gravitational potential energy (zero at z = 0) plus the joint stops' spring energy, J.
   double potential_energy() const;
 
-  // ---- Simbody access (for the plant and for tests) ----
-  const SimTK::MultibodySystem& system() const { return system_; }
-  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
-  const SimTK::State& state() const { return state_; }
-  SimTK::State& upd_state() { return state_; }
+  // ---- Simbody access (for the plant and for tests; dynamics/simbody_robot_internals.h) ----
+  const SimTK::MultibodySystem& system() const;
+  const SimTK::SimbodyMatterSubsystem& matter() const;
+  const SimTK::State& state() const;
+  SimTK::State& upd_state();
   /// Simbody index of the generalized speed of actuated joint j.
-  SimTK::UIndex joint_u_index(int j) const { return joint_u_[j]; }
+  SimTK::UIndex joint_u_index(int j) const;
   /// Simbody index of the coordinate of actuated joint j.
-  SimTK::QIndex joint_q_index(int j) const { return joint_q_[j]; }
+  SimTK::QIndex joint_q_index(int j) const;
   /// Passive joint parameters actually used (stiffness after the per-joint stability cap).
   const std::vector<JointPassiveParameters>& passive_joints() const;
   /// true when the model has constraints (coupled mimic joints) and states need projection.
   bool has_constraints() const { return has_constraints_; }
 
  private:
-  struct Coupling {  // u_tree[tree_u] += coefficient * nu[wire]
-    int tree_u;
-    int wire;
-    double coefficient;
-  };
-  struct MimicCoordinate {
-    SimTK::QIndex q;
-    int master;  // actuated index
-    double multiplier, offset;
-  };
-
+  struct Impl;       // the Simbody system, its working state and workspaces (simbody_robot.cc)
   struct BodyGroup;  // links welded together into one Simbody body (simbody_robot.cc)
   using ChildJoints = std::unordered_map<std::string, std::vector<const robot::JointInfo*>>;
   using LinkPlacement = std::pair<int, Eigen::Isometry3d>;  // body group, link frame in its body
@@ -204,13 +204,13 @@ class SimbodyRobot {
   // A substitute mass (SimbodyRobotOptions::massless_link_mass) for each massless body with
   // nothing massive below it; throws when there is none.
   void give_massless_bodies_mass(std::vector<BodyGroup>& groups) const;
-  // The Simbody bodies and mobilizers (a free base, pins and sliders) and link_frames_.
+  // The Simbody bodies and mobilizers (a free base, pins and sliders) and the link frames.
   void add_bodies(std::vector<BodyGroup>& groups, const std::vector<LinkPlacement>& link_group);
   // A CoordinateCoupler per coupled mimic joint.
   void add_mimic_constraints(const std::vector<BodyGroup>& groups);
   // Gravity, the joint torques, the passive joint forces (parameters set later) and the caller's.
   void add_forces(const ForceInstaller& install_forces);
-  // The Simbody q and u indices of the base and of each joint, couplings_ and effort_limits_
+  // The Simbody q and u indices of the base and of each joint, the couplings and effort_limits_
   // (the system realized to Model).
   void map_indices(const std::vector<BodyGroup>& groups,
                    const std::unordered_map<std::string, int>& actuated);
@@ -221,50 +221,17 @@ class SimbodyRobot {
   JointPassiveParameters passive_parameters(const robot::JointInfo& joint, int j,
                                             double inv_inertia) const;
   void size_workspaces(const std::vector<BodyGroup>& groups);
-  void map_to_wire(const SimTK::Vector& tree, Eigen::Ref<Eigen::VectorXd> wire) const;
-  void update_gravity_body_forces() const;
-  // residual_ = M_tree udot_tree_ + C - gravity (tree, ignoring constraints).
-  void inverse_dynamics_tree() const;
 
   robot::RobotModel model_;
   SimbodyRobotOptions options_;
-  SimTK::MultibodySystem system_;
-  SimTK::SimbodyMatterSubsystem matter_;
-  SimTK::GeneralForceSubsystem forces_;
-  SimTK::Force::DiscreteForces torques_;
-  JointForcesImpl* joint_forces_ = nullptr;  // owned by the force subsystem
-  SimTK::MobilizedBodyIndex base_body_;
-  SimTK::State state_;
+  std::unique_ptr<Impl> impl_;  // one pointer hop for the queries; never null
 
   std::vector<std::string> joint_names_;
   std::vector<std::string> link_names_;
   std::unordered_map<std::string, int> link_lookup_;
-  std::vector<LinkFrame> link_frames_;
-  std::vector<SimTK::MobilizedBodyIndex> joint_body_;  // mobilizer of actuated joint j
-  std::vector<SimTK::QIndex> joint_q_;
-  std::vector<SimTK::UIndex> joint_u_;
-  std::vector<MimicCoordinate> mimic_q_;
-  std::vector<Coupling> couplings_;
-  SimTK::QIndex base_q_;
-  SimTK::UIndex base_u_;
   Eigen::VectorXd effort_limits_;
   double total_mass_ = 0.0;
   bool has_constraints_ = false;
-  int nu_tree_ = 0;
-
-  // Workspaces (sized once).
-  mutable SimTK::Matrix M_tree_;
-  mutable SimTK::Matrix J_tree_;
-  mutable SimTK::Matrix Jcom_tree_;
-  mutable SimTK::Vector residual_;
-  mutable SimTK::Vector udot_tree_;
-  mutable SimTK::Vector mobility_torques_;
-  SimTK::Vector empty_;  // "no applied mobility forces"
-  mutable SimTK::Vector_<SimTK::SpatialVec> gravity_body_forces_;
-  mutable SimTK::Vector row_tree_;  // frame_jacobian_row, tree order
-  SimTK::Array_<SimTK::MobilizedBodyIndex> mass_bodies_;
-  SimTK::Array_<SimTK::Vec3> mass_centers_;
-  std::vector<double> body_masses_;  // per entry of mass_bodies_
 };
 
 }  // namespace mindstep::dynamics

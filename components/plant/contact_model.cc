@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "dynamics/simbody_robot.h"
+#include "dynamics/simbody_robot_internals.h"
 #include "robot/collision_geometry.h"
 
 namespace mindstep::plant {

@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/simbody.h"
-#include "dynamics/simbody_robot.h"
+#include "dynamics/simbody_robot_internals.h"
 
 namespace mindstep::plant {
 

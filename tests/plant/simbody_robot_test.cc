@@ -1,8 +1,6 @@
 // The Simbody model builder against an independent Newton–Euler implementation, finite
 // differences and physical invariants; and its errors for unsupported or broken models.
 
-#include "dynamics/simbody_robot.h"
-
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -14,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/simbody_robot_internals.h"
 #include "plant_fixtures.h"
 #include "reference_dynamics.h"
 #include "support/shared_data.h"
