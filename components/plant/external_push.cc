@@ -1,9 +1,9 @@
-#include "plant/external_push.h"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "plant/external_push_force.h"
 
 namespace mindstep::plant {
 

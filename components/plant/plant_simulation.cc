@@ -5,7 +5,19 @@
 #include <limits>
 #include <stdexcept>
 
+#include "dynamics/simbody_robot_internals.h"
+#include "plant/contact_model.h"
+#include "plant/external_push_force.h"
+
 namespace mindstep::plant {
+
+// Sized once (constructor); the 1-kHz step reuses them.
+struct PlantSimulation::StepVectors {
+  SimTK::Vector udot;
+  SimTK::Vector qdot;
+  SimTK::Vector q_prev;  // state before the step, for roll_back()
+  SimTK::Vector u_prev;
+};
 
 const char* to_string(StepStatus status) {
   switch (status) {
@@ -23,7 +35,7 @@ const char* to_string(StepStatus status) {
 
 PlantSimulation::PlantSimulation(const robot::RobotModel& robot, const robot::Scene& scene,
                                  const PlantConfig& config)
-    : config_(config), scene_(scene) {
+    : config_(config), scene_(scene), vectors_(std::make_unique<StepVectors>()) {
   if (!(config_.time_step > 0.0) || !(config_.time_step <= 0.01)) {
     throw std::invalid_argument("PlantConfig.time_step: " + std::to_string(config_.time_step) +
                                 " s (expected 0 < h <= 0.01)");
@@ -115,10 +127,10 @@ PlantSimulation::PlantSimulation(const robot::RobotModel& robot, const robot::Sc
   }
   const int nu = rb.state().getNU();
   const int nq = rb.state().getNQ();
-  udot_.resize(nu);
-  qdot_.resize(nq);
-  q_prev_.resize(nq);
-  u_prev_.resize(nu);
+  vectors_->udot.resize(nu);
+  vectors_->qdot.resize(nq);
+  vectors_->q_prev.resize(nq);
+  vectors_->u_prev.resize(nu);
   reset();
 }
 
@@ -176,10 +188,11 @@ StepStatus PlantSimulation::step(const Eigen::VectorXd& tau) {
   const SimTK::MultibodySystem& system = robot_->system();
   const SimTK::SimbodyMatterSubsystem& matter = robot_->matter();
   SimTK::State& s = robot_->upd_state();
+  StepVectors& v = *vectors_;
   const double h = config_.time_step;
 
-  q_prev_ = s.getQ();
-  u_prev_ = s.getU();
+  v.q_prev = s.getQ();
+  v.u_prev = s.getU();
   robot_->apply_joint_torques(s, held_torque_);
   try {
     system.realize(s, SimTK::Stage::Acceleration);
@@ -187,18 +200,18 @@ StepStatus PlantSimulation::step(const Eigen::VectorXd& tau) {
     // Simbody refuses non-finite inertias; the state was already finite, so this is divergence.
     return roll_back();
   }
-  udot_ = s.getUDot();
+  v.udot = s.getUDot();
   contact_->advance_anchors(s);
 
   // u1 = u0 + h udot(q0, u0); q1 = q0 + h N(q0) u1 (N needs only the still-valid Position stage).
   {
     SimTK::Vector& u = s.updU();
-    for (int i = 0; i < u.size(); ++i) u[i] += h * udot_[i];
+    for (int i = 0; i < u.size(); ++i) u[i] += h * v.udot[i];
   }
-  matter.multiplyByN(s, false, s.getU(), qdot_);
+  matter.multiplyByN(s, false, s.getU(), v.qdot);
   {
     SimTK::Vector& q = s.updQ();
-    for (int i = 0; i < q.size(); ++i) q[i] += h * qdot_[i];
+    for (int i = 0; i < q.size(); ++i) q[i] += h * v.qdot[i];
   }
   s.setTime(static_cast<double>(state_.step + 1) * h);
   bool finite = true;
@@ -230,8 +243,8 @@ StepStatus PlantSimulation::step(const Eigen::VectorXd& tau) {
 
 StepStatus PlantSimulation::roll_back() {
   SimTK::State& s = robot_->upd_state();
-  s.updQ() = q_prev_;
-  s.updU() = u_prev_;
+  s.updQ() = vectors_->q_prev;
+  s.updU() = vectors_->u_prev;
   s.setTime(static_cast<double>(state_.step) * config_.time_step);
   contact_->clear_anchors(s);
   robot_->system().realize(s, SimTK::Stage::Velocity);

@@ -10,12 +10,16 @@
 
 #include "dynamics/floating_base_state.h"
 #include "dynamics/simbody_robot.h"
-#include "plant/contact_model.h"
+#include "plant/contact_config.h"
 #include "plant/external_push.h"
 #include "robot/robot_model.h"
 #include "robot/scene.h"
 
 namespace mindstep::plant {
+
+class ContactModel;       // plant/contact_model.h
+struct ContactResult;     // plant/contact_model.h
+class ExternalPushForce;  // plant/external_push_force.h
 
 /// Plant configuration (plain data; the lead maps YAML onto it). Validated at construction.
 struct PlantConfig {
@@ -90,6 +94,8 @@ class PlantSimulation {
   ~PlantSimulation();
   PlantSimulation(const PlantSimulation&) = delete;
   PlantSimulation& operator=(const PlantSimulation&) = delete;
+  // This header does not include Simbody: ContactModel, ContactResult and ExternalPushForce are
+  // declared only (plant/contact_model.h and plant/external_push_force.h define them).
 
   /// Back to the initial state of the scene (time 0, zero velocity, zero torque held).
   void reset();
@@ -116,6 +122,8 @@ class PlantSimulation {
   const dynamics::FloatingBaseState& initial_state() const { return initial_; }
 
  private:
+  struct StepVectors;  // the integrator's Simbody vectors (plant_simulation.cc)
+
   void publish();
   StepStatus roll_back();  // restores the state before the failed step
 
@@ -127,10 +135,7 @@ class PlantSimulation {
   dynamics::FloatingBaseState initial_;
   PlantState state_;
   Eigen::VectorXd held_torque_;
-  SimTK::Vector udot_;
-  SimTK::Vector qdot_;
-  SimTK::Vector q_prev_;
-  SimTK::Vector u_prev_;
+  std::unique_ptr<StepVectors> vectors_;  // never null
 };
 
 }  // namespace mindstep::plant

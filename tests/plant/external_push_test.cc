@@ -3,8 +3,6 @@
 // F·T (linear) and the sum of r_p × F·h over the pushed steps (angular); nothing outside the
 // window; the window's rounding to whole steps; schedule validation.
 
-#include "plant/external_push.h"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -13,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant/external_push_force.h"
 #include "plant/plant_simulation.h"
 #include "plant_fixtures.h"
 
