@@ -3,6 +3,7 @@
 add_library(mindstep_eeg
   montage.cc
   eeg_limits.cc
+  number_text.cc
   eeg_file_reader.cc
   intent.cc
   synthetic_eeg.cc

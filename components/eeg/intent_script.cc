@@ -7,16 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eeg/number_text.h"
+
 namespace mindstep::eeg {
-namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 IntentScript::IntentScript(std::vector<Segment> segments, std::optional<double> end_s)
     : segments_(std::move(segments)), end_s_(end_s) {
@@ -25,18 +18,18 @@ IntentScript::IntentScript(std::vector<Segment> segments, std::optional<double> 
     const double t = segments_[i].start_s;
     if (!std::isfinite(t) || t < 0) {
       throw std::invalid_argument("IntentScript: segment " + std::to_string(i) + " starts at " +
-                                  num(t) + " s (expected a finite time >= 0)");
+                                  number_text(t) + " s (expected a finite time >= 0)");
     }
     if (i > 0 && t <= segments_[i - 1].start_s) {
       throw std::invalid_argument("IntentScript: segment " + std::to_string(i) + " starts at " +
-                                  num(t) + " s, not after the previous one (" +
-                                  num(segments_[i - 1].start_s) + " s)");
+                                  number_text(t) + " s, not after the previous one (" +
+                                  number_text(segments_[i - 1].start_s) + " s)");
     }
   }
   if (end_s_ && !(std::isfinite(*end_s_) && *end_s_ > segments_.back().start_s)) {
-    throw std::invalid_argument("IntentScript: end at " + num(*end_s_) +
+    throw std::invalid_argument("IntentScript: end at " + number_text(*end_s_) +
                                 " s is not after the last segment (" +
-                                num(segments_.back().start_s) + " s)");
+                                number_text(segments_.back().start_s) + " s)");
   }
 }
 
@@ -70,7 +63,8 @@ IntentScript IntentScript::parse(std::string_view text, const std::string& sourc
     if (words >> extra) fail("unexpected token '" + extra + "' (expected '<time> <intent>')");
     const double previous = segments.empty() ? -1.0 : segments.back().start_s;
     if (t <= previous) {
-      fail("time " + time_token + " s is not after the previous line's " + num(previous) + " s");
+      fail("time " + time_token + " s is not after the previous line's " + number_text(previous) +
+           " s");
     }
     std::string lower = intent_token;
     std::transform(lower.begin(), lower.end(), lower.begin(),

@@ -3,21 +3,15 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "eeg/eeg_limits.h"
+#include "eeg/number_text.h"
 
 namespace mindstep::eeg {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 [[noreturn]] void bad(const std::string& field, const std::string& value,
                       const std::string& expected) {
@@ -26,16 +20,17 @@ std::string num(double v) {
 }
 
 void require_finite_nonnegative(const std::string& field, double v) {
-  if (!std::isfinite(v) || v < 0) bad(field, num(v), "a finite value >= 0");
+  if (!std::isfinite(v) || v < 0) bad(field, number_text(v), "a finite value >= 0");
 }
 
 void require_positive(const std::string& field, double v) {
-  if (!std::isfinite(v) || v <= 0) bad(field, num(v), "a finite value > 0");
+  if (!std::isfinite(v) || v <= 0) bad(field, number_text(v), "a finite value > 0");
 }
 
 void require_below_nyquist(const std::string& field, double hz, double fs) {
   require_positive(field, hz);
-  if (hz >= 0.45 * fs) bad(field, num(hz) + " Hz", "< 0.45 x sample_rate_hz = " + num(0.45 * fs));
+  if (hz >= 0.45 * fs)
+    bad(field, number_text(hz) + " Hz", "< 0.45 x sample_rate_hz = " + number_text(0.45 * fs));
 }
 
 // Second-order Butterworth sections (bilinear transform, RBJ audio-EQ formulas).
@@ -65,8 +60,9 @@ Eigen::Vector3d electrode(const char* label) { return *position_10_10(label); }
 void SyntheticEegConfig::validate() const {
   // The generator's set-up loops over ~13 s of samples: at 1e12 Hz that never ended.
   if (!(sample_rate_hz >= kMinSampleRateHz && sample_rate_hz <= kMaxSampleRateHz)) {
-    bad("sample_rate_hz", num(sample_rate_hz) + " Hz",
-        "an EEG sample rate in " + num(kMinSampleRateHz) + " .. " + num(kMaxSampleRateHz) + " Hz");
+    bad("sample_rate_hz", number_text(sample_rate_hz) + " Hz",
+        "an EEG sample rate in " + number_text(kMinSampleRateHz) + " .. " +
+            number_text(kMaxSampleRateHz) + " Hz");
   }
   if (labels.empty()) bad("labels", "[]", "at least one 10-10 electrode label");
   if (labels.size() > kMaxChannels) {
@@ -88,10 +84,11 @@ void SyntheticEegConfig::validate() const {
   require_finite_nonnegative("beta_uV", beta_uV);
   require_positive("rhythm_bandwidth_hz", rhythm_bandwidth_hz);
   if (rhythm_bandwidth_hz > 0.1 * sample_rate_hz) {
-    bad("rhythm_bandwidth_hz", num(rhythm_bandwidth_hz), "<= 0.1 x sample_rate_hz");
+    bad("rhythm_bandwidth_hz", number_text(rhythm_bandwidth_hz), "<= 0.1 x sample_rate_hz");
   }
   require_positive("rhythm_spread_rad", rhythm_spread_rad);
-  if (!(erd_depth >= 0 && erd_depth <= 1)) bad("erd_depth", num(erd_depth), "a fraction in [0, 1]");
+  if (!(erd_depth >= 0 && erd_depth <= 1))
+    bad("erd_depth", number_text(erd_depth), "a fraction in [0, 1]");
   require_finite_nonnegative("ers_fraction", ers_fraction);
   require_positive("erd_time_constant_s", erd_time_constant_s);
   require_finite_nonnegative("sensor_noise_uV", sensor_noise_uV);
@@ -102,7 +99,7 @@ void SyntheticEegConfig::validate() const {
   require_finite_nonnegative("emg_uV", emg_uV);
   require_positive("emg_burst_duration_s", emg_burst_duration_s);
   if (emg_burst_rate_per_min > 0 && sample_rate_hz < 250) {
-    bad("sample_rate_hz", num(sample_rate_hz),
+    bad("sample_rate_hz", number_text(sample_rate_hz),
         ">= 250 Hz when emg_burst_rate_per_min > 0 (EMG spans 20-100 Hz)");
   }
   require_finite_nonnegative("line_noise_uV", line_noise_uV);

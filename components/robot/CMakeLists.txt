@@ -5,6 +5,7 @@ add_library(mindstep_robot STATIC
   contact_surface.cc
   resource_path.cc
   urdf_validation.cc
+  xml_line.cc xml_line.h
   robot_model.cc
   kinematics.cc
   collision_geometry.cc

@@ -13,6 +13,7 @@
 
 #include "common/config.h"
 #include "robot/urdf_validation.h"
+#include "robot/xml_line.h"
 
 namespace mindstep::robot {
 
@@ -27,10 +28,6 @@ std::string read_text(const std::filesystem::path& file, const std::string& what
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-std::string line_of(const tinyxml2::XMLElement* e) {
-  return "line " + std::to_string(e->GetLineNum());
 }
 
 // urdfdom keeps joints in a name-sorted map, so the document order (= the wire order of q) and a

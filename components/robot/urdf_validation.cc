@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "robot/resource_path.h"
+#include "robot/xml_line.h"
 
 namespace mindstep::robot {
 namespace {
@@ -31,8 +32,6 @@ struct Problems {
     list.push_back(where + ": " + what);
   }
 };
-
-std::string line_of(const XMLElement* e) { return "line " + std::to_string(e->GetLineNum()); }
 
 std::string fmt(double v) {
   std::ostringstream s;
