@@ -22,6 +22,17 @@ add_library(mindstep_decoder
   covariance_dataset.cc
   trainer.cc
   evaluation.cc
+  spd_math.cc
+  l2_logistic.cc
+  trial_classifier.cc
+  tangent_space_lr.cc
+  csp_lda.cc
+  mdm.cc
+  spectral_lr.cc
+  model_selection.cc
+  trial_epochs.cc
+  decoder_registry.cc
+  moabb_evaluation.cc
 )
 mindstep_expose_headers(mindstep_decoder decoder)
 target_link_libraries(mindstep_decoder

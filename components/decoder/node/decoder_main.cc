@@ -16,6 +16,7 @@
 #include "common/clock.h"
 #include "decoder/decoder_model.h"
 #include "decoder/evaluation.h"
+#include "decoder/moabb_evaluation.h"
 #include "decoder/node/decoder_config.h"
 #include "decoder/online_decoder.h"
 #include "decoder/trainer.h"
@@ -418,6 +419,36 @@ int evaluate_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::strin
   return 0;
 }
 
+// `evaluate --protocol moabb`: every listed decoder on the same epochs and folds; the figure that
+// counts is the AUC (mean over the test folds of the AUC within each fold, as MOABB scores).
+int evaluate_moabb_files(const std::vector<std::string>& inputs, std::size_t folds,
+                         std::uint64_t seed, const std::vector<std::string>& decoders) {
+  const auto recs = read_all(inputs);
+  decoder::MoabbConfig mc;
+  mc.folds = folds;
+  mc.seed = seed;
+  if (!decoders.empty()) mc.decoders = decoders;
+  decoder::StopCheck stop;
+  stop.requested = &runtime::Shutdown::requested;
+  const auto r = decoder::evaluate_moabb(recs, mc, stop);
+  std::printf(
+      "MOABB within-session: %zu-fold stratified shuffled CV (seed %llu) over %zu trials (%zu +, "
+      "%zu -) of %zu recording(s); epochs [%g, %g] s after the cue, %g-%g Hz\n",
+      folds, static_cast<unsigned long long>(seed), r.trials, r.plus, r.minus, recs.size(),
+      mc.epochs.start_s, mc.epochs.start_s + mc.epochs.length_s,
+      mc.epochs.preprocessing.band.low_hz, mc.epochs.preprocessing.band.high_hz);
+  if (r.dropped > 0) {
+    std::printf("warning: %zu of %zu cues dropped (epoch past the end of the recording)\n",
+                r.dropped, r.cues);
+  }
+  std::printf("decoder          AUC    accuracy  seconds   (AUC = mean of the per-fold ROC AUC)\n");
+  for (const auto& d : r.decoders) {
+    std::printf("%-15s  %.3f  %.3f     %6.2f\n", d.decoder.c_str(), d.figures.auc,
+                d.figures.accuracy, d.seconds);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -426,6 +457,8 @@ int main(int argc, char** argv) {
     std::string output;
     std::size_t folds = 5;
     std::uint64_t seed = 1;
+    std::string protocol = "paper";
+    std::vector<std::string> decoders;
     CLI::App* train = nullptr;
     CLI::App* evaluate = nullptr;
   };
@@ -451,6 +484,16 @@ int main(int argc, char** argv) {
         off->evaluate->add_option("--folds", off->folds, "number of folds")
             ->check(CLI::Range(2, 100));
         off->evaluate->add_option("--seed", off->seed, "seed of the fold assignment");
+        off->evaluate
+            ->add_option("--protocol", off->protocol,
+                         "paper: the eq. 4 trainer on its own settings (three trial scores); "
+                         "moabb: every --decoders entry on fixed epochs, one AUC each")
+            ->check(CLI::IsMember({"paper", "moabb"}));
+        off->evaluate
+            ->add_option("--decoders", off->decoders,
+                         "with --protocol moabb: paper-literal, paper-trace, paper-whitened, "
+                         "paper-tangent, ts-lr, csp-lda, mdm, selected")
+            ->delimiter(',');
       },
       [off](runtime::ComponentContext& ctx) {
         auto cfg = decoder::read_decoder_config(
@@ -458,6 +501,9 @@ int main(int argc, char** argv) {
         ctx.config.finish();
         cfg.trainer.stop.requested = &runtime::Shutdown::requested;
         if (*off->train) return train_files(cfg, off->inputs, off->output);
+        if (*off->evaluate && off->protocol == "moabb") {
+          return evaluate_moabb_files(off->inputs, off->folds, off->seed, off->decoders);
+        }
         if (*off->evaluate) return evaluate_files(cfg, off->inputs, off->folds, off->seed);
         DecoderNode node(ctx, std::move(cfg));
         return node.run();

@@ -1,0 +1,31 @@
+#include "decoder/moabb_evaluation.h"
+
+#include <chrono>
+
+#include "decoder/decoder_registry.h"
+
+namespace mindstep::decoder {
+
+MoabbResult evaluate_moabb(const std::vector<eeg::Recording>& recordings, const MoabbConfig& config,
+                           const StopCheck& stop) {
+  std::vector<std::unique_ptr<TrialClassifier>> models;
+  for (const auto& name : config.decoders) models.push_back(make_trial_classifier(name));
+  const EpochSet set = epoch_covariances(recordings, config.epochs, stop);
+  MoabbResult out;
+  out.trials = set.trials.size();
+  for (const int l : set.trials.labels) (l > 0 ? out.plus : out.minus) += 1;
+  out.cues = set.cues;
+  out.dropped = set.dropped;
+  for (std::size_t d = 0; d < models.size(); ++d) {
+    stop.poll("cross-validating the decoders");
+    const auto t0 = std::chrono::steady_clock::now();
+    MoabbDecoderResult r;
+    r.decoder = config.decoders[d];
+    r.figures = cross_validate_trials(*models[d], set.trials, config.folds, config.seed);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.decoders.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace mindstep::decoder

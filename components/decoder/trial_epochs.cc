@@ -1,0 +1,54 @@
+#include "decoder/trial_epochs.h"
+
+#include <stdexcept>
+
+#include "decoder/covariance_dataset.h"
+#include "decoder/symmetric_features.h"
+#include "decoder/trainer.h"
+
+namespace mindstep::decoder {
+
+PreprocessingConfig EpochConfig::moabb_preprocessing() {
+  PreprocessingConfig p;
+  p.band.low_hz = 8.0;
+  p.band.high_hz = 32.0;
+  p.spatial.laplacian = false;
+  p.spatial.common_average = false;
+  return p;
+}
+
+EpochSet epoch_covariances(const std::vector<eeg::Recording>& recordings, const EpochConfig& config,
+                           const StopCheck& stop) {
+  if (!(config.length_s > 0)) throw std::invalid_argument("epochs: length_s must be > 0");
+  TrainerConfig tc;
+  tc.channels = config.channels;
+  tc.preprocessing = config.preprocessing;
+  const auto channels = training_channels(recordings, tc);
+  std::vector<PreprocessedSignal> signals;
+  std::vector<CalibrationTrial> cues;
+  for (std::size_t i = 0; i < recordings.size(); ++i) {
+    signals.push_back(preprocess_recording(config.preprocessing, channels, recordings[i], stop));
+    const auto t = calibration_trials(recordings[i], config.labels, i);
+    cues.insert(cues.end(), t.begin(), t.end());
+  }
+  DatasetConfig dc;
+  dc.epoch_start_s = config.start_s;
+  dc.epoch_length_s = config.length_s;
+  dc.sample_stride = 1u << 20;  // only the epoch covariances are used: one C_t row per trial
+  const CovarianceDataset ds = build_dataset(signals, cues, channels, dc, stop);
+  EpochSet out;
+  out.channels = channels;
+  out.cues = cues.size();
+  out.dropped = cues.size() - ds.trials.size();
+  const std::size_t n = channels.size();
+  Eigen::Index steps = 0;
+  for (std::size_t i = 0; i < ds.trials.size(); ++i) {
+    out.trials.covs.push_back(from_svec(ds.trial_epoch_cov.row(static_cast<Eigen::Index>(i)), n));
+    out.trials.labels.push_back(ds.trials[i].trial.label);
+    steps = std::max(steps, ds.trials[i].end_step - ds.trials[i].first_step);
+  }
+  out.trials.n_samples = static_cast<double>(steps);
+  return out;
+}
+
+}  // namespace mindstep::decoder
