@@ -18,6 +18,8 @@ mindstep_add_test(decoder_unit_tests
     trainer_test.cc
     evaluation_test.cc
     decoder_model_test.cc
+    spd_math_test.cc
+    trial_classifier_test.cc
   LIBS mindstep_decoder
   TIMEOUT 120)
 
