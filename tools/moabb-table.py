@@ -18,6 +18,7 @@ import subprocess
 import sys
 
 RUNS = ("R04", "R08", "R12")
+EXECUTED = ("R03", "R07", "R11")
 
 
 def subjects(folder):
@@ -30,9 +31,12 @@ def subjects(folder):
                   if all(os.path.exists(os.path.join(folder, s + r + ".edf")) for r in RUNS))
 
 
-def evaluate(binary, folder, subject, seed, decoders):
+def evaluate(binary, folder, subject, seed, decoders, executed):
     cmd = [binary, "evaluate", *[os.path.join(folder, subject + r + ".edf") for r in RUNS],
            "--protocol", "moabb", "--folds", "5", "--seed", str(seed)]
+    extra = [os.path.join(folder, subject + r + ".edf") for r in EXECUTED]
+    if executed and all(os.path.exists(f) for f in extra):
+        cmd += ["--train-only", *extra]
     if decoders:
         cmd += ["--decoders", decoders]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
@@ -85,14 +89,17 @@ def main():
     ap.add_argument("--seed", type=int, default=42)
     ap.add_argument("--decoders", default="")
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--with-executed", action="store_true",
+                    help="add the executed-movement runs R03/R07/R11 to every training fold")
     a = ap.parse_args()
     subs = subjects(a.folder)
     if not subs:
         sys.exit(f"no subject with runs {', '.join(RUNS)} in {a.folder}")
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        results = dict(pool.map(lambda s: evaluate(a.binary, a.folder, s, a.seed, a.decoders), subs))
+        results = dict(pool.map(lambda s: evaluate(a.binary, a.folder, s, a.seed, a.decoders, a.with_executed), subs))
     names = list(results[subs[0]].keys())
-    print("ROC AUC, MOABB within-session 5-fold (seed %d), imagined left vs right fist" % a.seed)
+    print("ROC AUC, MOABB within-session 5-fold (seed %d), imagined left vs right fist%s" %
+          (a.seed, ", executed runs in every training fold" if a.with_executed else ""))
     print("subject  " + "  ".join(f"{n:>14}" for n in names))
     for s in subs:
         print(f"{s}     " + "  ".join(f"{results[s][n]:14.3f}" for n in names))

@@ -33,6 +33,8 @@ add_library(mindstep_decoder
   trial_epochs.cc
   decoder_registry.cc
   moabb_evaluation.cc
+  filtered_log_variance.cc
+  trial_trainer.cc
 )
 mindstep_expose_headers(mindstep_decoder decoder)
 target_link_libraries(mindstep_decoder

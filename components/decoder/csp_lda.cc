@@ -34,9 +34,10 @@ Eigen::MatrixXd csp_filters(const Eigen::MatrixXd& c_plus, const Eigen::MatrixXd
 
 }  // namespace
 
+// No shrinkage here: the online decoder computes the same log-variances from C_t of eq. 6
+// (FilteredLogVariance), where no per-trial sample count exists.
 Eigen::VectorXd CspLda::features(const Eigen::MatrixXd& cov) const {
-  const Eigen::MatrixXd c = config_.oas ? oas_shrinkage(cov, n_samples_) : cov;
-  return (filters_ * c * filters_.transpose()).diagonal().array().max(1e-300).log();
+  return (filters_ * cov * filters_.transpose()).diagonal().array().max(1e-300).log();
 }
 
 void CspLda::fit(const TrialCovariances& train) {

@@ -1,8 +1,8 @@
 #pragma once
-// CSP + LDA, the classic motor-imagery pipeline (MOABB's "CSP+LDA"): OAS shrinkage trial
-// covariances, common spatial patterns from the class means (generalised eigenvectors of
-// (C+, C+ + C-), the `filters` most discriminative), log-variance features, and a linear
-// discriminant whose pooled covariance is shrunk by OAS (8 features from some 36 trials).
+// CSP + LDA, the classic motor-imagery pipeline (MOABB's "CSP+LDA"), regularised: common
+// spatial patterns from the class means of the OAS-shrunk trial covariances (generalised
+// eigenvectors of (C+, C+ + C-), the `filters` most discriminative), log-variance features, and a
+// linear discriminant whose pooled covariance is shrunk by OAS (8 features from some 36 trials).
 
 #include <Eigen/Core>
 
@@ -12,7 +12,7 @@ namespace mindstep::decoder {
 
 struct CspLdaConfig {
   int filters = 8;
-  bool oas = true;
+  bool oas = true;  ///< shrink the trial covariances before the class means
 };
 
 class CspLda : public TrialClassifier {

@@ -11,6 +11,10 @@
 namespace mindstep::decoder {
 
 double DecoderModel::logit(const Eigen::MatrixXd& c) const {
+  if (kind == ModelKind::kCspLda) {
+    const Eigen::VectorXd v = (csp_filters * c * csp_filters.transpose()).diagonal();
+    return lda_weights.dot(v.array().max(1e-300).log().matrix()) + b;
+  }
   if (c.rows() != w.rows() || c.cols() != w.cols()) {
     throw std::invalid_argument("DecoderModel::logit: C is " + std::to_string(c.rows()) + "x" +
                                 std::to_string(c.cols()) + ", W is " + std::to_string(w.rows()) +
@@ -27,7 +31,18 @@ void DecoderModel::validate() const {
     if (!seen.insert(c).second)
       throw std::invalid_argument("model.channels: duplicate '" + c + "'");
   }
-  if (w.rows() != n || w.cols() != n) {
+  if (kind == ModelKind::kCspLda) {
+    if (csp_filters.cols() != n || csp_filters.rows() == 0 ||
+        lda_weights.size() != csp_filters.rows()) {
+      throw std::invalid_argument("model.csp: filters are " + std::to_string(csp_filters.rows()) +
+                                  "x" + std::to_string(csp_filters.cols()) + ", weights " +
+                                  std::to_string(lda_weights.size()) + ", channels " +
+                                  std::to_string(n));
+    }
+    if (!csp_filters.allFinite() || !lda_weights.allFinite() || !std::isfinite(b)) {
+      throw std::invalid_argument("model.csp/b not finite");
+    }
+  } else if (w.rows() != n || w.cols() != n) {
     throw std::invalid_argument("model.w is " + std::to_string(w.rows()) + "x" +
                                 std::to_string(w.cols()) + " but model.channels has " +
                                 std::to_string(n) + " entries");
@@ -53,6 +68,10 @@ void emit_model(YAML::Emitter& out, const DecoderModel& m) {
   const auto& p = m.preprocessing;
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << "mindstep-decoder-model-1";
+  out << YAML::Key << "kind" << YAML::Value
+      << (m.kind == ModelKind::kCspLda ? "csp-lda" : "covariance-logit");
+  out << YAML::Key << "method" << YAML::Value << m.method;
+  out << YAML::Key << "calibration_cv_auc" << YAML::Value << m.calibration_cv_auc;
   out << YAML::Key << "channels" << YAML::Value << YAML::Flow << m.channels;
   out << YAML::Key << "preprocessing" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "band" << YAML::Value << YAML::BeginMap << YAML::Key << "low_hz"
@@ -71,13 +90,26 @@ void emit_model(YAML::Emitter& out, const DecoderModel& m) {
   out << YAML::Key << "covariance_window" << YAML::Value << m.covariance_window;
   out << YAML::Key << "feature_scale" << YAML::Value << m.feature_scale;
   out << YAML::Key << "b" << YAML::Value << m.b;
-  out << YAML::Key << "w" << YAML::Value << YAML::BeginSeq;
-  for (Eigen::Index i = 0; i < m.w.rows(); ++i) {
-    out << YAML::Flow << YAML::BeginSeq;
-    for (Eigen::Index j = 0; j < m.w.cols(); ++j) out << m.w(i, j);
+  const auto rows = [&out](const Eigen::MatrixXd& a) {
+    out << YAML::BeginSeq;
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (Eigen::Index j = 0; j < a.cols(); ++j) out << a(i, j);
+      out << YAML::EndSeq;
+    }
     out << YAML::EndSeq;
+  };
+  if (m.kind == ModelKind::kCspLda) {
+    out << YAML::Key << "csp" << YAML::Value << YAML::BeginMap << YAML::Key << "filters"
+        << YAML::Value;
+    rows(m.csp_filters);
+    out << YAML::Key << "lda_weights" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (Eigen::Index i = 0; i < m.lda_weights.size(); ++i) out << m.lda_weights(i);
+    out << YAML::EndSeq << YAML::EndMap;
+  } else {
+    out << YAML::Key << "w" << YAML::Value;
+    rows(m.w);
   }
-  out << YAML::EndSeq;
   const auto& t = m.training;
   out << YAML::Key << "training" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "date" << YAML::Value << t.date;
@@ -102,14 +134,15 @@ class Reader {
     throw std::runtime_error("decoder model " + source_ + ": " + path + ": " + what);
   }
 
-  YAML::Node map(const YAML::Node& node, const std::string& path,
-                 const std::set<std::string>& keys) const {
+  YAML::Node map(const YAML::Node& node, const std::string& path, const std::set<std::string>& keys,
+                 const std::set<std::string>& optional = {}) const {
     if (!node || !node.IsMap()) fail(path, "expected a map");
     for (const auto& kv : node) {
       const auto key = kv.first.as<std::string>();
-      if (!keys.count(key)) {
+      if (!keys.count(key) && !optional.count(key)) {
         std::string allowed;
         for (const auto& k : keys) allowed += " " + k;
+        for (const auto& k : optional) allowed += " " + k;
         fail(path + "." + key, "unknown key (expected one of:" + allowed + ")");
       }
     }
@@ -132,6 +165,26 @@ class Reader {
   std::string source_;
 };
 
+// A rows x cols matrix written as one flow sequence per row.
+Eigen::MatrixXd read_rows(const Reader& r, const YAML::Node& node, const std::string& path,
+                          Eigen::Index rows, Eigen::Index cols) {
+  if (!node.IsSequence() || static_cast<Eigen::Index>(node.size()) != rows) {
+    r.fail(path,
+           "expected " + std::to_string(rows) + " rows, got " +
+               (node.IsSequence() ? std::to_string(node.size()) : std::string("no sequence")));
+  }
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const std::string p = path + "[" + std::to_string(i) + "]";
+    const auto row = r.get<std::vector<double>>(node[static_cast<std::size_t>(i)], p);
+    if (static_cast<Eigen::Index>(row.size()) != cols) {
+      r.fail(p, "expected " + std::to_string(cols) + " values, got " + std::to_string(row.size()));
+    }
+    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = row[static_cast<std::size_t>(j)];
+  }
+  return m;
+}
+
 }  // namespace
 
 std::string to_yaml(const DecoderModel& model) {
@@ -149,13 +202,26 @@ DecoderModel model_from_yaml(const std::string& text, const std::string& source)
   } catch (const YAML::Exception& e) {
     r.fail("(document)", std::string("not valid YAML: ") + e.what());
   }
+  // kind, method and calibration_cv_auc are optional so that models written before the
+  // selectable decoders still load (as covariance-logit models of the paper's trainer).
+  DecoderModel m;
+  const std::string kind =
+      root.IsMap() && root["kind"] ? r.get<std::string>(root["kind"], "kind") : "covariance-logit";
+  if (kind != "covariance-logit" && kind != "csp-lda") {
+    r.fail("kind", "expected covariance-logit or csp-lda, got '" + kind + "'");
+  }
+  m.kind = kind == "csp-lda" ? ModelKind::kCspLda : ModelKind::kCovarianceLogit;
   r.map(root, "(root)",
-        {"format", "channels", "preprocessing", "covariance_window", "feature_scale", "b", "w",
-         "training"});
+        {"format", "channels", "preprocessing", "covariance_window", "feature_scale", "b",
+         m.kind == ModelKind::kCspLda ? "csp" : "w", "training"},
+        {"kind", "method", "calibration_cv_auc"});
   if (r.get<std::string>(root["format"], "format") != "mindstep-decoder-model-1") {
     r.fail("format", "expected 'mindstep-decoder-model-1'");
   }
-  DecoderModel m;
+  if (root["method"]) m.method = r.get<std::string>(root["method"], "method");
+  if (root["calibration_cv_auc"]) {
+    m.calibration_cv_auc = r.get<double>(root["calibration_cv_auc"], "calibration_cv_auc");
+  }
   m.channels = r.get<std::vector<std::string>>(root["channels"], "channels");
   const auto pre = r.map(root["preprocessing"], "preprocessing",
                          {"band", "output_rate_hz", "resampler", "spatial"});
@@ -185,20 +251,15 @@ DecoderModel model_from_yaml(const std::string& text, const std::string& source)
   m.feature_scale = r.get<double>(root["feature_scale"], "feature_scale");
   m.b = r.get<double>(root["b"], "b");
 
-  const auto& wn = root["w"];
   const auto n = static_cast<Eigen::Index>(m.channels.size());
-  if (!wn.IsSequence() || static_cast<Eigen::Index>(wn.size()) != n) {
-    r.fail("w", "expected " + std::to_string(n) + " rows (one per channel), got " +
-                    (wn.IsSequence() ? std::to_string(wn.size()) : std::string("no sequence")));
-  }
-  m.w.resize(n, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const std::string path = "w[" + std::to_string(i) + "]";
-    const auto row = r.get<std::vector<double>>(wn[static_cast<std::size_t>(i)], path);
-    if (static_cast<Eigen::Index>(row.size()) != n) {
-      r.fail(path, "expected " + std::to_string(n) + " values, got " + std::to_string(row.size()));
-    }
-    for (Eigen::Index j = 0; j < n; ++j) m.w(i, j) = row[static_cast<std::size_t>(j)];
+  if (m.kind == ModelKind::kCspLda) {
+    const auto csp = r.map(root["csp"], "csp", {"filters", "lda_weights"});
+    const auto w = r.get<std::vector<double>>(csp["lda_weights"], "csp.lda_weights");
+    m.lda_weights =
+        Eigen::Map<const Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(w.size()));
+    m.csp_filters = read_rows(r, csp["filters"], "csp.filters", m.lda_weights.size(), n);
+  } else {
+    m.w = read_rows(r, root["w"], "w", n, n);
   }
   const auto tr = r.map(root["training"], "training",
                         {"date", "source_files", "lambda", "n_samples", "n_plus_trials",

@@ -25,7 +25,16 @@ struct TrainingMetadata {
   std::size_t rank = 0;                   ///< rank of W
 };
 
+/// How a model turns C_t into the logit a_t.
+enum class ModelKind {
+  kCovarianceLogit,  ///< eq. 3: a_t = tr(W^T C_t) / feature_scale + b (the paper's form)
+  kCspLda,           ///< a_t = w . log(diag(F C_t F^T)) + b (CSP filters F, LDA weights w)
+};
+
 struct DecoderModel {
+  ModelKind kind = ModelKind::kCovarianceLogit;
+  /// The training method that made the model (informational: paper, paper-whitened, csp-lda...).
+  std::string method = "paper";
   std::vector<std::string> channels;  ///< canonical 10-10 labels, the row/column order of W
   PreprocessingConfig preprocessing;
   double covariance_window = 128.0;  ///< N of eq. 6, steps at preprocessing.output_rate_hz
@@ -34,9 +43,14 @@ struct DecoderModel {
   double feature_scale = 1.0;
   Eigen::MatrixXd w;  ///< symmetric, channels x channels, per unit of C/feature_scale
   double b = 0.0;
+  /// kCspLda only: filters x channels, and one LDA weight per filter.
+  Eigen::MatrixXd csp_filters;
+  Eigen::VectorXd lda_weights;
+  /// Cross-validated AUC of the method on the calibration (0 when not cross-validated).
+  double calibration_cv_auc = 0.0;
   TrainingMetadata training;
 
-  /// a_t of eq. 3 for a raw covariance C (uV^2): tr(W^T C) / feature_scale + b.
+  /// a_t for a raw covariance C (uV^2): tr(W^T C) / feature_scale + b, or the CSP + LDA form.
   double logit(const Eigen::MatrixXd& c) const;
 
   /// Throws std::invalid_argument naming the field: shapes, symmetry, finiteness, ranges.

@@ -22,13 +22,18 @@ std::unique_ptr<TrialClassifier> spectral(SpectralFeatures f) {
 const std::vector<std::string>& decoder_names() {
   static const std::vector<std::string> names = {"paper-literal", "paper-trace", "paper-whitened",
                                                  "paper-tangent", "ts-lr",       "csp-lda",
-                                                 "mdm",           "selected"};
+                                                 "mdm",           "selected",    "selected-online"};
   return names;
 }
 
 std::vector<std::shared_ptr<const TrialClassifier>> selection_candidates() {
   return {std::make_shared<TangentSpaceLr>(), std::make_shared<CspLda>(), std::make_shared<Mdm>(),
           std::shared_ptr<const TrialClassifier>(spectral(SpectralFeatures::kTangent))};
+}
+
+std::vector<std::shared_ptr<const TrialClassifier>> online_selection_candidates() {
+  return {std::make_shared<CspLda>(),
+          std::shared_ptr<const TrialClassifier>(spectral(SpectralFeatures::kWhitened))};
 }
 
 std::unique_ptr<TrialClassifier> make_trial_classifier(const std::string& name) {
@@ -40,6 +45,10 @@ std::unique_ptr<TrialClassifier> make_trial_classifier(const std::string& name) 
   if (name == "csp-lda") return std::make_unique<CspLda>();
   if (name == "mdm") return std::make_unique<Mdm>();
   if (name == "selected") return std::make_unique<SelectedClassifier>(selection_candidates());
+  if (name == "selected-online") {
+    return std::make_unique<SelectedClassifier>(online_selection_candidates(), 5, 11,
+                                                "selected-online");
+  }
   std::string known;
   for (const auto& n : decoder_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown decoder '" + name + "' (known: " + known + ")");

@@ -7,13 +7,22 @@
 namespace mindstep::decoder {
 
 MoabbResult evaluate_moabb(const std::vector<eeg::Recording>& recordings, const MoabbConfig& config,
-                           const StopCheck& stop) {
+                           const StopCheck& stop, const std::vector<eeg::Recording>& train_only) {
   std::vector<std::unique_ptr<TrialClassifier>> models;
   for (const auto& name : config.decoders) models.push_back(make_trial_classifier(name));
-  const EpochSet set = epoch_covariances(recordings, config.epochs, stop);
+  EpochSet set = epoch_covariances(recordings, config.epochs, stop);
   MoabbResult out;
-  out.trials = set.trials.size();
-  for (const int l : set.trials.labels) (l > 0 ? out.plus : out.minus) += 1;
+  if (!train_only.empty()) {
+    EpochConfig extra = config.epochs;
+    extra.channels = set.channels;
+    const EpochSet more = epoch_covariances(train_only, extra, stop);
+    out.train_only_trials = more.trials.size();
+    set.trials.append_train_only(more.trials);
+  }
+  for (std::size_t i = 0; i < set.trials.size(); ++i) {
+    if (!set.trials.is_train_only(i)) (set.trials.labels[i] > 0 ? out.plus : out.minus) += 1;
+  }
+  out.trials = out.plus + out.minus;
   out.cues = set.cues;
   out.dropped = set.dropped;
   for (std::size_t d = 0; d < models.size(); ++d) {

@@ -28,11 +28,15 @@ struct MoabbDecoderResult {
 
 struct MoabbResult {
   std::size_t trials = 0, plus = 0, minus = 0, cues = 0, dropped = 0;
+  std::size_t train_only_trials = 0;
   std::vector<MoabbDecoderResult> decoders;
 };
 
-/// Throws std::invalid_argument for unknown decoders or too few trials.
+/// Throws std::invalid_argument for unknown decoders or too few trials. The cued trials of
+/// `train_only` recordings (e.g. the executed-movement runs of the same session) join every
+/// training fold and are never tested.
 MoabbResult evaluate_moabb(const std::vector<eeg::Recording>& recordings, const MoabbConfig& config,
-                           const StopCheck& stop = {});
+                           const StopCheck& stop = {},
+                           const std::vector<eeg::Recording>& train_only = {});
 
 }  // namespace mindstep::decoder

@@ -11,7 +11,17 @@ CvFigures cross_validate_trials(const TrialClassifier& prototype, const TrialCov
                                 std::size_t folds, std::uint64_t seed,
                                 std::vector<double>* scores) {
   check_trials(trials, "cross-validation");
-  const auto fold = stratified_folds(trials.labels, folds, seed);
+  // Folds over the testable trials only; train-only ones join every training fold.
+  std::vector<std::size_t> testable;
+  std::vector<int> testable_labels;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (trials.is_train_only(i)) continue;
+    testable.push_back(i);
+    testable_labels.push_back(trials.labels[i]);
+  }
+  const auto testable_fold = stratified_folds(testable_labels, folds, seed);
+  std::vector<std::size_t> fold(trials.size(), folds);  // folds: never tested
+  for (std::size_t j = 0; j < testable.size(); ++j) fold[testable[j]] = testable_fold[j];
   CvFigures out;
   std::size_t correct = 0;
   if (scores) scores->assign(trials.size(), 0.0);
@@ -31,14 +41,14 @@ CvFigures cross_validate_trials(const TrialClassifier& prototype, const TrialCov
     out.fold_auc.push_back(roc_auc(s, l));
     out.auc += out.fold_auc.back() / static_cast<double>(folds);
   }
-  out.accuracy = static_cast<double>(correct) / static_cast<double>(trials.size());
+  out.accuracy = static_cast<double>(correct) / static_cast<double>(testable.size());
   return out;
 }
 
 SelectedClassifier::SelectedClassifier(
     std::vector<std::shared_ptr<const TrialClassifier>> candidates, std::size_t folds,
-    std::uint64_t seed)
-    : candidates_(std::move(candidates)), folds_(folds), seed_(seed) {
+    std::uint64_t seed, std::string name)
+    : candidates_(std::move(candidates)), folds_(folds), seed_(seed), name_(std::move(name)) {
   if (candidates_.empty()) throw std::invalid_argument("model selection: no candidate");
 }
 

@@ -27,12 +27,12 @@ CvFigures cross_validate_trials(const TrialClassifier& prototype, const TrialCov
 class SelectedClassifier : public TrialClassifier {
  public:
   SelectedClassifier(std::vector<std::shared_ptr<const TrialClassifier>> candidates,
-                     std::size_t folds = 5, std::uint64_t seed = 11);
-  std::string name() const override { return "selected"; }
+                     std::size_t folds = 5, std::uint64_t seed = 11, std::string name = "selected");
+  std::string name() const override { return name_; }
   void fit(const TrialCovariances& train) override;
   double score(const Eigen::MatrixXd& cov) const override { return chosen_->score(cov); }
   std::unique_ptr<TrialClassifier> clone() const override {
-    return std::make_unique<SelectedClassifier>(candidates_, folds_, seed_);
+    return std::make_unique<SelectedClassifier>(candidates_, folds_, seed_, name_);
   }
   std::string describe() const override;
 
@@ -45,6 +45,7 @@ class SelectedClassifier : public TrialClassifier {
   std::vector<std::shared_ptr<const TrialClassifier>> candidates_;
   std::size_t folds_;
   std::uint64_t seed_;
+  std::string name_;
   std::vector<CvFigures> figures_;
   std::size_t best_ = 0;
   std::unique_ptr<TrialClassifier> chosen_;

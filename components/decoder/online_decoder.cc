@@ -9,6 +9,23 @@ const DecoderModel& checked(const DecoderModel& m) {
   m.validate();
   return m;
 }
+// The scorer a model's kind does not use is built empty (no weights), so process() never
+// allocates whichever kind runs.
+Eigen::MatrixXd logit_weights(const DecoderModel& m) {
+  if (m.kind != ModelKind::kCovarianceLogit) {
+    const auto n = static_cast<Eigen::Index>(m.channels.size());
+    return Eigen::MatrixXd::Zero(n, n);
+  }
+  return m.w / m.feature_scale;
+}
+Eigen::MatrixXd csp_filters(const DecoderModel& m) {
+  return m.kind == ModelKind::kCspLda
+             ? m.csp_filters
+             : Eigen::MatrixXd(0, static_cast<Eigen::Index>(m.channels.size()));
+}
+Eigen::VectorXd lda_weights(const DecoderModel& m) {
+  return m.kind == ModelKind::kCspLda ? m.lda_weights : Eigen::VectorXd(0);
+}
 }  // namespace
 
 const char* to_string(ChunkStatus s) {
@@ -31,7 +48,9 @@ OnlineDecoder::OnlineDecoder(const DecoderModel& model,
     : config_(config),
       preprocessor_(checked(model).preprocessing, model.channels, stream_labels, stream_rate_hz),
       covariance_(model.channels.size(), model.covariance_window),
-      logit_(model.w / model.feature_scale, model.b, model.covariance_window),
+      kind_(model.kind),
+      logit_(logit_weights(model), model.b, model.covariance_window),
+      csp_(csp_filters(model), lda_weights(model), model.b, model.covariance_window),
       hysteresis_(config.hysteresis) {
   if (config.max_chunk_samples == 0) {
     throw std::invalid_argument("online decoder: max_chunk_samples must be > 0");
@@ -82,7 +101,7 @@ ChunkResult OnlineDecoder::process(const Eigen::Ref<const Eigen::MatrixXd>& chun
     for (int j = 0; j < k; ++j) {
       const double* x = x_.data() + static_cast<std::size_t>(j) * n;
       covariance_.update(x);
-      const double a = logit_.update(x);
+      const double a = kind_ == ModelKind::kCspLda ? csp_.update(x) : logit_.update(x);
       DecoderOutput& o = outputs_[n_out++];
       o.source_time_s = t0 + static_cast<double>(r) * dt;
       o.logit = a;
@@ -99,6 +118,7 @@ void OnlineDecoder::reset() {
   preprocessor_.reset();
   covariance_.reset();
   logit_.reset();
+  csp_.reset();
   hysteresis_.reset();
   rejected_chunks_ = 0;
   outputs_emitted_ = 0;

@@ -11,6 +11,7 @@
 
 #include "decoder/covariance_recursion.h"
 #include "decoder/decoder_model.h"
+#include "decoder/filtered_log_variance.h"
 #include "decoder/hysteresis.h"
 #include "decoder/logistic_output.h"
 #include "decoder/preprocessor.h"
@@ -73,7 +74,9 @@ class OnlineDecoder {
   OnlineDecoderConfig config_;
   Preprocessor preprocessor_;
   CovarianceRecursion covariance_;
-  IncrementalLogit logit_;
+  ModelKind kind_;
+  IncrementalLogit logit_;   // kCovarianceLogit (rank 0 otherwise)
+  FilteredLogVariance csp_;  // kCspLda (no filter otherwise)
   Hysteresis hysteresis_;
   std::vector<double> x_;               // preprocessed outputs of one input sample
   std::vector<DecoderOutput> outputs_;  // fixed capacity

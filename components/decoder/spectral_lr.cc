@@ -13,7 +13,8 @@
 namespace mindstep::decoder {
 namespace {
 
-Eigen::MatrixXd stack(const std::vector<Eigen::VectorXd>& rows, const std::vector<std::size_t>& idx) {
+Eigen::MatrixXd stack(const std::vector<Eigen::VectorXd>& rows,
+                      const std::vector<std::size_t>& idx) {
   Eigen::MatrixXd x(static_cast<Eigen::Index>(idx.size()), rows.front().size());
   for (std::size_t i = 0; i < idx.size(); ++i) x.row(static_cast<Eigen::Index>(i)) = rows[idx[i]];
   return x;
@@ -83,15 +84,17 @@ double SpectralLr::lambda_max(const std::vector<Eigen::VectorXd>& rows,
   return std::max(eig.eigenvalues().cwiseAbs().maxCoeff(), 1e-12);
 }
 
-void SpectralLr::fit_lambda(const std::vector<Eigen::VectorXd>& rows,
-                            const std::vector<int>& labels, double lambda) {
+SolverResult SpectralLr::fit_lambda(const std::vector<Eigen::VectorXd>& rows,
+                                    const std::vector<int>& labels, double lambda,
+                                    const SolverResult* warm) {
   const auto idx = all_of(rows.size());
   const Eigen::MatrixXd x = stack(rows, idx);
   const Eigen::VectorXd y = label_vector(labels, idx);
-  const SolverResult r = solve_spectral_logistic(x, y, Eigen::VectorXd::Ones(x.rows()), n_, lambda,
-                                                 1.0, config_.solver);
+  SolverResult r = solve_spectral_logistic(x, y, Eigen::VectorXd::Ones(x.rows()), n_, lambda, 1.0,
+                                           config_.solver, {}, warm);
   w_ = r.w;
   b_ = r.b;
+  return r;
 }
 
 void SpectralLr::fit(const TrialCovariances& train) {
@@ -117,20 +120,34 @@ void SpectralLr::fit(const TrialCovariances& train) {
   if (config_.lambda_fractions.size() > 1) {
     // Inner CV on the calibration trials only (the features' reference P is from all of them,
     // which sees no labels, so the inner folds are not optimistic about W).
-    const auto fold = stratified_folds(train.labels, config_.inner_folds, config_.seed);
-    double best = -1;
-    for (const double f : config_.lambda_fractions) {
-      double auc = 0;
-      for (std::size_t k = 0; k < config_.inner_folds; ++k) {
-        std::vector<std::size_t> tr, te;
-        for (std::size_t i = 0; i < rows.size(); ++i) (fold[i] == k ? te : tr).push_back(i);
-        std::vector<Eigen::VectorXd> tr_rows;
-        std::vector<int> tr_labels;
-        for (const auto i : tr) {
+    std::vector<int> testable;
+    for (std::size_t i = 0; i < train.size(); ++i) {
+      if (!train.is_train_only(i)) testable.push_back(train.labels[i]);
+    }
+    const auto testable_fold = stratified_folds(testable, config_.inner_folds, config_.seed);
+    std::vector<std::size_t> fold(train.size(), config_.inner_folds);  // train-only: never tested
+    for (std::size_t i = 0, j = 0; i < train.size(); ++i) {
+      if (!train.is_train_only(i)) fold[i] = testable_fold[j++];
+    }
+    // Folds outer, the lambda path inner (decreasing, each solve warm-started from the last).
+    const std::size_t nl = config_.lambda_fractions.size();
+    std::vector<double> auc(nl, 0.0);
+    for (std::size_t k = 0; k < config_.inner_folds; ++k) {
+      std::vector<Eigen::VectorXd> tr_rows;
+      std::vector<int> tr_labels;
+      std::vector<std::size_t> te;
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (fold[i] == k) {
+          te.push_back(i);
+        } else {
           tr_rows.push_back(rows[i]);
           tr_labels.push_back(train.labels[i]);
         }
-        fit_lambda(tr_rows, tr_labels, f * lmax);
+      }
+      SolverResult previous;
+      for (std::size_t j = 0; j < nl; ++j) {
+        previous = fit_lambda(tr_rows, tr_labels, config_.lambda_fractions[j] * lmax,
+                              j > 0 ? &previous : nullptr);
         const Eigen::VectorXd wv = svec(w_);
         std::vector<double> s;
         std::vector<int> l;
@@ -138,11 +155,14 @@ void SpectralLr::fit(const TrialCovariances& train) {
           s.push_back(rows[i].dot(wv) + b_);
           l.push_back(train.labels[i]);
         }
-        auc += roc_auc(s, l) / static_cast<double>(config_.inner_folds);
+        auc[j] += roc_auc(s, l) / static_cast<double>(config_.inner_folds);
       }
-      if (auc > best + 1e-9) {
-        best = auc;
-        fraction_ = f;
+    }
+    double best = -1;
+    for (std::size_t j = 0; j < nl; ++j) {
+      if (auc[j] > best + 1e-9) {
+        best = auc[j];
+        fraction_ = config_.lambda_fractions[j];
       }
     }
     inner_auc_ = best;

@@ -15,8 +15,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "decoder/trial_classifier.h"
 #include "decoder/trainer.h"
+#include "decoder/trial_classifier.h"
 
 namespace mindstep::decoder {
 
@@ -49,8 +49,8 @@ class SpectralLr : public TrialClassifier {
 
  private:
   Eigen::MatrixXd feature_matrix(const Eigen::MatrixXd& cov) const;
-  void fit_lambda(const std::vector<Eigen::VectorXd>& rows, const std::vector<int>& labels,
-                  double lambda);
+  SolverResult fit_lambda(const std::vector<Eigen::VectorXd>& rows, const std::vector<int>& labels,
+                          double lambda, const SolverResult* warm = nullptr);
   double lambda_max(const std::vector<Eigen::VectorXd>& rows, const std::vector<int>& labels) const;
 
   SpectralLrConfig config_;

@@ -114,7 +114,8 @@ class SpectralLogisticSolver {
  public:
   SpectralLogisticSolver(const Eigen::Ref<const Eigen::MatrixXd>& features,
                          const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
-                         std::size_t n, double lambda, double inv_s, double lip, double bias)
+                         std::size_t n, double lambda, double inv_s, double lip, double bias,
+                         const Eigen::VectorXd& w0)
       : features_(features),
         labels_(labels),
         weights_(weights),
@@ -123,19 +124,24 @@ class SpectralLogisticSolver {
         inv_s_(inv_s),
         lip_(lip),
         eig_(static_cast<Eigen::Index>(n)),
-        xw_(Eigen::VectorXd::Zero(features.cols())),
+        xw_(w0),
         yw_(xw_),
         nw_(features.cols()),
         gw_(features.cols()),
         sw_(features.cols()),
         xb_(bias),
         yb_(bias),
-        ax_(Eigen::VectorXd::Constant(features.rows(), bias)),
+        ax_((features * w0).array() * inv_s + bias),
         ay_(ax_),
         an_(features.rows()),
         g_(features.rows()),
         gx_(features.rows()),
-        objective_x_(loss(ax_, labels, weights)) {}  // |W|_* = 0
+        objective_x_(loss(ax_, labels, weights)) {
+    if (w0.squaredNorm() > 0) {
+      sw_ = w0;
+      objective_x_ += lambda * prox_nuclear(sw_, n, 0.0, eig_);
+    }
+  }
 
   double objective() const { return objective_x_; }
   const Eigen::VectorXd& w() const { return xw_; }
@@ -234,13 +240,19 @@ class SpectralLogisticSolver {
 SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& features,
                                      const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
                                      std::size_t n, double lambda, double feature_scale,
-                                     const SolverConfig& config, const StopCheck& stop) {
+                                     const SolverConfig& config, const StopCheck& stop,
+                                     const SolverResult* warm_start) {
   check_solver_inputs(features, labels, weights, n, lambda, feature_scale);
+  Eigen::VectorXd w0 = Eigen::VectorXd::Zero(features.cols());
+  double b0 = prior_bias(labels, weights);
+  if (warm_start && static_cast<std::size_t>(warm_start->w.rows()) == n) {
+    w0 = svec(warm_start->w);
+    b0 = warm_start->b;
+  }
   const double inv_s = 1.0 / feature_scale;
   const double lip = lipschitz_constant(features, weights, inv_s, stop);
-  // Start from the class prior: b = log(n+/n-), W = 0.
-  SpectralLogisticSolver solver(features, labels, weights, n, lambda, inv_s, lip,
-                                prior_bias(labels, weights));
+  // Start from the class prior (b = log(n+/n-), W = 0) unless warm-started.
+  SpectralLogisticSolver solver(features, labels, weights, n, lambda, inv_s, lip, b0, w0);
   SolverResult result;
   const double residual0 = std::max(solver.stationarity(), 1e-300);
   std::size_t it = 0;

@@ -39,10 +39,13 @@ struct SolverResult {
 /// Backtracking on the Lipschitz constant, adaptive momentum restart when J increases; stops on
 /// the relative step or the gradient-mapping criterion of SolverConfig. Throws
 /// std::invalid_argument on inconsistent sizes, labels or a negative lambda.
+/// `warm_start` (a solution for a nearby lambda, same n) starts the iteration there instead of at
+/// W = 0 and the prior bias: along a decreasing lambda path each solve then needs few steps.
 SolverResult solve_spectral_logistic(const Eigen::Ref<const Eigen::MatrixXd>& features,
                                      const Eigen::VectorXd& labels, const Eigen::VectorXd& weights,
                                      std::size_t n, double lambda, double feature_scale,
-                                     const SolverConfig& config = {}, const StopCheck& stop = {});
+                                     const SolverConfig& config = {}, const StopCheck& stop = {},
+                                     const SolverResult* warm_start = nullptr);
 
 struct TrainerConfig {
   /// Canonical labels to decode from; empty: every channel of the first calibration recording

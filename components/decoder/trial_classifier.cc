@@ -11,8 +11,18 @@ TrialCovariances TrialCovariances::subset(const std::vector<std::size_t>& index)
   for (const std::size_t i : index) {
     out.covs.push_back(covs.at(i));
     out.labels.push_back(labels.at(i));
+    if (!train_only.empty()) out.train_only.push_back(train_only.at(i));
   }
   return out;
+}
+
+void TrialCovariances::append_train_only(const TrialCovariances& other) {
+  train_only.resize(covs.size(), 0);
+  for (std::size_t i = 0; i < other.size(); ++i) {
+    covs.push_back(other.covs[i]);
+    labels.push_back(other.labels[i]);
+    train_only.push_back(1);
+  }
 }
 
 void check_trials(const TrialCovariances& t, const char* who) {

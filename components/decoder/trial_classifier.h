@@ -14,11 +14,18 @@ namespace mindstep::decoder {
 struct TrialCovariances {
   std::vector<Eigen::MatrixXd> covs;
   std::vector<int> labels;  ///< +1 or -1 per trial
-  double n_samples = 0.0;   ///< samples per epoch (the shrinkage estimators need it)
+  /// Per trial, 1 when it only ever trains (e.g. executed-movement trials added to an imagery
+  /// calibration): cross-validation never tests on it and puts it in every training fold.
+  /// Empty: no such trial.
+  std::vector<char> train_only;
+  double n_samples = 0.0;  ///< samples per epoch (the shrinkage estimators need it)
 
   std::size_t size() const { return covs.size(); }
+  bool is_train_only(std::size_t i) const { return !train_only.empty() && train_only[i]; }
   /// The trials listed in `index`, in that order.
   TrialCovariances subset(const std::vector<std::size_t>& index) const;
+  /// Appends `other`'s trials, marked train-only.
+  void append_train_only(const TrialCovariances& other);
 };
 
 class TrialClassifier {

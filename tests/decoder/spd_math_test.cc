@@ -21,8 +21,7 @@ TEST(SpdMath, LogAndExpInvert) {
   EXPECT_LT((spd_exp(spd_log(c)) - c).norm(), 1e-10);
   const Eigen::MatrixXd r = spd_sqrt(c);
   EXPECT_LT((r * r - c).norm(), 1e-10);
-  EXPECT_LT((spd_inv_sqrt(c) * c * spd_inv_sqrt(c) - Eigen::MatrixXd::Identity(6, 6)).norm(),
-            1e-9);
+  EXPECT_LT((spd_inv_sqrt(c) * c * spd_inv_sqrt(c) - Eigen::MatrixXd::Identity(6, 6)).norm(), 1e-9);
 }
 
 TEST(SpdMath, DistanceIsAffineInvariantAndMatchesTangentNorm) {

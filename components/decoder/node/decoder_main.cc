@@ -20,6 +20,7 @@
 #include "decoder/node/decoder_config.h"
 #include "decoder/online_decoder.h"
 #include "decoder/trainer.h"
+#include "decoder/trial_trainer.h"
 #include "eeg/eeg_file_reader.h"
 #include "mindstep/msg/DecoderOutputPubSubTypes.h"
 #include "mindstep/msg/EegChunkPubSubTypes.h"
@@ -396,6 +397,31 @@ int train_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>&
   return 0;
 }
 
+// `train --method M` (M other than paper): a selectable decoder on fixed epochs (MOABB's 8-32 Hz,
+// [0, 3] s), exported to the online model; selected-online says what it chose and its CV AUC.
+int train_trial_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>& inputs,
+                      const std::vector<std::string>& train_only_files, const std::string& method,
+                      const std::string& output) {
+  const auto recs = read_all(inputs);
+  const auto train_only = read_all(train_only_files);
+  decoder::TrialTrainerConfig tc;
+  tc.method = method;
+  tc.covariance_window = cfg.trainer.dataset.covariance_window;
+  const auto t0 = common::monotonic_ns();
+  auto t = decoder::train_trial_decoder(recs, tc, train_only, cfg.trainer.stop);
+  for (const auto& f : inputs) {
+    t.model.training.source_files.push_back(std::filesystem::path(f).filename().string());
+  }
+  decoder::save_model(t.model, output);
+  std::printf(
+      "trained %s on %zu recording(s) (+%zu train-only) in %.2f s: %zu + / %zu - trials; %s -> "
+      "%s\n",
+      method.c_str(), recs.size(), train_only.size(), (common::monotonic_ns() - t0) * 1e-9,
+      t.model.training.n_plus_trials, t.model.training.n_minus_trials, t.description.c_str(),
+      output.c_str());
+  return 0;
+}
+
 int evaluate_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::string>& inputs,
                    std::size_t folds, std::uint64_t seed) {
   const auto recs = read_all(inputs);
@@ -422,21 +448,27 @@ int evaluate_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::strin
 // `evaluate --protocol moabb`: every listed decoder on the same epochs and folds; the figure that
 // counts is the AUC (mean over the test folds of the AUC within each fold, as MOABB scores).
 int evaluate_moabb_files(const std::vector<std::string>& inputs, std::size_t folds,
-                         std::uint64_t seed, const std::vector<std::string>& decoders) {
+                         std::uint64_t seed, const std::vector<std::string>& decoders,
+                         const std::vector<std::string>& train_only_files) {
   const auto recs = read_all(inputs);
+  const auto train_only = read_all(train_only_files);
   decoder::MoabbConfig mc;
   mc.folds = folds;
   mc.seed = seed;
   if (!decoders.empty()) mc.decoders = decoders;
   decoder::StopCheck stop;
   stop.requested = &runtime::Shutdown::requested;
-  const auto r = decoder::evaluate_moabb(recs, mc, stop);
+  const auto r = decoder::evaluate_moabb(recs, mc, stop, train_only);
   std::printf(
       "MOABB within-session: %zu-fold stratified shuffled CV (seed %llu) over %zu trials (%zu +, "
       "%zu -) of %zu recording(s); epochs [%g, %g] s after the cue, %g-%g Hz\n",
       folds, static_cast<unsigned long long>(seed), r.trials, r.plus, r.minus, recs.size(),
       mc.epochs.start_s, mc.epochs.start_s + mc.epochs.length_s,
       mc.epochs.preprocessing.band.low_hz, mc.epochs.preprocessing.band.high_hz);
+  if (r.train_only_trials > 0) {
+    std::printf("plus %zu train-only trials from %zu recording(s) in every training fold\n",
+                r.train_only_trials, train_only.size());
+  }
   if (r.dropped > 0) {
     std::printf("warning: %zu of %zu cues dropped (epoch past the end of the recording)\n",
                 r.dropped, r.cues);
@@ -458,7 +490,9 @@ int main(int argc, char** argv) {
     std::size_t folds = 5;
     std::uint64_t seed = 1;
     std::string protocol = "paper";
+    std::string method = "paper";
     std::vector<std::string> decoders;
+    std::vector<std::string> train_only;
     CLI::App* train = nullptr;
     CLI::App* evaluate = nullptr;
   };
@@ -474,6 +508,17 @@ int main(int argc, char** argv) {
             ->required()
             ->check(CLI::ExistingFile);
         off->train->add_option("-o,--output", off->output, "model file to write")->required();
+        off->train
+            ->add_option("--method", off->method,
+                         "paper: eq. 4-5 on the decoder.training settings; paper-literal, "
+                         "paper-whitened, csp-lda, selected-online: on [0, 3] s epochs at 8-32 Hz")
+            ->check(CLI::IsMember(
+                {"paper", "paper-literal", "paper-whitened", "csp-lda", "selected-online"}));
+        off->train
+            ->add_option("--train-only", off->train_only,
+                         "with --method other than paper: more calibration recordings (e.g. the "
+                         "executed-movement runs)")
+            ->check(CLI::ExistingFile);
         off->evaluate =
             app.add_subcommand("evaluate", "cross-validate the classifier on recordings");
         off->evaluate->fallthrough();
@@ -494,15 +539,24 @@ int main(int argc, char** argv) {
                          "with --protocol moabb: paper-literal, paper-trace, paper-whitened, "
                          "paper-tangent, ts-lr, csp-lda, mdm, selected")
             ->delimiter(',');
+        off->evaluate
+            ->add_option("--train-only", off->train_only,
+                         "with --protocol moabb: recordings whose cued trials join every training "
+                         "fold and are never tested (e.g. the executed-movement runs)")
+            ->check(CLI::ExistingFile);
       },
       [off](runtime::ComponentContext& ctx) {
         auto cfg = decoder::read_decoder_config(
             ctx.config, /*model_required=*/!(*off->train || *off->evaluate));
         ctx.config.finish();
         cfg.trainer.stop.requested = &runtime::Shutdown::requested;
+        if (*off->train && off->method != "paper") {
+          return train_trial_files(cfg, off->inputs, off->train_only, off->method, off->output);
+        }
         if (*off->train) return train_files(cfg, off->inputs, off->output);
         if (*off->evaluate && off->protocol == "moabb") {
-          return evaluate_moabb_files(off->inputs, off->folds, off->seed, off->decoders);
+          return evaluate_moabb_files(off->inputs, off->folds, off->seed, off->decoders,
+                                      off->train_only);
         }
         if (*off->evaluate) return evaluate_files(cfg, off->inputs, off->folds, off->seed);
         DecoderNode node(ctx, std::move(cfg));
