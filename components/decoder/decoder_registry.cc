@@ -27,7 +27,8 @@ const std::vector<std::string>& decoder_names() {
 }
 
 std::vector<std::shared_ptr<const TrialClassifier>> selection_candidates() {
-  return {std::make_shared<TangentSpaceLr>(), std::make_shared<CspLda>(), std::make_shared<Mdm>(),
+  // MDM is left out: it lost to TS+LR on every one of S001-S006 and costs as much.
+  return {std::make_shared<TangentSpaceLr>(), std::make_shared<CspLda>(),
           std::shared_ptr<const TrialClassifier>(spectral(SpectralFeatures::kTangent))};
 }
 

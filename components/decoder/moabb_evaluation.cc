@@ -25,6 +25,7 @@ MoabbResult evaluate_moabb(const std::vector<eeg::Recording>& recordings, const 
   out.trials = out.plus + out.minus;
   out.cues = set.cues;
   out.dropped = set.dropped;
+  out.delay_s = set.delay_s;
   for (std::size_t d = 0; d < models.size(); ++d) {
     stop.poll("cross-validating the decoders");
     const auto t0 = std::chrono::steady_clock::now();

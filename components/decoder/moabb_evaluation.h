@@ -29,6 +29,7 @@ struct MoabbDecoderResult {
 struct MoabbResult {
   std::size_t trials = 0, plus = 0, minus = 0, cues = 0, dropped = 0;
   std::size_t train_only_trials = 0;
+  double delay_s = 0.0;  ///< epoch shift for the causal chain's delay
   std::vector<MoabbDecoderResult> decoders;
 };
 

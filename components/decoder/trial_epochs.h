@@ -22,6 +22,11 @@ struct EpochConfig {
   PreprocessingConfig preprocessing = moabb_preprocessing();
   double start_s = 0.0;
   double length_s = 3.0;
+  /// Shift the epoch by the causal chain's delay (the resampler's linear-phase FIR plus the
+  /// band-pass group delay at the band's geometric centre, ~0.16 s at 8-32 Hz from 160 Hz), so
+  /// that [start, start + length) after the cue means what it means on the zero-phase filtered
+  /// data MOABB epochs. The online decoder has no such choice: it sees the delayed signal.
+  bool compensate_delay = true;
   CalibrationLabels labels;
   /// Channels (canonical labels); empty: every 10-10 electrode of the first recording.
   std::vector<std::string> channels;
@@ -34,7 +39,12 @@ struct EpochSet {
   std::vector<std::string> channels;
   std::size_t cues = 0;     ///< labelled cues found in the annotations
   std::size_t dropped = 0;  ///< of them, epochs that ran past the end of their recording
+  double delay_s = 0.0;     ///< the shift applied (0 unless compensate_delay)
 };
+
+/// The delay of the causal chain for a stream rate: resampler FIR plus band-pass group delay at
+/// sqrt(low_hz * high_hz).
+double chain_delay_s(const PreprocessingConfig& preprocessing, double stream_rate_hz);
 
 /// Throws std::invalid_argument for invalid settings, missing channels or no complete epoch.
 EpochSet epoch_covariances(const std::vector<eeg::Recording>& recordings, const EpochConfig& config,

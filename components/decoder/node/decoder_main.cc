@@ -461,9 +461,10 @@ int evaluate_moabb_files(const std::vector<std::string>& inputs, std::size_t fol
   const auto r = decoder::evaluate_moabb(recs, mc, stop, train_only);
   std::printf(
       "MOABB within-session: %zu-fold stratified shuffled CV (seed %llu) over %zu trials (%zu +, "
-      "%zu -) of %zu recording(s); epochs [%g, %g] s after the cue, %g-%g Hz\n",
+      "%zu -) of %zu recording(s); epochs [%g, %g] s after the cue (+%.3f s filter delay), "
+      "%g-%g Hz\n",
       folds, static_cast<unsigned long long>(seed), r.trials, r.plus, r.minus, recs.size(),
-      mc.epochs.start_s, mc.epochs.start_s + mc.epochs.length_s,
+      mc.epochs.start_s, mc.epochs.start_s + mc.epochs.length_s, r.delay_s,
       mc.epochs.preprocessing.band.low_hz, mc.epochs.preprocessing.band.high_hz);
   if (r.train_only_trials > 0) {
     std::printf("plus %zu train-only trials from %zu recording(s) in every training fold\n",
