@@ -20,6 +20,7 @@ mindstep_add_test(decoder_unit_tests
     decoder_model_test.cc
     spd_math_test.cc
     trial_classifier_test.cc
+    online_models_test.cc
   LIBS mindstep_decoder
   TIMEOUT 120)
 
@@ -33,6 +34,13 @@ mindstep_add_test(decoder_real_eeg_tests
   SOURCES real_eeg_acceptance_test.cc
   LIBS mindstep_decoder
   TIMEOUT 120
+  LABELS acceptance)
+
+# The MOABB within-session protocol on S001-S006 (issue 19); minutes, not seconds.
+mindstep_add_test(decoder_moabb_tests
+  SOURCES moabb_acceptance_test.cc
+  LIBS mindstep_decoder
+  TIMEOUT 1800
   LABELS acceptance)
 
 if(EXISTS "${PROJECT_SOURCE_DIR}/components/eeg/synthetic_eeg.cc")
