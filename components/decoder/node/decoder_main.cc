@@ -438,6 +438,9 @@ int evaluate_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::strin
       r.epoch_covariance.auc, r.epoch_covariance.accuracy, r.mean_logit.auc, r.mean_logit.accuracy,
       r.end_logit.auc, r.end_logit.accuracy);
   std::printf(
+      "(each AUC is the mean over the test folds; the trial-wise figure comparable with MOABB is "
+      "the epoch covariance one; --protocol moabb runs the community protocol itself)\n");
+  std::printf(
       "sample-wise accuracy %.3f; commands at P_thresh %.2f: %.1f per minute, %zu of %zu in the "
       "wrong direction\n",
       r.sample_accuracy, ec.hysteresis.p_thresh, r.commands_per_minute, r.wrong_direction_commands,

@@ -160,3 +160,5 @@ BENCHMARK_CAPTURE(BM_TrainSelected15Minutes, selected, "selected")
 
 }  // namespace
 }  // namespace mindstep::decoder
+
+BENCHMARK_MAIN();
