@@ -21,6 +21,7 @@ mindstep_add_test(decoder_unit_tests
     spd_math_test.cc
     trial_classifier_test.cc
     online_models_test.cc
+    trial_trainer_test.cc
   LIBS mindstep_decoder
   TIMEOUT 120)
 
