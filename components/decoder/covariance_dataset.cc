@@ -8,23 +8,13 @@
 #include "decoder/symmetric_features.h"
 
 namespace mindstep::decoder {
+namespace {
 
-CovarianceDataset build_dataset(const std::vector<PreprocessedSignal>& signals,
-                                const std::vector<CalibrationTrial>& trials,
-                                const std::vector<std::string>& channels,
-                                const DatasetConfig& config, const StopCheck& stop) {
-  if (config.sample_stride == 0) throw std::invalid_argument("dataset: sample_stride must be > 0");
-  if (!(config.epoch_length_s >= 0)) {
-    throw std::invalid_argument("dataset: epoch_length_s must be >= 0, got " +
-                                std::to_string(config.epoch_length_s));
-  }
-  const std::size_t n = channels.size();
-  const auto d = static_cast<Eigen::Index>(svec_size(n));
-  CovarianceDataset ds;
-  ds.channels = channels;
-  ds.config = config;
-
-  // Epoch step ranges from the source times of the steps.
+// The epochs' step ranges from the source times of the steps, into ds.trials; counts the cues
+// whose epoch runs past the end of their recording in ds.dropped_trials.
+void add_epoch_spans(const std::vector<PreprocessedSignal>& signals,
+                     const std::vector<CalibrationTrial>& trials, std::size_t n,
+                     const DatasetConfig& config, CovarianceDataset& ds) {
   for (const auto& t : trials) {
     if (t.recording >= signals.size()) {
       throw std::invalid_argument("dataset: trial refers to recording " +
@@ -42,9 +32,32 @@ CovarianceDataset build_dataset(const std::vector<PreprocessedSignal>& signals,
     const auto last = std::lower_bound(sig.time_s.begin(), sig.time_s.end(), stop);
     // Only complete epochs: a trial cut by the end of the recording would bias the summaries.
     const double step_s = 1.0 / sig.rate_hz;
-    if (sig.time_s.empty() || sig.time_s.back() + step_s < stop || last <= first) continue;
+    if (sig.time_s.empty() || sig.time_s.back() + step_s < stop || last <= first) {
+      ++ds.dropped_trials;
+      continue;
+    }
     ds.trials.push_back({t, first - sig.time_s.begin(), last - sig.time_s.begin()});
   }
+}
+
+}  // namespace
+
+CovarianceDataset build_dataset(const std::vector<PreprocessedSignal>& signals,
+                                const std::vector<CalibrationTrial>& trials,
+                                const std::vector<std::string>& channels,
+                                const DatasetConfig& config, const StopCheck& stop) {
+  if (config.sample_stride == 0) throw std::invalid_argument("dataset: sample_stride must be > 0");
+  if (!(config.epoch_length_s >= 0)) {
+    throw std::invalid_argument("dataset: epoch_length_s must be >= 0, got " +
+                                std::to_string(config.epoch_length_s));
+  }
+  const std::size_t n = channels.size();
+  const auto d = static_cast<Eigen::Index>(svec_size(n));
+  CovarianceDataset ds;
+  ds.channels = channels;
+  ds.config = config;
+
+  add_epoch_spans(signals, trials, n, config, ds);
   if (ds.trials.empty()) throw std::invalid_argument("dataset: no complete labelled trial found");
 
   std::size_t n_rows = 0;

@@ -36,6 +36,9 @@ struct CovarianceDataset {
   std::vector<std::string> channels;  ///< canonical labels, order of the svec entries
   DatasetConfig config;
   std::vector<TrialSpan> trials;  ///< trials with at least one step in their epoch
+  /// Cues whose epoch ran past the end of their recording (with the default epoch, the whole
+  /// annotated cue of 4.1-4.2 s, that is the last cue of every 123-s eegmmidb run).
+  std::size_t dropped_trials = 0;
   /// svec(C_t) (uV^2, see symmetric_features.h) of the kept steps, one row each.
   Eigen::MatrixXd samples;
   std::vector<std::size_t> sample_trial;  ///< trial index of each sample row

@@ -429,7 +429,14 @@ int evaluate_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::strin
   ec.folds = folds;
   ec.seed = seed;
   ec.hysteresis = cfg.online.hysteresis;
-  const auto r = decoder::cross_validate(recs, cfg.trainer, ec);
+  const auto data = decoder::prepare_calibration(recs, cfg.trainer);
+  if (data.dataset.dropped_trials > 0) {
+    std::printf(
+        "warning: %zu cue(s) dropped: their epoch runs past the end of the recording (set "
+        "decoder.training.epoch_length_s, e.g. 3, or use --protocol moabb)\n",
+        data.dataset.dropped_trials);
+  }
+  const auto r = decoder::cross_validate(data.dataset, data.signals, cfg.trainer, ec);
   std::printf("%zu-fold CV over %zu trials (%zu +, %zu -) of %zu recording(s)\n", folds, r.n_trials,
               r.n_plus, r.n_minus, recs.size());
   std::printf(
