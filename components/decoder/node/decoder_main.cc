@@ -141,8 +141,15 @@ class DecoderNode {
         std::make_unique<decoder::OnlineDecoder>(model, labels_, info_->sample_rate_hz(), oc);
     chunk_.resize(static_cast<Eigen::Index>(oc.max_chunk_samples),
                   static_cast<Eigen::Index>(labels_.size()));
-    spdlog::info("online: model with {} channels, lambda {}, rank {}", model.channels.size(),
-                 model.training.lambda, model.training.rank);
+    spdlog::info("online: {} model with {} channels, lambda {}, rank {}, calibration CV AUC {}",
+                 model.method, model.channels.size(), model.training.lambda, model.training.rank,
+                 model.calibration_cv_auc);
+    if (model.calibration_cv_auc > 0 && model.calibration_cv_auc < 0.6) {
+      spdlog::warn(
+          "the calibration CV AUC {:.2f} is near chance: this user's commands will be "
+          "unreliable",
+          model.calibration_cv_auc);
+    }
   }
 
   double stream_time_s(std::int64_t source_time_ns) const {
