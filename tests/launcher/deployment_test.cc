@@ -1,8 +1,10 @@
 #include "launcher/deployment.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
+#include <string>
 
 #include "common/config.h"
 #include "support/shared_data.h"
@@ -11,7 +13,10 @@ using namespace mindstep;
 
 namespace {
 std::filesystem::path write(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "mindstep_deployment_test";
+  // One folder per process: CTest runs this binary's tests in parallel, and a shared folder let
+  // one test read another's half-written d.yaml.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("mindstep_deployment_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name) << text;
   return dir / name;
