@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "controller/config_check.h"
@@ -30,6 +31,25 @@ const char* to_string(BalanceLoss loss) {
       return "contact slid or lifted off its placement";
   }
   return "?";
+}
+
+std::string describe(const BalanceReport& report, const robot::RobotModel& robot) {
+  if (!report.lost()) return "";
+  char what[160];
+  if (report.loss == BalanceLoss::BaseTilted) {
+    std::snprintf(what, sizeof what, "base tilted %.2f rad", report.value);
+  } else if (report.loss == BalanceLoss::ComDropped) {
+    std::snprintf(what, sizeof what, "CoM %.3f m below the plan's lowest", report.value);
+  } else {
+    std::snprintf(what, sizeof what, "%s %.3f m from its placement",
+                  robot.surfaces[static_cast<std::size_t>(report.surface)].name.c_str(),
+                  report.value);
+  }
+  char text[320];
+  std::snprintf(text, sizeof text, "%s at t = %.3f s in plan state %d (%s): %s",
+                to_string(report.loss), report.time, report.target_state,
+                fsm_phase_name(report.phase), what);
+  return text;
 }
 
 BalanceMonitor::BalanceMonitor(const plans::ContactPlan& plan, const BalanceMonitorConfig& config)

@@ -6,10 +6,12 @@
 // state, the phase and the link at the tick it happens. No allocation.
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "controller/fsm.h"
 #include "plan/contact_plan.h"
+#include "robot/robot_model.h"
 
 namespace mindstep::controller {
 
@@ -43,6 +45,10 @@ struct BalanceReport {
   FsmPhase phase = FsmPhase::Done;
   bool lost() const { return loss != BalanceLoss::None; }
 };
+
+/// The report in words, naming how, when, the plan state, the phase and the link (`robot`'s
+/// surface names); "" while balanced. Allocates: for logs and summaries, not the 1-kHz path.
+std::string describe(const BalanceReport& report, const robot::RobotModel& robot);
 
 class BalanceMonitor {
  public:

@@ -53,6 +53,8 @@ TEST(BalanceMonitor, EachCriterionAtItsThreshold) {
     EXPECT_EQ(m.report().time, 2.5);
     EXPECT_EQ(m.report().target_state, 1);
     EXPECT_EQ(m.report().phase, FsmPhase::ShiftCom);
+    EXPECT_EQ(describe(m.report(), robot::RobotModel{}),
+              "base tipped over at t = 2.500 s in plan state 1 (Shift CoM): base tilted 0.61 rad");
   }
   {
     Fixture f;
@@ -75,6 +77,12 @@ TEST(BalanceMonitor, EachCriterionAtItsThreshold) {
     m.check(f.in, Eigen::Vector3d::UnitZ(), f.out);
     ASSERT_EQ(m.report().loss, BalanceLoss::ContactSlipped);
     EXPECT_EQ(m.report().surface, 1);
+    robot::RobotModel robot;
+    robot.surfaces.resize(2);
+    robot.surfaces[1].name = "RightSole";
+    EXPECT_EQ(describe(m.report(), robot),
+              "contact slid or lifted off its placement at t = 0.000 s in plan state 1 (Shift "
+              "CoM): RightSole 0.101 m from its placement");
     // A surface that is not in the constraint set may be anywhere.
     Fixture g;
     BalanceMonitor n(g.plan, config);

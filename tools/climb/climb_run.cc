@@ -60,7 +60,9 @@ std::string contact_load(const plant::SurfaceContactState& c) {
              c.torque.x() / fz);
 }
 
-void trace_events(const ClosedLoop& loop, const std::string& label, double period) {
+// `last_unestablished`: the run's previous FsmOutput::unestablished_surface (one line per change).
+void trace_events(const ClosedLoop& loop, const std::string& label, double period,
+                  int& last_unestablished) {
   const controller::FsmOutput& f = loop.out.fsm;
   const double t = loop.sim.state().time;
   const auto name = [&loop](int s) {
@@ -108,7 +110,6 @@ void trace_events(const ClosedLoop& loop, const std::string& label, double perio
                 qp.num_contacts > 0 ? qp.contacts[0].force.z() : 0.0);
     std::printf("%s t = %.3f:%s\n", label.c_str(), t, line.c_str());
   }
-  static thread_local int last_unestablished = -1;
   if (f.unestablished_surface != last_unestablished && f.unestablished_surface >= 0) {
     std::printf("%s t = %.3f: not done: %s not established\n", label.c_str(), t,
                 name(f.unestablished_surface).c_str());
@@ -183,7 +184,8 @@ ClimbResult run_climb(ClosedLoop& loop, const ClimbOptions& options) {
   ClimbResult r;
   RealTimeDisturbance disturbance(options.disturbance);
   const double lowest_com = lowest_plan_com(loop.plan);
-  int budget = 0;  // "up" commands the scripted user means to send so far
+  int last_unestablished = -1;  // for the trace
+  int budget = 0;               // "up" commands the scripted user means to send so far
   double done_time = -1.0;
   for (long k = 0;; ++k) {
     const double t = loop.sim.state().time;
@@ -201,7 +203,8 @@ ClimbResult run_climb(ClosedLoop& loop, const ClimbOptions& options) {
     }
     record_state(loop, r);
     r.missed = disturbance.missed();
-    if (options.trace && answered) trace_events(loop, options.trace_label, options.trace_period);
+    if (options.trace && answered)
+      trace_events(loop, options.trace_label, options.trace_period, last_unestablished);
     if (status == plant::StepStatus::Diverged) {
       r.outcome = ClimbOutcome::Diverged;
       r.detail = "the plant's state became non-finite";
@@ -210,12 +213,9 @@ ClimbResult run_climb(ClosedLoop& loop, const ClimbOptions& options) {
     if (const std::string fall = fall_reason(loop, lowest_com); !fall.empty()) {
       r.outcome = ClimbOutcome::Fell;
       r.detail = fall;
-      const controller::BalanceReport& b = loop.out.balance;
-      if (b.lost()) {
-        r.detail += "; the controller reported at t = " + fmt("%.3f s", b.time) + " in state " +
-                    std::to_string(b.target_state) + ": " + controller::to_string(b.loss);
-        if (b.surface >= 0)
-          r.detail += " (" + loop.robot.surfaces[static_cast<std::size_t>(b.surface)].name + ")";
+      if (loop.out.balance.lost()) {
+        r.detail +=
+            "; the controller reported: " + controller::describe(loop.out.balance, loop.robot);
       }
       return r;
     }

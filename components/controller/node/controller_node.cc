@@ -360,17 +360,9 @@ void ControllerNode::publish_status(const msg::RobotState& state) {
 std::optional<int> ControllerNode::end_of_run() {
   if (out_.balance.lost()) {
     // A fall ends the run at once: the plan cannot go on, and the user must hear why now.
-    const BalanceReport& b = out_.balance;
     summary_.outcome = "fell";
     summary_.end_time = in_.time;
-    summary_.fall_report = fmt::format(
-        "{} at t = {:.3f} s in plan state {} ({}): {}", to_string(b.loss), b.time, b.target_state,
-        fsm_phase_name(b.phase),
-        b.loss == BalanceLoss::BaseTilted ? fmt::format("base tilted {:.2f} rad", b.value)
-        : b.loss == BalanceLoss::ComDropped
-            ? fmt::format("CoM {:.3f} m below the plan's lowest", b.value)
-            : fmt::format("{} {:.3f} m from its placement",
-                          model_.surfaces[static_cast<std::size_t>(b.surface)].name, b.value));
+    summary_.fall_report = describe(out_.balance, model_);
     spdlog::error("robot fell: {}", summary_.fall_report);
     return 1;
   }
