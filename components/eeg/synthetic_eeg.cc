@@ -1,6 +1,7 @@
 #include "eeg/synthetic_eeg.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -284,6 +285,11 @@ void SyntheticEeg::warm_up_background() {
   }
 }
 
+void SyntheticEeg::set_erd_scale(double scale) {
+  const double top = config_.erd_depth > 0 ? 1.0 / config_.erd_depth : 1.0;
+  erd_scale_ = std::isfinite(scale) ? std::clamp(scale, 0.0, top) : 1.0;
+}
+
 void SyntheticEeg::generate(Eigen::Ref<Eigen::MatrixXd> out) {
   if (out.cols() != static_cast<Eigen::Index>(montage_.size())) {
     throw std::invalid_argument("SyntheticEeg::generate: output has " + std::to_string(out.cols()) +
@@ -296,8 +302,8 @@ void SyntheticEeg::generate(Eigen::Ref<Eigen::MatrixXd> out) {
   const double blink_p = config_.blink_rate_per_min / 60.0 / fs;
   const double emg_p = config_.emg_burst_rate_per_min / 60.0 / fs / 2.0;  // per side
   const double pop_p = config_.popping_rate_per_min / 60.0 / fs;
-  const double erd = 1.0 - config_.erd_depth;
-  const double ers = 1.0 + config_.ers_fraction;
+  const double erd = 1.0 - erd_scale_ * config_.erd_depth;
+  const double ers = 1.0 + erd_scale_ * config_.ers_fraction;
   const double target_left = intent_ == Intent::Right ? erd : intent_ == Intent::Left ? ers : 1.0;
   const double target_right = intent_ == Intent::Left ? erd : intent_ == Intent::Right ? ers : 1.0;
 

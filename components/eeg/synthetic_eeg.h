@@ -88,6 +88,10 @@ class SyntheticEeg {
   /// configured time constant).
   void set_intent(Intent intent) { intent_ = intent; }
   Intent intent() const { return intent_; }
+  /// Scales erd_depth and ers_fraction from the next sample on (fatigue: a tired user's imagery
+  /// desynchronizes the rhythm less); clamped to [0, 1/erd_depth] so the depth stays in [0, 1].
+  void set_erd_scale(double scale);
+  double erd_scale() const { return erd_scale_; }
 
   /// Fills `out` (n_samples x n_channels, microvolts, columns in config label order) with the next
   /// n_samples samples. Hot path: called at 128 Hz with 16-sample chunks; allocation-free.
@@ -156,6 +160,7 @@ class SyntheticEeg {
   // an artifact on leaves the rest of the signal sample-for-sample unchanged.
   Random rng_, blink_rng_, emg_rng_, pop_rng_;
   Intent intent_ = Intent::Rest;
+  double erd_scale_ = 1.0;
   std::uint64_t sample_index_ = 0;
 
   // Background sources.
