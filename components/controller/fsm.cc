@@ -59,6 +59,10 @@ void FsmConfig::validate() const {
                 "a finite value > 0 (s)");
   require_field("FsmConfig", finite_pos(stall_distance), "stall_distance", stall_distance,
                 "a finite value > 0 (m)");
+  require_field("FsmConfig", operator_state >= -1, "operator_state", operator_state,
+                "a plan state index, or -1 (none)");
+  require_field("FsmConfig", finite_nonneg(operator_after_s), "operator_after_s",
+                operator_after_s, "a finite value >= 0 (s; 0: only the operator)");
   waypoint.validate();
 }
 
@@ -102,6 +106,14 @@ Fsm::Fsm(const plans::ContactPlan& plan, const robot::RobotModel& robot, const r
          const FsmConfig& config)
     : plan_(plan), config_(config), waypoint_((config.validate(), config.waypoint)) {
   plans::validate_contact_plan(plan_, robot, scene);
+  if (config_.operator_state >= 0 &&
+      (static_cast<std::size_t>(config_.operator_state) >= plan_.states.size() ||
+       plan_.states[static_cast<std::size_t>(config_.operator_state)].transition !=
+           plans::TransitionType::AddContact)) {
+    throw std::invalid_argument("FsmConfig.operator_state = " +
+                                std::to_string(config_.operator_state) + ": plan '" +
+                                plan_.plan_id + "' has no contact-adding transition to that state");
+  }
   for (const robot::ContactSurface& s : robot.surfaces) {
     robot_surfaces_.push_back(s.name);
     surface_half_.emplace_back(s.half_x, s.half_y);
@@ -248,6 +260,7 @@ void Fsm::begin_transition(const FsmInput& in) {
     waypoint_.reset(in.surface_position[m], moved_goal_[k_].translation(), moved_normal_[k_],
                     moved_x_[k_]);
     hold_position_ = in.surface_position[m];
+    move_start_ = in.time;
   }
 }
 
@@ -354,11 +367,13 @@ bool Fsm::move_contact_link(const FsmInput& in, int m, double dt, FsmOutput& out
   const auto mi = static_cast<std::size_t>(m);
   const Eigen::Vector3d& p = in.surface_position[mi];
   const double speed = in.surface_velocity[mi].norm();
-  if (phase_ == FsmPhase::MoveToWaypoint && waypoint_.crossed(p)) {
-    phase_ = FsmPhase::MoveToGoal;
-    out.threshold_crossed = true;
-    progress_since_ = -1.0;  // a new target
-    stalled_ = false;
+  if (phase_ == FsmPhase::MoveToWaypoint && held_for_operator()) {
+    if (config_.operator_after_s > 0.0 && in.time - move_start_ >= config_.operator_after_s) {
+      start_touchdown(out);
+      out.forced = true;
+    }
+  } else if (phase_ == FsmPhase::MoveToWaypoint && waypoint_.crossed(p)) {
+    start_touchdown(out);
   }
   bool condition = false;
   if (phase_ == FsmPhase::MoveToGoal) {
@@ -368,6 +383,17 @@ bool Fsm::move_contact_link(const FsmInput& in, int m, double dt, FsmOutput& out
   }
   update_stall(in, p, out);
   return condition;
+}
+
+bool Fsm::held_for_operator() const {
+  return config_.operator_state >= 0 && k_ == static_cast<std::size_t>(config_.operator_state);
+}
+
+void Fsm::start_touchdown(FsmOutput& out) {
+  phase_ = FsmPhase::MoveToGoal;
+  out.threshold_crossed = true;
+  progress_since_ = -1.0;  // a new target
+  stalled_ = false;
 }
 
 void Fsm::update_touchdown(const FsmInput& in, int m, double dt) {
@@ -448,7 +474,12 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
   take_pause_requests(in, m);
   take_command(in, moving, out);
 
-  if (next_step_request_ && phase_ != FsmPhase::Done) {
+  if (next_step_request_ && phase_ == FsmPhase::MoveToWaypoint && held_for_operator()) {
+    // The operator ends the brain-controlled phase: the link goes down onto its goal.
+    next_step_request_ = false;
+    out.forced = true;
+    start_touchdown(out);
+  } else if (next_step_request_ && phase_ != FsmPhase::Done) {
     next_step_request_ = false;
     out.forced = true;
     finish_transition(in, out);  // a new move latches its hold position in begin_transition
@@ -473,6 +504,7 @@ void Fsm::tick(const FsmInput& in, FsmOutput& out) {
 void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
   out.phase = phase_;
   out.paused = paused_;
+  out.held_for_operator = phase_ == FsmPhase::MoveToWaypoint && held_for_operator();
   out.stalled = stalled_;
   out.target_state = static_cast<int>(k_);
   const std::size_t active = phase_ == FsmPhase::Done ? k_ : k_ - 1;
@@ -520,6 +552,7 @@ void Fsm::fill_output(const FsmInput& in, FsmOutput& out) const {
           (touching_down_ ? -press_depth_ : config_.touchdown_clearance) * moved_normal_[k_];
     }
     const Eigen::Vector3d& p = in.surface_position[static_cast<std::size_t>(out.moving_surface)];
+    out.moving_position = p;
     out.moving_distance = (p - out.moving_target_position).norm();
     out.stall_distance = (p - stall_target()).norm();
     out.waypoint = waypoint_.position();

@@ -90,6 +90,15 @@ struct FsmConfig {
   double stall_speed = 0.005;
   double stall_time = 1.0;
   double stall_distance = 0.02;
+  /// The paper's brain-controlled phase (§5, Figure 5's highlighted transition): the adding
+  /// transition that reaches this plan state (-1: none) holds its moving link at the way-point
+  /// the user steers — the threshold plane does not switch it to touch-down — until the
+  /// operator's "next step", which starts the touch-down (not the forced end of the transition
+  /// it is elsewhere) ...
+  int operator_state = -1;
+  /// ... or, as the paper's operator did after ~300 s, once the link has been moving for this
+  /// long, s (0: only the operator's command).
+  double operator_after_s = 0.0;
   WaypointConfig waypoint;
 
   /// Throws std::invalid_argument naming the field and the value.
@@ -175,6 +184,7 @@ struct FsmOutput {
   /// Robot surface index of the moving link, -1 outside "Move contact link"; the moving_* and
   /// way-point fields below are meaningful only when it is >= 0.
   int moving_surface = -1;
+  Eigen::Vector3d moving_position = Eigen::Vector3d::Zero();  ///< measured, world, m
   Eigen::Vector3d moving_target_position = Eigen::Vector3d::Zero();               ///< world, m
   Eigen::Quaterniond moving_target_orientation = Eigen::Quaterniond::Identity();  ///< -> world
   /// Feed-forward velocity of moving_target_position, m/s (zero from the FSM, see com_velocity).
@@ -200,7 +210,9 @@ struct FsmOutput {
   int contact_added = -1;          ///< robot surface that joined it this tick
   bool threshold_crossed = false;  ///< switched to "to goal" this tick
   bool stall_detected = false;     ///< became stalled this tick
-  bool forced = false;             ///< a transition was forced by "next step" this tick
+  bool forced = false;  ///< a transition (or the held touch-down) was forced by "next step"
+  /// The moving link is held at the way-point for the operator (FsmConfig::operator_state).
+  bool held_for_operator = false;
   /// The last transition's own condition holds, but this contact of the final state (robot
   /// surface index) is not established, so the plan is not Done; -1 otherwise.
   int unestablished_surface = -1;
@@ -286,6 +298,10 @@ class Fsm {
   /// What a moving link's stall is judged by: the way-point, or in "to goal" the goal placement
   /// itself (not the aim above or beneath it).
   Eigen::Vector3d stall_target() const;
+  /// The current transition waits at the way-point for the operator (operator_state).
+  bool held_for_operator() const;
+  /// "to way-point" -> "to goal" (threshold crossed, or the operator's next step).
+  void start_touchdown(FsmOutput& out);
   /// com_target_ for the current transition (supported_com on its carrying contacts).
   void update_com_target(const FsmInput& in);
 
@@ -314,6 +330,7 @@ class Fsm {
   bool settle_ = false;           // stalled near the goal: set down where it is
   double press_depth_ = 0.0;      // m, how far beneath it
   double last_tick_time_ = -1.0;  // s, time of the previous tick (-1: none yet)
+  double move_start_ = 0.0;       // s, when the current "Move contact link" began
   bool paused_ = false;
   bool stalled_ = false;
   bool pause_request_ = false, resume_request_ = false, next_step_request_ = false;

@@ -45,6 +45,11 @@ inline constexpr TopicSpec kJointTorquesLockstep{"joint_torques", "mindstep/robo
 inline constexpr TopicSpec kControllerStatus{"controller_status", "mindstep/controller/status",
                                              "controller_status.writer",
                                              "controller_status.reader"};
+// Lockstep variant: reliable, for the simulated user who watches the robot and clocks its EEG
+// by it (a lost status would change what the user sees, and the run would not repeat).
+inline constexpr TopicSpec kControllerStatusLockstep{
+    "controller_status", "mindstep/controller/status", "controller_status.lockstep.writer",
+    "controller_status.lockstep.reader"};
 inline constexpr TopicSpec kHeartbeat{"heartbeat", "mindstep/health/heartbeat", "heartbeat.writer",
                                       "heartbeat.reader"};
 inline constexpr TopicSpec kOperatorCommand{"operator_command", "mindstep/operator/command",
@@ -55,7 +60,8 @@ inline constexpr std::array kAll{kEegInfo,          kEegChunk,
                                  kPlanRequest,      kContactPlan,
                                  kRobotState,       kRobotStateLockstep,
                                  kJointTorques,     kJointTorquesLockstep,
-                                 kControllerStatus, kHeartbeat,
+                                 kControllerStatus, kControllerStatusLockstep,
+                                 kHeartbeat,
                                  kOperatorCommand};
 }  // namespace topics
 

@@ -63,7 +63,65 @@ void make_schedule(SourceConfig& c, common::ConfigNode& syn) {
   }
 }
 
+// The user backend: its cues come from source.synthetic.calibration (the schedule built above
+// is the synthetic backend's and is not used), its profile sets the subject's ERD depth.
+void read_user(SourceConfig& c, common::ConfigNode& s) {
+  common::ConfigNode u = s.child("user");
+  const UserSourceConfig& w = c.user;
+  if (w.eeg != "synthetic" && w.eeg != "recorded") {
+    throw common::ConfigError(u.where("eeg") + "'" + w.eeg + "': expected synthetic or recorded");
+  }
+  if (w.goal != "height_profile" && w.goal != "clear_obstacle") {
+    throw common::ConfigError(u.where("goal") + "'" + w.goal +
+                              "': expected height_profile or clear_obstacle");
+  }
+  if (w.eeg == "recorded" && w.recorded_folder.empty()) {
+    throw common::ConfigError(u.where("recorded_folder") +
+                              "the recorded user needs an EEGMMIDB subject folder");
+  }
+  if (w.lead_s > w.visual_latency_s) {
+    throw common::ConfigError(u.where("lead_s") + std::to_string(w.lead_s) +
+                              ": must be at most visual_latency_s (" +
+                              std::to_string(w.visual_latency_s) +
+                              "): the user would need a status that has not come yet");
+  }
+  try {
+    eeg::user_profile(w.profile);
+  } catch (const std::invalid_argument& e) {
+    throw common::ConfigError(u.where("profile") + e.what());
+  }
+  try {
+    make_user_goal(w).validate();
+  } catch (const std::invalid_argument& e) {
+    throw common::ConfigError(u.where("profile_heights") + e.what());
+  }
+  c.subject.erd_depth = eeg::user_profile(w.profile).erd_depth;
+  c.schedule.clear();
+  c.calibration_cues.clear();
+  c.calibration_s = 0.0;
+  if (c.synthetic.calibration && w.eeg == "synthetic") {
+    std::optional<eeg::CueParadigm> paradigm;
+    checked(s.child("synthetic").child("calibration"),
+            [&] { paradigm.emplace(*c.synthetic.calibration); });
+    for (const auto& cue : paradigm->cues()) {
+      c.calibration_cues.push_back(
+          {cue.onset_s, cue.onset_s + cue.duration_s, cue.intent, cue.text, true});
+    }
+    c.calibration_s = paradigm->duration_s() + 1.0;  // and 1 s of rest, as the synthetic backend
+  }
+}
+
 }  // namespace
+
+eeg::UserGoal make_user_goal(const UserSourceConfig& u) {
+  eeg::UserGoal g;
+  g.kind = u.goal == "clear_obstacle" ? eeg::GoalKind::ClearObstacle : eeg::GoalKind::HeightProfile;
+  g.plan_state = u.plan_state;
+  g.profile = u.profile_heights;
+  g.clear_rise_m = u.clear_rise_m;
+  g.max_push_s = u.max_push_s;
+  return g;
+}
 
 eeg::SyntheticEegConfig read_subject(common::ConfigNode s) {
   eeg::SyntheticEegConfig c;
@@ -89,10 +147,16 @@ SourceConfig read_source_config(common::ConfigNode& root) {
     throw common::ConfigError(s.child("file").where("path") +
                               "the file backend needs a recording path");
   }
-  if (c.backend != "synthetic" && c.backend != "file") {
+  if (c.backend != "synthetic" && c.backend != "file" && c.backend != "user") {
     throw common::ConfigError(s.where("backend") + "'" + c.backend +
-                              "': expected synthetic or file");
+                              "': expected synthetic, file or user");
   }
+  if (c.pace == Pace::Lockstep && c.backend != "user") {
+    throw common::ConfigError(s.where("pace") +
+                              "lockstep needs backend user (the simulated user follows the "
+                              "robot's clock); other backends stream fast or in real time");
+  }
+  if (c.backend == "user") read_user(c, s);
   return c;
 }
 

@@ -10,6 +10,7 @@
 
 #include "common/config.h"
 #include "common/config_archive.h"
+#include "eeg/bmi_user.h"
 #include "eeg/cue_paradigm.h"
 #include "eeg/synthetic_eeg.h"
 #include "source/eeg_backend.h"
@@ -72,13 +73,77 @@ void Serialize(Archive* a, CueParadigmConfig& c) {
   a->Visit("seed", &c.seed, "seed of the trial order and the rest jitter");
 }
 
+/// `source.user.profile_heights`: one target of the user's height profile.
+template <class Archive>
+void Serialize(Archive* a, HeightTarget& h) {
+  a->Visit("after_s", &h.after_s, "from this long after the steered step is seen to start, s ...");
+  a->Visit("height_m", &h.height_m, "... the user wants the way-point at this height, m");
+}
+
 }  // namespace mindstep::eeg
 
 namespace mindstep::source {
 
-enum class Pace { RealTime, Fast };
+/// Realtime: paced by the wall clock. Fast: as fast as the readers take it. Lockstep (the user
+/// backend): the calibration fast, then the online EEG on the robot's simulated clock.
+enum class Pace { RealTime, Fast, Lockstep };
 
-inline const common::Choices<Pace> kPaces{{{"realtime", Pace::RealTime}, {"fast", Pace::Fast}}};
+inline const common::Choices<Pace> kPaces{
+    {{"realtime", Pace::RealTime}, {"fast", Pace::Fast}, {"lockstep", Pace::Lockstep}}};
+
+/// `source.user`: the simulated BMI user who watches the robot (backend "user"). The calibration
+/// is `source.synthetic.calibration`'s cues (synthetic EEG) or the recorded subject's other runs.
+struct UserSourceConfig {
+  std::string eeg = "synthetic";   ///< synthetic (source.synthetic.subject) or recorded
+  std::string profile = "average";  ///< good, average, poor (eeg::user_profile)
+  std::uint64_t seed = 1;           ///< the user's reactions and lapses
+  std::string goal = "height_profile";  ///< height_profile (Figure 6) or clear_obstacle (Figure 9)
+  int plan_state = -1;  ///< the contact-adding transition the user steers; -1: every one
+  /// height_profile: Figure 6's up, down, up after the default way-point (h = 0.10 m).
+  std::vector<eeg::HeightTarget> profile_heights{
+      {0.0, 0.10}, {6.0, 0.16}, {18.0, 0.08}, {30.0, 0.14}};
+  double clear_rise_m = 0.06;  ///< clear_obstacle: "up" until the foot rose this much, m ...
+  double max_push_s = 8.0;     ///< ... for at most this long, s
+  double visual_latency_s = 0.15;  ///< screen and perception delay, s
+  double decision_period_s = 1.0 / 128;
+  /// Lockstep: the EEG runs at most this far ahead of the newest controller status (robot time,
+  /// s); it must exceed controller.status_period_s + one decoder step (1/128 s) + one tick, and
+  /// be at most visual_latency_s (the user never needs a status that has not come).
+  double lead_s = 0.05;
+  double start_timeout_s = 600.0;  ///< lockstep: wait this long for the first status, s
+  double status_timeout_s = 20.0;  ///< ... and then this long between statuses, s
+  std::filesystem::path summary_file;  ///< what the user did and how the way-point followed
+  /// recorded: a PhysioNet EEGMMIDB subject folder (S001 holding S001R04.edf ...).
+  std::filesystem::path recorded_folder;
+
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using common::Range;
+    a->Visit(MINDSTEP_NVP(eeg), "synthetic or recorded");
+    a->Visit(MINDSTEP_NVP(profile), "good, average or poor BCI performer");
+    a->Visit(MINDSTEP_NVP(seed), "seed of the user's reactions and lapses");
+    a->Visit(MINDSTEP_NVP(goal), "height_profile (Figure 6) or clear_obstacle (Figure 9)");
+    a->Visit(MINDSTEP_NVP(plan_state), "plan state whose adding transition is steered; -1: all",
+             Range::at_least(-1));
+    a->Visit(MINDSTEP_NVP(profile_heights), "height_profile: [{after_s, height_m}, ...]");
+    a->Visit(MINDSTEP_NVP(clear_rise_m), "clear_obstacle: imagine up until the foot rose this, m",
+             Range::above_at_most(0, 1));
+    a->Visit(MINDSTEP_NVP(max_push_s), "... for at most this long, s", Range::above(0));
+    a->Visit(MINDSTEP_NVP(visual_latency_s), "screen and perception delay, s",
+             Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(decision_period_s), "the user reconsiders this often, s",
+             Range::above_at_most(0, 1));
+    a->Visit(MINDSTEP_NVP(lead_s), "lockstep: EEG ahead of the newest status, s",
+             Range::above_at_most(0, 1));
+    a->Visit(MINDSTEP_NVP(start_timeout_s), "lockstep: wait this long for the first status, s",
+             Range::above(0));
+    a->Visit(MINDSTEP_NVP(status_timeout_s), "... then this long between statuses, s",
+             Range::above(0));
+    a->Visit(MINDSTEP_NVP(summary_file), "user summary written at the end; empty: none");
+    a->Visit(MINDSTEP_NVP(recorded_folder), "recorded: EEGMMIDB subject folder",
+             common::InputPath{});
+  }
+};
 
 /// `source.file`: replay of a recording.
 template <class Archive>
@@ -100,7 +165,7 @@ struct SyntheticSchedule {
 
 struct SourceConfig {
   std::string stream_id = "eeg";
-  std::string backend = "synthetic";  ///< "synthetic" or "file"
+  std::string backend = "synthetic";  ///< "synthetic", "file" or "user"
   double chunk_duration_s =
       1.0 / 128;               ///< chunk k holds samples [floor(k*d*fs), floor((k+1)*d*fs))
   Pace pace = Pace::RealTime;  ///< real time, or as fast as the readers take it
@@ -120,11 +185,16 @@ struct SourceConfig {
   // file backend
   FileBackendConfig file;
 
+  // user backend
+  UserSourceConfig user;
+  std::vector<IntentSegment> calibration_cues;  ///< made from synthetic.calibration
+  double calibration_s = 0.0;                   ///< the cues and the rest after them
+
   template <class Archive>
   void Serialize(Archive* a) {
     using common::Range;
     a->Visit(MINDSTEP_NVP(stream_id), "name of the EEG stream");
-    a->Visit(MINDSTEP_NVP(backend), "synthetic or file");
+    a->Visit(MINDSTEP_NVP(backend), "synthetic, file, or user (the simulated BMI user)");
     a->Visit(MINDSTEP_NVP(chunk_duration_s), "chunk length, s", Range::above_at_most(0, 1));
     a->Visit(MINDSTEP_NVP(pace), "real time, or as fast as the readers take it", kPaces);
     a->Visit(MINDSTEP_NVP(realtime_from_s),
@@ -146,6 +216,7 @@ struct SourceConfig {
                Range::at_least(0).expect(">= 0 (0: end of the schedule, or endless)"));
     });
     a->Visit(MINDSTEP_NVP(file), "file backend");
+    a->Visit(MINDSTEP_NVP(user), "user backend: the simulated BMI user");
   }
 };
 
@@ -162,7 +233,10 @@ std::string source_config_keys();
 /// The effective `source:` section as YAML, `{source: {...}}`.
 YAML::Node dump_source_config(const SourceConfig& config);
 
-/// The backend the configuration asks for.
+/// The simulated user's goal from `source.user`.
+eeg::UserGoal make_user_goal(const UserSourceConfig& u);
+
+/// The backend the configuration asks for (synthetic or file; the user backend is a session).
 std::unique_ptr<EegBackend> make_backend(const SourceConfig& config);
 
 }  // namespace mindstep::source

@@ -15,60 +15,16 @@
 #include "runtime/topics.h"
 
 namespace mindstep::source {
-namespace {
-
-msg::EegStreamInfo make_info(const SourceConfig& cfg, const StreamDescription& d,
-                             std::int64_t start_ns, std::size_t nominal_chunk) {
-  msg::EegStreamInfo info;
-  info.stream_id(cfg.stream_id);
-  info.source_kind(d.kind);
-  info.description(d.description.substr(0, 255));
-  info.sample_rate_hz(d.sample_rate_hz);
-  info.chunk_samples(static_cast<std::uint32_t>(nominal_chunk));
-  info.start_time_ns(start_ns);
-  for (std::size_t i = 0; i < d.labels.size(); ++i) {
-    msg::EegChannel c;
-    c.label(d.labels[i].substr(0, 63));
-    c.unit(i < d.units.size() ? d.units[i].substr(0, 15) : "uV");
-    const auto& p = d.positions[i];
-    c.x(p ? p->x() : std::nan(""));
-    c.y(p ? p->y() : std::nan(""));
-    c.z(p ? p->z() : std::nan(""));
-    info.channels().push_back(c);
-  }
-  return info;
-}
-
-// The most samples a chunk can hold; throws when the stream does not fit the message bounds.
-std::size_t checked_max_chunk(const SourceConfig& cfg, double fs, std::size_t channels) {
-  if (channels > msg::MAX_EEG_CHANNELS) {
-    throw std::invalid_argument(std::to_string(channels) + " channels: more than the " +
-                                std::to_string(msg::MAX_EEG_CHANNELS) + " an EEG stream may carry");
-  }
-  const auto max_chunk = static_cast<std::size_t>(std::ceil(cfg.chunk_duration_s * fs)) + 1;
-  if (max_chunk * channels > msg::MAX_EEG_CHUNK) {
-    throw std::invalid_argument("source.chunk_duration_s: " + std::to_string(cfg.chunk_duration_s) +
-                                " s x " + std::to_string(channels) +
-                                " channels exceeds the chunk bound of " +
-                                std::to_string(msg::MAX_EEG_CHUNK) + " values");
-  }
-  return max_chunk;
-}
-
-}  // namespace
-
 SourceNode::SourceNode(runtime::ComponentContext& ctx, SourceConfig cfg)
     : ctx_(ctx),
       cfg_(std::move(cfg)),
       backend_(make_backend(cfg_)),
       fs_(backend_->description().sample_rate_hz),
       channels_(backend_->description().labels.size()),
-      max_chunk_(checked_max_chunk(cfg_, fs_, channels_)),
+      max_chunk_(checked_max_chunk(cfg_.chunk_duration_s, fs_, channels_)),
       participant_(ctx.dds, "source"),
       heartbeat_(participant_, "source", ctx.health),
-      info_writer_(participant_, runtime::topics::kEegInfo),
-      chunk_writer_(participant_, runtime::topics::kEegChunk),
-      marker_writer_(participant_, runtime::topics::kMarker) {}
+      publisher_(participant_, cfg_.stream_id, channels_, max_chunk_) {}
 
 int SourceNode::run() {
   if (cfg_.wait_for_readers > 0) wait_for_readers();
@@ -85,7 +41,7 @@ void SourceNode::wait_for_readers() {
   spdlog::info("waiting for {} EEG reader(s)", cfg_.wait_for_readers);
   const auto end =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg_.wait_timeout_s);
-  while (chunk_writer_.matched() < cfg_.wait_for_readers && !runtime::Shutdown::requested()) {
+  while (publisher_.readers() < cfg_.wait_for_readers && !runtime::Shutdown::requested()) {
     if (std::chrono::steady_clock::now() > end) {
       throw std::runtime_error("no EEG reader matched within source.wait_timeout_s = " +
                                std::to_string(cfg_.wait_timeout_s) + " s");
@@ -96,20 +52,14 @@ void SourceNode::wait_for_readers() {
 
 void SourceNode::start_stream() {
   const auto& desc = backend_->description();
-  start_ns_ = common::wall_time_ns();
   const auto nominal_chunk = static_cast<std::size_t>(std::llround(cfg_.chunk_duration_s * fs_));
-  auto info = make_info(cfg_, desc, start_ns_, nominal_chunk);
-  info_writer_.write(info);
+  publisher_.publish_info(desc, common::wall_time_ns(), nominal_chunk);
   spdlog::info("streaming '{}' ({}, {} channels at {} Hz, {} s chunks, {})", cfg_.stream_id,
                desc.description, channels_, fs_, cfg_.chunk_duration_s,
                cfg_.pace == Pace::RealTime ? "real time" : "fast");
 
   block_.resize(static_cast<Eigen::Index>(max_chunk_), static_cast<Eigen::Index>(channels_));
-  chunk_.stream_id(cfg_.stream_id);
-  chunk_.channel_count(static_cast<std::uint32_t>(channels_));
-  chunk_.samples().reserve(max_chunk_ * channels_);
   events_.reserve(64);
-  marker_.stream_id(cfg_.stream_id);
 }
 
 // As fast as the readers take it: reliable history is bounded, so wait for acknowledgment every
@@ -124,7 +74,7 @@ std::uint64_t SourceNode::run_fast() {
     // In slices, so that a stop request is seen within 0.1 s even when no reader acknowledges.
     if (k % 16 == 15) {
       for (int slice = 0; slice < 50 && !runtime::Shutdown::requested(); ++slice) {
-        if (chunk_writer_.wait_for_acknowledgments(0.1)) break;
+        if (publisher_.wait_for_chunk_acknowledgments(0.1)) break;
       }
     }
   }
@@ -155,31 +105,11 @@ bool SourceNode::publish_chunk(std::uint64_t k) {
 void SourceNode::publish_markers(double until_s) {
   events_.clear();
   backend_->take_events(until_s, events_);
-  for (const auto& e : events_) {
-    marker_.sequence_number(marker_seq_++);
-    marker_.source_time_ns(start_ns_ + static_cast<std::int64_t>(std::llround(e.onset_s * 1e9)));
-    marker_.duration_s(e.duration_s);
-    marker_.label(e.label.substr(0, 63));
-    marker_.code(e.code);
-    marker_.publish_time_ns(common::wall_time_ns());
-    marker_writer_.write(marker_);
-  }
+  for (const auto& e : events_) publisher_.publish_marker(e);
 }
 
 void SourceNode::publish_samples(std::uint64_t k, std::size_t count) {
-  const double t_first = static_cast<double>(sample_index_) / fs_;
-  auto& s = chunk_.samples();
-  s.resize(count * channels_);
-  for (std::size_t r = 0; r < count; ++r) {
-    for (std::size_t c = 0; c < channels_; ++c)
-      s[r * channels_ + c] = static_cast<float>(block_(r, c));
-  }
-  chunk_.sequence_number(k);
-  chunk_.first_sample_index(sample_index_);
-  chunk_.sample_count(static_cast<std::uint32_t>(count));
-  chunk_.source_time_ns(start_ns_ + static_cast<std::int64_t>(std::llround(t_first * 1e9)));
-  chunk_.publish_time_ns(common::wall_time_ns());
-  if (!chunk_writer_.write(chunk_))
+  if (!publisher_.publish_chunk(block_, count, k, sample_index_))
     ctx_.health.set_message("chunk " + std::to_string(k) + " not written");
   ctx_.health.add_out();
   sample_index_ += count;
@@ -189,10 +119,9 @@ void SourceNode::finish() {
   // Delivery of the last chunks is worth 2 s at the end of a stream, not after a stop request,
   // when the process has a second to exit.
   const double ack_wait_s = runtime::Shutdown::requested() ? 0.3 : 2.0;
-  chunk_writer_.wait_for_acknowledgments(ack_wait_s);
-  marker_writer_.wait_for_acknowledgments(ack_wait_s);
+  publisher_.wait_for_acknowledgments(ack_wait_s);
   spdlog::info("published {} samples ({:.1f} s) in {} chunks", sample_index_, sample_index_ / fs_,
-               chunk_writer_.written());
+               publisher_.chunks_written());
   if (ended_ && !cfg_.exit_at_end) {
     while (!runtime::Shutdown::wait_for(std::chrono::seconds(1))) {
     }

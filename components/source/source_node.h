@@ -9,14 +9,11 @@
 #include <memory>
 #include <vector>
 
-#include "mindstep/msg/EegChunkPubSubTypes.h"
-#include "mindstep/msg/EegStreamInfoPubSubTypes.h"
-#include "mindstep/msg/MarkerPubSubTypes.h"
 #include "runtime/component_main.h"
 #include "runtime/heartbeat.h"
 #include "runtime/participant.h"
-#include "runtime/writer.h"
 #include "source/eeg_backend.h"
+#include "source/eeg_publisher.h"
 #include "source/source_config.h"
 
 namespace mindstep::source {
@@ -48,16 +45,10 @@ class SourceNode {
   const std::size_t max_chunk_;
   runtime::Participant participant_;
   runtime::HeartbeatPublisher heartbeat_;
-  runtime::Writer<msg::EegStreamInfoPubSubType> info_writer_;
-  runtime::Writer<msg::EegChunkPubSubType> chunk_writer_;
-  runtime::Writer<msg::MarkerPubSubType> marker_writer_;
+  EegPublisher publisher_;
 
-  std::int64_t start_ns_ = 0;  // wall time of sample 0
   Eigen::MatrixXd block_;
-  msg::EegChunk chunk_;
   std::vector<SourceEvent> events_;
-  msg::Marker marker_;
-  std::uint64_t marker_seq_ = 0;
   std::uint64_t sample_index_ = 0;
   bool ended_ = false;
 };

@@ -273,6 +273,29 @@
       </qos>
     </data_reader>
 
+    <!-- controller_status.lockstep: Lockstep (batch) mode: the simulated BMI user in the EEG source watches the robot through this stream and takes its clock from it, so every sample must arrive, in order: reliable. 256 samples (2.5 s at the 100-Hz status rate) bound what a slow reader can hold back; the source reads each one as it comes. Best-effort readers (monitors) still match this writer. -->
+    <data_writer profile_name="controller_status.lockstep.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <!-- Heartbeats every 5 ms so a lost sample is repaired within a few controller ticks. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <data_reader profile_name="controller_status.lockstep.reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
     <!-- heartbeat: Health at ~2 Hz to the launcher: few samples, each tells whether a component is alive, so reliable; keep the last per component instance. Liveliness lease 2 s: a killed component is noticed even without its last heartbeat. -->
     <data_writer profile_name="heartbeat.writer">
       <topic>

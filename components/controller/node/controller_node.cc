@@ -34,7 +34,8 @@ ControllerNode::ControllerNode(runtime::ComponentContext& ctx, ControllerNodeCon
       heartbeat_(participant_, "controller", ctx.health),
       torque_writer_(participant_, lockstep_ ? runtime::topics::kJointTorquesLockstep
                                              : runtime::topics::kJointTorques),
-      status_writer_(participant_, runtime::topics::kControllerStatus),
+      status_writer_(participant_, lockstep_ ? runtime::topics::kControllerStatusLockstep
+                                             : runtime::topics::kControllerStatus),
       state_reader_(
           participant_,
           lockstep_ ? runtime::topics::kRobotStateLockstep : runtime::topics::kRobotState,
@@ -51,11 +52,8 @@ ControllerNode::ControllerNode(runtime::ComponentContext& ctx, ControllerNodeCon
   if (cfg_.use_decoder) {
     decoder_reader_.emplace(
         participant_, runtime::topics::kDecoderOutput,
-        on_sample<msg::DecoderOutputPubSubType>([this](const msg::DecoderOutput& d) {
-          std::lock_guard lock(inbox_.mutex);
-          ++inbox_.decoder_outputs;
-          if (d.command() != 0) inbox_.commands.push_back(d.command());
-        }));
+        on_sample<msg::DecoderOutputPubSubType>(
+            [this](const msg::DecoderOutput& d) { on_decoder_output(d); }));
   }
   if (cfg_.plan_file.empty()) request_plan();
   start_deadline_ =
@@ -74,6 +72,19 @@ void ControllerNode::on_state(const msg::RobotState& s) {
     inbox_.latest = s;
   }
   inbox_.cv.notify_all();
+}
+
+void ControllerNode::on_decoder_output(const msg::DecoderOutput& d) {
+  std::lock_guard lock(inbox_.mutex);
+  ++inbox_.decoder_outputs;
+  inbox_.decoder_horizon_ns = std::max(inbox_.decoder_horizon_ns, d.source_time_ns());
+  inbox_.decoder_p_plus = d.p_plus();
+  inbox_.decoder_status = static_cast<int>(d.status());
+  if (d.command() != 0) {
+    inbox_.commands.push_back(
+        {d.command(), d.source_time_ns(), d.input_publish_time_ns(), d.p_plus()});
+  }
+  if (cfg_.command_clock == CommandClock::Eeg) inbox_.cv.notify_all();
 }
 
 // Without a plan file the controller asks the planner: a PlanRequest (keyed by the controller id)
@@ -157,7 +168,7 @@ int ControllerNode::run() {
 int ControllerNode::run_realtime() {
   while (!runtime::Shutdown::requested()) {
     msg::RobotState state;
-    int command = 0;
+    DecoderCommand command;
     {
       std::unique_lock lock(inbox_.mutex);
       const Wait w = wait_for_state(lock, [this] { return inbox_.latest.has_value(); });
@@ -165,7 +176,7 @@ int ControllerNode::run_realtime() {
       if (w == Wait::Stopped) break;
       state = std::move(*inbox_.latest);
       inbox_.latest.reset();
-      command = take_inputs_locked();
+      command = take_inputs_locked(state.source_time_ns());
     }
     if (const std::optional<int> rc = step(state, command)) return *rc;
   }
@@ -177,7 +188,7 @@ int ControllerNode::run_realtime() {
 int ControllerNode::run_lockstep() {
   while (!runtime::Shutdown::requested()) {
     msg::RobotState state;
-    int command = 0;
+    DecoderCommand command;
     {
       std::unique_lock lock(inbox_.mutex);
       const Wait w = wait_for_state(lock, [this] { return !inbox_.in_order.empty(); });
@@ -185,7 +196,10 @@ int ControllerNode::run_lockstep() {
       if (w == Wait::Stopped) break;
       state = std::move(inbox_.in_order.front());
       inbox_.in_order.pop_front();
-      command = take_inputs_locked();
+      if (cfg_.use_decoder && cfg_.command_clock == CommandClock::Eeg &&
+          !wait_for_decoder(lock, state.source_time_ns()))
+        break;
+      command = take_inputs_locked(state.source_time_ns());
     }
     if (const std::optional<int> rc = step(state, command)) return *rc;
   }
@@ -212,12 +226,40 @@ ControllerNode::Wait ControllerNode::wait_for_state(std::unique_lock<std::mutex>
   return Wait::Ready;
 }
 
-int ControllerNode::take_inputs_locked() {
-  int command = 0;
-  if (!inbox_.commands.empty()) {
+// The decoder's outputs come in EEG-time order from one writer: once one is later than the tick,
+// every command that belongs to the tick has arrived.
+bool ControllerNode::wait_for_decoder(std::unique_lock<std::mutex>& lock, std::int64_t time_ns) {
+  const auto since = std::chrono::steady_clock::now();
+  while (inbox_.decoder_horizon_ns <= time_ns) {
+    if (runtime::Shutdown::requested()) return false;
+    if (std::chrono::steady_clock::now() - since >
+        std::chrono::duration<double>(cfg_.decoder_timeout_s)) {
+      throw std::runtime_error(fmt::format(
+          "command_clock eeg: the decoder did not decide past t = {:.3f} s within "
+          "controller.decoder_timeout_s = {} s (newest decoder output: {}); in lockstep the EEG "
+          "source must run ahead of the controller status by more than "
+          "controller.status_period_s + one decoder step",
+          static_cast<double>(time_ns) * 1e-9, cfg_.decoder_timeout_s,
+          inbox_.decoder_outputs == 0
+              ? std::string("none")
+              : fmt::format("t = {:.3f} s",
+                            static_cast<double>(inbox_.decoder_horizon_ns) * 1e-9)));
+    }
+    inbox_.cv.wait_for(lock, std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
+ControllerNode::DecoderCommand ControllerNode::take_inputs_locked(std::int64_t time_ns) {
+  DecoderCommand command;
+  const bool on_eeg_clock = cfg_.command_clock == CommandClock::Eeg;
+  if (!inbox_.commands.empty() &&
+      (!on_eeg_clock || inbox_.commands.front().source_time_ns <= time_ns)) {
     command = inbox_.commands.front();
     inbox_.commands.pop_front();
   }
+  summary_.commands.decoder_p_plus = inbox_.decoder_p_plus;
+  summary_.commands.decoder_status = inbox_.decoder_status;
   for (msg::OperatorAction a : inbox_.operator_actions) {
     switch (a) {
       case msg::OPERATOR_PAUSE:
@@ -247,11 +289,12 @@ int ControllerNode::state_lost() {
   return 1;
 }
 
-std::optional<int> ControllerNode::step(const msg::RobotState& state, int command) {
+std::optional<int> ControllerNode::step(const msg::RobotState& state,
+                                        const DecoderCommand& command) {
   ctx_.health.add_in();
   measure(state);
-  in_.has_command = command != 0;
-  in_.command = command;
+  in_.has_command = command.command != 0;
+  in_.command = command.command;
   wbc_->update(in_, out_);
   account(command);
   publish_torques(state);
@@ -295,7 +338,7 @@ void ControllerNode::measure(const msg::RobotState& state) {
 }
 
 // Counters for the summary, and the log lines a user follows a run by.
-void ControllerNode::account(int command) {
+void ControllerNode::account(const DecoderCommand& command) {
   ++summary_.ticks;
   if (out_.qp.dampers_relaxed && summary_.relaxed++ < 10) {
     spdlog::warn(
@@ -312,20 +355,29 @@ void ControllerNode::account(int command) {
   summary_.qp_iterations_max = std::max(summary_.qp_iterations_max, out_.qp.iterations);
   const FsmOutput& f = out_.fsm;
   if (f.command == CommandResult::Applied) {
-    ++summary_.commands.applied;
-    summary_.commands.last = command;
+    CommandCounts& c = summary_.commands;
+    ++c.applied;
+    c.last = command.command;
+    ++(command.command > 0 ? c.up : c.down);
+    c.last_source_time_ns = command.source_time_ns;
+    c.last_eeg_publish_ns = command.eeg_publish_ns;
+    c.last_p_plus = command.p_plus;
+    pending_latency_eeg_ns_ = command.eeg_publish_ns;
     if (f.waypoint_status.clipped()) {
       ++summary_.commands.clipped;
       spdlog::info("command {:+d} clipped ({}): way-point height {:.3f} m instead of {:.3f} m",
-                   command, waypoint_clip_name(f.waypoint_status.clip), f.waypoint_status.height,
-                   f.waypoint_status.requested_height);
+                   command.command, waypoint_clip_name(f.waypoint_status.clip),
+                   f.waypoint_status.height, f.waypoint_status.requested_height);
     }
-  } else if (command != 0 && f.command != CommandResult::None) {
-    spdlog::debug("command {:+d} {}", command, command_result_name(f.command));
+  } else if (command.command != 0 && f.command != CommandResult::None) {
+    spdlog::debug("command {:+d} {}", command.command, command_result_name(f.command));
   }
   if (f.contact_removed >= 0 || f.contact_added >= 0 || f.threshold_crossed) {
-    spdlog::info("t = {:.3f} s: {} (plan state {}){}", in_.time, fsm_phase_name(f.phase),
-                 f.target_state, f.forced ? ", forced by the operator" : "");
+    std::string line = fmt::format("t = {:.3f} s: {} (plan state {}){}", in_.time,
+                                   fsm_phase_name(f.phase), f.target_state,
+                                   f.forced ? ", forced by the operator" : "");
+    spdlog::info("{}", line);
+    if (summary_.transitions.size() < 1000) summary_.transitions.push_back(std::move(line));
   }
   if (f.stall_detected) {
     summary_.stall_report =
@@ -348,6 +400,14 @@ void ControllerNode::publish_torques(const msg::RobotState& state) {
   torque_msg_.hold(out_.status != ControllerStatus::kOk);
   torque_msg_.publish_time_ns(common::wall_time_ns());
   torque_writer_.write(torque_msg_);
+  // The torque that answers a way-point change ends the EEG-to-torque latency of its command.
+  if (pending_latency_eeg_ns_ > 0) {
+    auto& l = summary_.command_latency_us;
+    if (l.size() < 100000)
+      l.push_back(static_cast<double>(torque_msg_.publish_time_ns() - pending_latency_eeg_ns_) *
+                  1e-3);
+    pending_latency_eeg_ns_ = 0;
+  }
 }
 
 void ControllerNode::publish_status(const msg::RobotState& state) {

@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -44,12 +45,24 @@ class ControllerNode {
 
  private:
   // Everything the DDS callbacks hand to the control thread.
+  /// A decoder output with c_t != 0, with the times that place and measure it.
+  struct DecoderCommand {
+    int command = 0;
+    std::int64_t source_time_ns = 0;  // EEG time of the decision
+    std::int64_t eeg_publish_ns = 0;  // publication of the EEG chunk behind it
+    double p_plus = 0.5;
+  };
   struct Inbox {
     std::mutex mutex;
     std::condition_variable cv;
     std::optional<msg::RobotState> latest;  // real time: the newest state not yet answered
     std::deque<msg::RobotState> in_order;   // lockstep: every state not yet answered
-    std::deque<int> commands;               // decoder c_t != 0 not yet applied, in arrival order
+    std::deque<DecoderCommand> commands;    // not yet applied, in arrival (= EEG time) order
+    // The newest decoder output: its EEG time (the decoder has decided everything up to it),
+    // P(k = +1) and status.
+    std::int64_t decoder_horizon_ns = std::numeric_limits<std::int64_t>::min();
+    double decoder_p_plus = 0.5;
+    int decoder_status = -1;
     std::deque<msg::OperatorAction> operator_actions;
     std::optional<msg::ContactPlan> plan;
     std::uint64_t states_received = 0, states_dropped = 0, decoder_outputs = 0;
@@ -68,14 +81,19 @@ class ControllerNode {
   /// Waits (inbox mutex held) until `ready()`, a stop request or a timeout.
   template <class Ready>
   Wait wait_for_state(std::unique_lock<std::mutex>& lock, Ready ready);
-  /// With the inbox mutex held: applies operator actions and takes the next decoder command.
-  int take_inputs_locked();
+  void on_decoder_output(const msg::DecoderOutput& d);
+  /// command_clock eeg, inbox mutex held: waits until the decoder has decided past `time_ns`;
+  /// false on a stop request. Throws when the decoder does not within decoder_timeout_s.
+  bool wait_for_decoder(std::unique_lock<std::mutex>& lock, std::int64_t time_ns);
+  /// With the inbox mutex held: applies operator actions and takes the next decoder command (on
+  /// the EEG clock: the first one decided at or before `time_ns`).
+  DecoderCommand take_inputs_locked(std::int64_t time_ns);
   int state_lost();
 
   /// One control tick on `state`; returns the exit code when the tick ends the run.
-  std::optional<int> step(const msg::RobotState& state, int command);
+  std::optional<int> step(const msg::RobotState& state, const DecoderCommand& command);
   void measure(const msg::RobotState& state);
-  void account(int command);
+  void account(const DecoderCommand& command);
   void publish_torques(const msg::RobotState& state);
   void publish_status(const msg::RobotState& state);
   std::optional<int> end_of_run();
@@ -111,6 +129,7 @@ class ControllerNode {
   msg::ControllerStatus status_msg_;
   RunSummary summary_;
   double next_status_time_ = 0.0;
+  std::int64_t pending_latency_eeg_ns_ = 0;  // an applied command awaiting its torque (latency)
   bool first_ = true;
 };
 

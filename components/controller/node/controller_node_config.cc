@@ -8,6 +8,11 @@ ControllerNodeConfig read_controller_node_config(common::ConfigNode& root) {
   ControllerNodeConfig c;
   common::ConfigNode s = root.child("controller");
   common::load_fields(s, [&](auto* a) { c.Serialize(a); });
+  if (c.command_clock == CommandClock::Eeg && c.mode != NodeTimeMode::Lockstep) {
+    throw common::ConfigError(s.where("command_clock") +
+                              "eeg needs controller.mode lockstep (in real time a command acts "
+                              "when it arrives)");
+  }
   try {
     c.core.validate();
   } catch (const std::invalid_argument& e) {

@@ -18,6 +18,14 @@ enum class NodeTimeMode { RealTime, Lockstep };
 inline const common::Choices<NodeTimeMode> kNodeTimeModes{
     {{"realtime", NodeTimeMode::RealTime}, {"lockstep", NodeTimeMode::Lockstep}}};
 
+/// When a decoder command takes effect. Wall: on the first tick after it arrives. Eeg (lockstep
+/// only): at its EEG time (DecoderOutput.source_time_ns on the robot's clock) — each tick waits
+/// until the decoder has decided past the tick's time, so a brain-in-the-loop run is repeatable.
+enum class CommandClock { Wall, Eeg };
+
+inline const common::Choices<CommandClock> kCommandClocks{
+    {{"wall", CommandClock::Wall}, {"eeg", CommandClock::Eeg}}};
+
 /// `controller.waypoint`: eq. 8–9.
 template <class Archive>
 void Serialize(Archive* a, WaypointConfig& w) {
@@ -62,6 +70,11 @@ void Serialize(Archive* a, FsmConfig& f) {
            "a contact is established within this of its placement along the surface, m ...");
   a->Visit("placement_height", &f.placement_height, "... and this along its normal, m ...");
   a->Visit("placement_tilt", &f.placement_tilt, "... and its normal within this, rad");
+  a->Visit("operator_state", &f.operator_state,
+           "brain-controlled phase: the adding transition to this plan state holds at the "
+           "way-point until the operator's next step; -1: none");
+  a->Visit("operator_after_s", &f.operator_after_s,
+           "... or until it has moved this long, s (0: only the operator)");
 }
 
 /// `controller.balance`: when the robot counts as fallen (the run ends with outcome "fell").
@@ -128,6 +141,10 @@ struct ControllerNodeConfig {
   NodeTimeMode mode = NodeTimeMode::RealTime;
   /// Subscribe the decoder's output and apply its c_t to the way-point (eq. 9).
   bool use_decoder = true;
+  CommandClock command_clock = CommandClock::Wall;
+  /// command_clock eeg: a tick waits at most this long (wall clock, s) for the decoder to pass
+  /// its time (the first tick also waits through the decoder's calibration and training).
+  double decoder_timeout_s = 300.0;
   /// ControllerStatus publication period, s (robot time).
   double status_period_s = 0.01;
   /// After the plan is done, hold for this long (robot time, s) and exit 0 with the summary;
@@ -156,6 +173,13 @@ struct ControllerNodeConfig {
     a->Visit(MINDSTEP_NVP(controller_id), "key of the ControllerStatus samples");
     a->Visit(MINDSTEP_NVP(mode), "time mode", kNodeTimeModes);
     a->Visit(MINDSTEP_NVP(use_decoder), "apply the decoder's c_t to the way-point (eq. 9)");
+    a->Visit(MINDSTEP_NVP(command_clock),
+             "wall: a command acts on the tick after it arrives; eeg (lockstep): at its EEG time, "
+             "each tick waiting for the decoder to pass it",
+             kCommandClocks);
+    a->Visit(MINDSTEP_NVP(decoder_timeout_s),
+             "command_clock eeg: wait this long for the decoder to pass a tick, s (wall clock)",
+             Range::above(0));
     a->Visit(MINDSTEP_NVP(status_period_s), "ControllerStatus period, s (robot time)",
              Range::above(0));
     a->Visit(MINDSTEP_NVP(exit_after_done_s),

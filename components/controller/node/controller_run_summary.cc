@@ -2,12 +2,21 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 #include "dynamics/simbody_robot.h"
 
 namespace mindstep::controller {
+
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::min(values.size() - 1, i == 0 ? 0 : i - 1)];
+}
 
 FinalPose final_pose(const robot::RobotModel& model, const dynamics::FloatingBaseState& state,
                      bool measured) {
@@ -37,6 +46,14 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& s,
   std::fprintf(f, "commands_applied: %llu\ncommands_clipped: %llu\nwaypoint_height: %.6f\n",
                (unsigned long long)s.commands.applied, (unsigned long long)s.commands.clipped,
                out.fsm.waypoint_height);
+  std::fprintf(f, "commands_up: %llu\ncommands_down: %llu\ndecoder_outputs: %llu\n",
+               (unsigned long long)s.commands.up, (unsigned long long)s.commands.down,
+               (unsigned long long)s.decoder_outputs);
+  const auto& l = s.command_latency_us;
+  std::fprintf(f, "command_latency_count: %zu\ncommand_latency_median_us: %.1f\n", l.size(),
+               percentile(l, 0.5));
+  std::fprintf(f, "command_latency_p99_us: %.1f\ncommand_latency_max_us: %.1f\n",
+               percentile(l, 0.99), percentile(l, 1.0));
   std::fprintf(f, "tick_mean_us: %.3f\ntick_max_us: %.3f\nqp_iterations_max: %d\n",
                s.tick_mean_us(), s.tick_max_us, s.qp_iterations_max);
   std::fprintf(f, "com: [%.9g, %.9g, %.9g]\n", pose.com.x(), pose.com.y(), pose.com.z());
@@ -45,6 +62,8 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& s,
     std::fprintf(f, "surface_%s: [%.9g, %.9g, %.9g]\n", pose.surfaces[i].c_str(), p.x(), p.y(),
                  p.z());
   }
+  std::fprintf(f, "transitions:%s\n", s.transitions.empty() ? " []" : "");
+  for (const std::string& t : s.transitions) std::fprintf(f, "  - \"%s\"\n", t.c_str());
   if (!s.stall_report.empty()) std::fprintf(f, "stall: \"%s\"\n", s.stall_report.c_str());
   if (!s.fall_report.empty()) std::fprintf(f, "fall: \"%s\"\n", s.fall_report.c_str());
   std::fprintf(f, "%s\n", config_line.c_str());

@@ -18,7 +18,14 @@ namespace mindstep::controller {
 /// Decoder commands applied to the way-point; the status message reports them too.
 struct CommandCounts {
   int last = 0;  ///< the last applied c_t
-  std::uint64_t applied = 0, clipped = 0;
+  std::uint64_t applied = 0, clipped = 0, up = 0, down = 0;
+  /// The last applied command's decoder output: EEG time, publication of the EEG chunk that
+  /// produced it (wall clock, ns; 0 unknown) and P(k = +1).
+  std::int64_t last_source_time_ns = 0, last_eeg_publish_ns = 0;
+  double last_p_plus = 0.5;
+  /// The newest decoder output seen (the user's feedback bar) and its DecoderStatus (-1: none).
+  double decoder_p_plus = 0.5;
+  int decoder_status = -1;
 };
 
 struct RunSummary {
@@ -34,6 +41,12 @@ struct RunSummary {
   std::string fall_report;
   /// Stream counters, copied from the node's inbox at the end.
   std::uint64_t states_received = 0, states_dropped = 0, decoder_outputs = 0;
+  /// Per applied command: from the publication of the EEG chunk that produced it to the
+  /// publication of the torque that answers the way-point change, us (wall clock; meaningful in
+  /// real time, where nothing waits).
+  std::vector<double> command_latency_us;
+  /// Every FSM transition, in words ("t = 3.210 s: Move contact link to way-point (plan state 2)").
+  std::vector<std::string> transitions;
 
   double tick_mean_us() const { return ticks > 0 ? tick_sum_us / static_cast<double>(ticks) : 0.0; }
 };
@@ -44,6 +57,9 @@ struct FinalPose {
   std::vector<std::string> surfaces;
   std::vector<Eigen::Vector3d> surface_positions;
 };
+
+/// The q-quantile (nearest rank, q in [0, 1]) of `values`; 0 for none.
+double percentile(std::vector<double> values, double q);
 
 /// Zero CoM and no surfaces when no finite state was measured.
 FinalPose final_pose(const robot::RobotModel& model, const dynamics::FloatingBaseState& state,

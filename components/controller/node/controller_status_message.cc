@@ -40,6 +40,17 @@ void fill_status(const WholeBodyControllerOutput& out, const robot::RobotModel& 
   status.last_command(static_cast<std::int16_t>(commands.last));
   status.commands_applied(static_cast<std::uint32_t>(commands.applied));
   status.commands_clipped(static_cast<std::uint32_t>(commands.clipped));
+  status.commands_up(static_cast<std::uint32_t>(commands.up));
+  status.commands_down(static_cast<std::uint32_t>(commands.down));
+  status.command_source_time_ns(commands.last_source_time_ns);
+  status.command_eeg_publish_time_ns(commands.last_eeg_publish_ns);
+  status.command_p_plus(commands.last_p_plus);
+  status.decoder_p_plus(commands.decoder_p_plus);
+  status.decoder_status(static_cast<std::int16_t>(commands.decoder_status));
+  status.stalled(f.stalled);
+  status.touching_down(f.phase == FsmPhase::MoveToGoal);
+  status.held_for_operator(f.held_for_operator);
+  status.link_position({f.moving_position.x(), f.moving_position.y(), f.moving_position.z()});
 }
 
 }  // namespace mindstep::controller

@@ -1,0 +1,152 @@
+#include "brain/brain_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <memory>
+#include <utility>
+
+#include "climb/closed_loop.h"
+#include "decoder/online_decoder.h"
+#include "decoder/trial_trainer.h"
+#include "eeg/live_eeg.h"
+
+namespace mindstep::brain {
+
+namespace {
+
+// What the user sees of the controller's tick: the fields of its ControllerStatus.
+eeg::UserView view_of(const controller::WholeBodyControllerOutput& out, double t) {
+  const controller::FsmOutput& f = out.fsm;
+  eeg::UserView v;
+  v.time = t;
+  v.moving = f.moving_surface >= 0;
+  v.touching_down = f.phase == controller::FsmPhase::MoveToGoal;
+  v.stalled = f.stalled;
+  v.done = f.phase == controller::FsmPhase::Done;
+  v.plan_state = f.target_state;
+  v.waypoint_height = f.waypoint_height;
+  v.link_position = f.moving_position;
+  return v;
+}
+
+std::unique_ptr<source::BrainSession> make_session(const BrainRunConfig& c) {
+  eeg::SyntheticEegConfig subject = c.subject;
+  subject.erd_depth = c.profile.erd_depth;
+  const eeg::CueParadigm paradigm(c.calibration);
+  std::vector<source::IntentSegment> cues;
+  for (const auto& cue : paradigm.cues())
+    cues.push_back({cue.onset_s, cue.onset_s + cue.duration_s, cue.intent, cue.text, true});
+  return std::make_unique<source::BrainSession>(
+      std::make_unique<eeg::SyntheticLiveEeg>(subject), std::move(cues),
+      paradigm.duration_s() + 1.0, eeg::BmiUser(c.goal, c.profile, c.user_seed), c.session);
+}
+
+// The calibration as the decoder process records it: every sample and cue up to the end marker.
+eeg::Recording record_calibration(source::BrainSession& session) {
+  eeg::Recording rec;
+  rec.source = "calibration";
+  rec.sample_rate_hz = session.sample_rate_hz();
+  rec.labels = session.description().labels;
+  rec.units.assign(rec.labels.size(), "uV");
+  rec.samples.resize(static_cast<Eigen::Index>(session.calibration_samples()),
+                     static_cast<Eigen::Index>(rec.labels.size()));
+  session.generate(rec.samples);
+  std::vector<source::SourceEvent> events;
+  session.take_events(rec.duration_s() + 1.0, events);
+  for (const auto& e : events) rec.annotations.push_back({e.onset_s, e.duration_s, e.label});
+  return rec;
+}
+
+struct Timed {
+  double time;
+  int command;
+};
+
+}  // namespace
+
+BrainRunResult run_brain(const BrainRunConfig& c) {
+  BrainRunResult r;
+  auto session = make_session(c);
+  const double fs = session->sample_rate_hz();
+  const std::uint64_t n_cal = session->calibration_samples();
+
+  decoder::TrialTrainerConfig tc;
+  tc.method = c.decoder_method;
+  tc.epochs.labels.plus_texts = {"left"};
+  tc.epochs.labels.minus_texts = {"right"};
+  const auto training = decoder::train_trial_decoder({record_calibration(*session)}, tc);
+  r.decoder = training.description;
+  r.calibration_auc = training.model.calibration_cv_auc;
+  decoder::OnlineDecoderConfig oc;
+  oc.hysteresis = c.hysteresis;
+  decoder::OnlineDecoder dec(training.model, session->description().labels, fs, oc);
+
+  climb::ClosedLoop loop(c.models_dir, c.scene, c.plan, c.controller);
+  const double d = 1.0 / 128;
+  const auto status_every = static_cast<std::uint64_t>(std::llround(c.status_period_s * 1000));
+  Eigen::MatrixXd chunk(static_cast<Eigen::Index>(std::ceil(d * fs)) + 1,
+                        static_cast<Eigen::Index>(session->description().labels.size()));
+  std::deque<Timed> commands;
+  std::uint64_t j = 0;  // online chunks generated
+  double status_time = 0.0, done_at = -1.0;
+  for (std::uint64_t k = 0;; ++k) {
+    const double t = loop.sim.state().time;
+    // The EEG (and with it the decoder) runs up to lead_s ahead of the newest status.
+    while (static_cast<double>(j + 1) * d <= status_time + c.lead_s + 1e-12) {
+      const auto begin = static_cast<std::uint64_t>(std::floor(j * d * fs + 1e-9));
+      const auto end = static_cast<std::uint64_t>(std::floor((j + 1) * d * fs + 1e-9));
+      auto block = chunk.topRows(static_cast<Eigen::Index>(end - begin));
+      session->generate(block);
+      for (const auto& o : dec.process(block, static_cast<double>(begin) / fs).outputs) {
+        if (o.valid && o.command != 0) commands.push_back({o.source_time_s, o.command});
+      }
+      ++j;
+    }
+    int command = 0;
+    if (!commands.empty() && commands.front().time <= t + 1e-12) {
+      command = commands.front().command;
+      commands.pop_front();
+    }
+    const plant::StepStatus status = loop.step(command);
+    const controller::FsmOutput& f = loop.out.fsm;
+    if (f.command == controller::CommandResult::Applied) ++(command > 0 ? r.commands_up : r.commands_down);
+    if (f.stall_detected) ++r.stalls;
+    if (f.moving_surface >= 0) r.max_waypoint_height = std::max(r.max_waypoint_height, f.waypoint_height);
+    if (k % status_every == 0) {
+      status_time = t;
+      session->add_view(t, view_of(loop.out, t));
+    }
+    r.time = loop.sim.state().time;
+    if (status == plant::StepStatus::Diverged) {
+      r.outcome = climb::ClimbOutcome::Diverged;
+      break;
+    }
+    if (loop.out.balance.lost()) {
+      r.outcome = climb::ClimbOutcome::Fell;
+      r.detail = controller::describe(loop.out.balance, loop.robot);
+      break;
+    }
+    if (f.phase == controller::FsmPhase::Done && done_at < 0.0) done_at = r.time;
+    if (done_at >= 0.0 && r.time >= done_at + c.judge.hold_time) {
+      r.detail = climb::final_contact_problems(loop, c.judge);
+      r.outcome = r.detail.empty() ? climb::ClimbOutcome::Climbed : climb::ClimbOutcome::BadFinalState;
+      break;
+    }
+    if (r.time >= c.time_limit) {
+      r.outcome = climb::ClimbOutcome::TimedOut;
+      r.detail = std::string(controller::fsm_phase_name(f.phase)) + " of plan state " +
+                 std::to_string(f.target_state) + (f.stalled ? ", stalled" : "");
+      break;
+    }
+  }
+  r.user = session->report();
+  const auto& s = loop.sim.state().robot;
+  r.final_state.assign(s.joint_positions.data(), s.joint_positions.data() + s.joint_positions.size());
+  for (int i = 0; i < 3; ++i) r.final_state.push_back(s.base_position[i]);
+  r.final_state.insert(r.final_state.end(), s.joint_velocities.data(),
+                       s.joint_velocities.data() + s.joint_velocities.size());
+  return r;
+}
+
+}  // namespace mindstep::brain

@@ -1,0 +1,57 @@
+#pragma once
+// One brain-in-the-loop run in one process (issue 20): the simulated BMI user's EEG, calibrated
+// and decoded by the online decoder, steers the whole-body controller, which drives the Simbody
+// plant — the deployment of deploy/brain_stair.yaml without DDS, on the same clock rules: the
+// EEG runs at most lead_s ahead of the newest controller status, the user sees a status
+// visual_latency_s after its robot time, and every command acts at its EEG time. Deterministic
+// (seeded); the harness of the brain closed-loop tests and of mindstep-brain.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "climb/climb_run.h"
+#include "decoder/hysteresis.h"
+#include "eeg/bmi_user.h"
+#include "eeg/cue_paradigm.h"
+#include "eeg/synthetic_eeg.h"
+#include "plan/contact_plan.h"
+#include "source/brain_session.h"
+
+namespace mindstep::brain {
+
+struct BrainRunConfig {
+  std::filesystem::path models_dir;
+  std::string scene = "stair";
+  plans::ContactPlan plan;
+  controller::WholeBodyControllerConfig controller;
+  eeg::SyntheticEegConfig subject;  ///< erd_depth is taken from the user profile
+  eeg::CueParadigmConfig calibration;
+  eeg::UserGoal goal;
+  eeg::UserProfile profile;
+  std::uint64_t user_seed = 1;
+  source::BrainSessionConfig session;
+  double lead_s = 0.05;           ///< EEG ahead of the newest status, s
+  double status_period_s = 0.01;  ///< controller status (what the user sees), s
+  std::string decoder_method = "selected-online";  ///< decoder::train_trial_decoder
+  decoder::HysteresisConfig hysteresis;
+  double time_limit = 90.0;  ///< simulated, s
+  climb::ClimbOptions judge;  ///< hold time and final-contact tolerances
+};
+
+struct BrainRunResult {
+  climb::ClimbOutcome outcome = climb::ClimbOutcome::TimedOut;
+  double time = 0.0;  ///< simulated, when the outcome was decided
+  std::string detail;
+  std::string decoder;     ///< what the calibration chose
+  double calibration_auc = 0.0;
+  int commands_up = 0, commands_down = 0;
+  int stalls = 0;
+  double max_waypoint_height = 0.0;
+  source::BrainSessionReport user;
+  std::vector<double> final_state;  ///< q and u of the plant at the end (repeatability)
+};
+
+BrainRunResult run_brain(const BrainRunConfig& config);
+
+}  // namespace mindstep::brain

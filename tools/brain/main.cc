@@ -1,0 +1,191 @@
+// mindstep-brain: brain-in-the-loop runs in one process, lockstep and deterministic: the simulated
+// BMI user is calibrated, the decoder trained, and the user steers the climb through the decoder
+// — Figure 6 on the stair (raise, lower, raise the way-point of the first contact-adding step,
+// then the operator's next step) or Figure 9 on stair_kerb (imagine "up" when the foot stalls
+// against the kerb). Prints, per user seed, the outcome, the commands and how the way-point
+// followed what the user wanted.
+//   mindstep-brain --task figure6 --seeds 10
+//   mindstep-brain --task figure9 --seeds 10 --profile poor
+// Exit codes as every mindstep program: 0 when every run climbed (and, for figure6, the
+// way-point ended each profile segment within --tolerance), 1 otherwise, 2 bad model files,
+// 3 bad command line.
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "brain/brain_run.h"
+#include "common/exit_code.h"
+
+namespace {
+
+namespace brain = mindstep::brain;
+namespace fs = std::filesystem;
+
+struct Args {
+  std::string models;
+  std::string task = "figure6";
+  std::string profile = "average";
+  int seeds = 1, first_seed = 1, jobs = 2;
+  int sessions = 1, trials_per_class = 20;
+  double sample_rate = 512.0;
+  std::string method = "selected-online";
+  double refractory = 0.25;
+  bool rearm = false;
+  double tolerance = 0.02;
+  double operator_after = 40.0;
+};
+
+fs::path models_folder(const Args& args) {
+  if (!args.models.empty()) return args.models;
+  if (const char* env = std::getenv("MINDSTEP_SOURCE_DIR"); env != nullptr && *env != '\0') {
+    return fs::path(env) / "models";
+  }
+  return "models";
+}
+
+brain::BrainRunConfig make_config(const Args& a, const fs::path& models, int seed) {
+  brain::BrainRunConfig c;
+  c.models_dir = models;
+  c.profile = mindstep::eeg::user_profile(a.profile);
+  c.user_seed = static_cast<std::uint64_t>(seed);
+  c.subject.sample_rate_hz = a.sample_rate;
+  c.subject.seed = static_cast<std::uint64_t>(1000 + seed);
+  c.calibration.sessions = a.sessions;
+  c.calibration.trials_per_class = a.trials_per_class;
+  c.calibration.seed = static_cast<std::uint64_t>(seed);
+  c.decoder_method = a.method;
+  c.hysteresis.refractory_s = a.refractory;
+  c.hysteresis.rearm = a.rearm;
+  if (a.task == "figure6") {
+    c.scene = "stair";
+    c.plan = mindstep::plans::load_contact_plan(models / "plans/stair.yaml");
+    c.goal.kind = mindstep::eeg::GoalKind::HeightProfile;
+    c.goal.plan_state = 2;
+    c.goal.profile = {{0.0, 0.10}, {6.0, 0.16}, {18.0, 0.08}, {30.0, 0.14}};
+    c.controller.fsm.operator_state = 2;
+    c.controller.fsm.operator_after_s = a.operator_after;
+    c.time_limit = a.operator_after + 40.0;
+  } else {
+    c.scene = "stair_kerb";
+    c.plan = mindstep::plans::load_contact_plan(models / "plans/stair_kerb.yaml");
+    c.goal.kind = mindstep::eeg::GoalKind::ClearObstacle;
+    c.time_limit = 60.0;
+  }
+  return c;
+}
+
+struct Run {
+  int seed = 0;
+  brain::BrainRunResult result;
+  std::string error;
+  bool ok = false;
+};
+
+void print_run(const Args& a, const Run& run) {
+  const brain::BrainRunResult& r = run.result;
+  if (!run.error.empty()) {
+    std::printf("seed %d: error: %s\n", run.seed, run.error.c_str());
+    return;
+  }
+  std::printf(
+      "seed %d: %s at t = %.2f s%s%s; calibration CV AUC %.3f (%s); commands up %d / down %d, "
+      "%d stalls, way-point max %.3f m; imagined up %.1f s, down %.1f s, %d lapses\n",
+      run.seed, mindstep::climb::to_string(r.outcome), r.time, r.detail.empty() ? "" : ": ",
+      r.detail.c_str(), r.calibration_auc, r.decoder.c_str(), r.commands_up, r.commands_down,
+      r.stalls, r.max_waypoint_height, r.user.up_s, r.user.down_s, r.user.user.lapses);
+  for (const auto& s : r.user.segments) {
+    std::printf("    %6.2f-%6.2f s: wanted %.3f m, reached %.3f m, mean error %.3f m\n",
+                s.start_s, s.end_s, s.wanted_m, s.final_m, s.mean_abs_error_m);
+  }
+  (void)a;
+}
+
+int run_all(const Args& a, const fs::path& models) {
+  std::vector<Run> runs;
+  for (int s = 0; s < a.seeds; ++s) runs.push_back({a.first_seed + s, {}, {}, false});
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < runs.size(); i = next++) {
+      Run& run = runs[i];
+      try {
+        run.result = brain::run_brain(make_config(a, models, run.seed));
+        run.ok = run.result.outcome == mindstep::climb::ClimbOutcome::Climbed &&
+                 (a.task != "figure6" || run.result.user.max_final_error_m <= a.tolerance);
+      } catch (const std::exception& e) {
+        run.error = e.what();
+      }
+      const std::lock_guard<std::mutex> lock(print);
+      print_run(a, run);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::min<int>(a.jobs, static_cast<int>(runs.size())); ++t)
+    threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  int ok = 0;
+  for (const Run& r : runs) ok += r.ok ? 1 : 0;
+  std::printf("%s, %s user: %d of %d runs climbed%s\n", a.task.c_str(), a.profile.c_str(), ok,
+              a.seeds, a.task == "figure6" ? " with every profile segment reached" : "");
+  return ok == a.seeds ? mindstep::common::kExitOk : mindstep::common::kExitRuntime;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace common = mindstep::common;
+  CLI::App app{"Brain-in-the-loop climbs in one process (simulated user, decoder, controller, "
+               "plant; lockstep)"};
+  Args a;
+  app.add_option("--models", a.models, "models folder; default $MINDSTEP_SOURCE_DIR/models");
+  app.add_option("--task", a.task, "figure6 (stair, up/down/up) or figure9 (stair_kerb)")
+      ->check(CLI::IsMember({"figure6", "figure9"}))
+      ->capture_default_str();
+  app.add_option("--profile", a.profile, "good, average or poor BCI performer")
+      ->check(CLI::IsMember({"good", "average", "poor"}))
+      ->capture_default_str();
+  app.add_option("--seeds", a.seeds, "runs, user seeds first-seed ...")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--first-seed", a.first_seed, "first user seed")->capture_default_str();
+  app.add_option("--jobs", a.jobs, "runs at a time")->check(CLI::Range(1, 64))->capture_default_str();
+  app.add_option("--sessions", a.sessions, "calibration sessions")
+      ->check(CLI::Range(1, 10))
+      ->capture_default_str();
+  app.add_option("--trials-per-class", a.trials_per_class, "calibration trials per class and session")
+      ->check(CLI::Range(5, 200))
+      ->capture_default_str();
+  app.add_option("--sample-rate", a.sample_rate, "synthetic EEG rate, Hz")
+      ->check(CLI::Range(128.0, 4096.0))
+      ->capture_default_str();
+  app.add_option("--method", a.method, "decoder training method")->capture_default_str();
+  app.add_option("--refractory", a.refractory, "decoder.hysteresis.refractory_s")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  app.add_flag("--rearm", a.rearm, "decoder.hysteresis.rearm");
+  app.add_option("--tolerance", a.tolerance, "figure6: largest final error per segment, m")
+      ->capture_default_str();
+  app.add_option("--operator-after", a.operator_after, "figure6: operator's next step after, s")
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return common::usage_exit_code(app.exit(e));
+  }
+  const fs::path models = models_folder(a);
+  if (!fs::exists(models / "hrp2/robot.yaml")) {
+    std::cerr << "mindstep-brain: " << (models / "hrp2/robot.yaml").string()
+              << ": not found (--models or MINDSTEP_SOURCE_DIR)\n";
+    return common::kExitBadInput;
+  }
+  return run_all(a, models);
+}
