@@ -46,6 +46,25 @@ struct ChunkResult {
   std::span<const DecoderOutput> outputs;  ///< valid until the next process()/reset()
 };
 
+/// Where process() spends its time, as the paper reports it (§6: buffering per input sample,
+/// classification per 128-Hz step with and without a command sent). Sums of steady_clock
+/// intervals (ns) and counts; read with timing(). Accumulated over the decoder's life, reset()
+/// included, so that a decoder restarted after a gap still reports its whole run.
+struct DecoderTiming {
+  std::uint64_t samples = 0;           ///< input samples through the preprocessing
+  std::int64_t buffering_ns = 0;       ///< band-pass, resampling, spatial filter of those samples
+  std::uint64_t steps_no_command = 0;  ///< 128-Hz steps with c_t = 0
+  std::int64_t classify_no_command_ns = 0;
+  std::uint64_t steps_command = 0;  ///< 128-Hz steps with c_t != 0
+  std::int64_t classify_command_ns = 0;
+
+  /// Means in microseconds (0 without samples / steps).
+  double mean_buffering_us() const;
+  double mean_classify_no_command_us() const;
+  double mean_classify_command_us() const;
+  DecoderTiming& operator+=(const DecoderTiming& other);
+};
+
 class OnlineDecoder {
  public:
   /// Throws std::invalid_argument if the stream lacks any of the model's channels (listing them),
@@ -69,6 +88,8 @@ class OnlineDecoder {
   const CovarianceRecursion& covariance() const { return covariance_; }
   const Preprocessor& preprocessor() const { return preprocessor_; }
   std::size_t max_outputs_per_chunk() const { return outputs_.size(); }
+  const DecoderTiming& timing() const { return timing_; }
+  void reset_timing() { timing_ = DecoderTiming{}; }
 
  private:
   OnlineDecoderConfig config_;
@@ -82,6 +103,7 @@ class OnlineDecoder {
   std::vector<DecoderOutput> outputs_;  // fixed capacity
   std::size_t rejected_chunks_ = 0;
   std::uint64_t outputs_emitted_ = 0;
+  DecoderTiming timing_;
 };
 
 }  // namespace mindstep::decoder

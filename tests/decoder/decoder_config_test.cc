@@ -46,7 +46,7 @@ TEST(DecoderConfig, TheOnlineModelIsNextToTheFile) {
 TEST(DecoderConfig, MisspeltKeysAndBadValuesNameTheirPath) {
   EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {p_thres: 0.7}}")
                 .find("decoder.yaml: decoder.hysteresis.p_thres: unknown key (expected one of: "
-                      "p_thresh, plus_command)"),
+                      "p_thresh, plus_command, rearm, refractory_s)"),
             0u);
   EXPECT_EQ(error_of("decoder: {model: m, training: {lamda: 3}}")
                 .find("decoder.yaml: decoder.training.lamda: unknown key"),
@@ -64,6 +64,27 @@ TEST(DecoderConfig, MisspeltKeysAndBadValuesNameTheirPath) {
             0u);
   EXPECT_EQ(error_of("decoder: {model: m, training: {sample_stride: -2}}"),
             "decoder.yaml: decoder.training.sample_stride: '-2': expected >= 0");
+}
+
+TEST(DecoderConfig, CommandRateRulesOfEquationSeven) {
+  auto root = common::ConfigNode::load_string(
+      "decoder: {model: m, hysteresis: {refractory_s: 0.25, rearm: true}}", "decoder.yaml");
+  const auto c = read_decoder_config(root);
+  EXPECT_EQ(c.online.hysteresis.refractory_s, 0.25);
+  EXPECT_TRUE(c.online.hysteresis.rearm);
+  // The defaults are eq. 7 taken literally.
+  auto plain = common::ConfigNode::load_string("decoder: {model: m}", "decoder.yaml");
+  const auto d = read_decoder_config(plain);
+  EXPECT_EQ(d.online.hysteresis.refractory_s, 0.0);
+  EXPECT_FALSE(d.online.hysteresis.rearm);
+  EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {refractory_s: -1}}"),
+            "decoder.yaml: decoder.hysteresis.refractory_s: '-1': expected >= 0");
+  EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {rearm: maybe}}")
+                .find("decoder.yaml: decoder.hysteresis.rearm: "),
+            0u);
+  EXPECT_NE(error_of("decoder: {model: m, hysteresis: {refractory_s: 7200}}")
+                .find("decoder.hysteresis: hysteresis.refractory_s must be <= 3600 s"),
+            std::string::npos);
 }
 
 TEST(DecoderConfig, TheDumpReadsBackToTheSameConfiguration) {

@@ -180,5 +180,49 @@ TEST(OnlineDecoder, ProcessDoesNotAllocateAndResetRestarts) {
   EXPECT_DOUBLE_EQ(dec.process(chunk, 0.0).outputs[0].logit, first);
 }
 
+// The timing counters count what process() did: every accepted input sample once, every valid
+// output once, split by its command; rejected chunks count nothing. (Speed is not tested.)
+TEST(OnlineDecoder, TimingCountsSamplesAndStepsByCommand) {
+  HysteresisConfig h;
+  h.p_thresh = 0.5;  // many commands, so both step counters fill
+  OnlineDecoderConfig oc;
+  oc.hysteresis = h;
+  OnlineDecoder dec(test_model(), eeg::physionet64_labels(), 160.0, oc);
+  Eigen::MatrixXd bad = noise(20, 64, 9);
+  bad(3, 5) = std::numeric_limits<double>::infinity();
+  std::uint64_t samples = 0, with_command = 0, without = 0;
+  for (int c = 0; c < 60; ++c) {
+    const bool reject = c % 13 == 5;
+    const Eigen::MatrixXd chunk = reject ? bad : noise(17, 64, static_cast<unsigned>(100 + c));
+    const auto res = dec.process(chunk, c * 0.2);
+    if (!reject) samples += static_cast<std::uint64_t>(chunk.rows());
+    for (const auto& o : res.outputs) {
+      if (!o.valid) continue;
+      (o.command != 0 ? with_command : without) += 1;
+    }
+  }
+  const DecoderTiming& t = dec.timing();
+  EXPECT_EQ(t.samples, samples);
+  EXPECT_EQ(t.steps_command, with_command);
+  EXPECT_EQ(t.steps_no_command, without);
+  EXPECT_GT(with_command, 10u);
+  EXPECT_GT(without, 10u);
+  EXPECT_GT(t.buffering_ns, 0);
+  EXPECT_GT(t.classify_command_ns + t.classify_no_command_ns, 0);
+  EXPECT_NEAR(t.mean_buffering_us(), t.buffering_ns * 1e-3 / static_cast<double>(samples), 1e-12);
+  // reset() restarts the pipeline but not the run's timing; reset_timing() clears it.
+  const DecoderTiming copy = t;
+  dec.reset();
+  EXPECT_EQ(dec.timing().samples, samples);
+  dec.reset_timing();
+  EXPECT_EQ(dec.timing().samples, 0u);
+  EXPECT_EQ(dec.timing().mean_classify_command_us(), 0.0);
+  DecoderTiming sum;
+  sum += copy;
+  sum += copy;
+  EXPECT_EQ(sum.steps_command, 2 * with_command);
+  EXPECT_EQ(sum.buffering_ns, 2 * copy.buffering_ns);
+}
+
 }  // namespace
 }  // namespace mindstep::decoder

@@ -22,6 +22,11 @@ template <class Archive>
 void Serialize(Archive* a, HysteresisConfig& h) {
   a->Visit("p_thresh", &h.p_thresh, "hysteresis threshold on p(k=+1), in [0.5, 1)");
   a->Visit("plus_command", &h.plus_command, "command sent for class k = +1: +1 or -1");
+  a->Visit("refractory_s", &h.refractory_s,
+           "after a command of one sign, none of that sign for this long, s; 0: eq. 7 literally",
+           common::Range::at_least(0));
+  a->Visit("rearm", &h.rearm,
+           "after a command of class k, the next one only once P(k) has been <= p_thresh since");
 }
 
 /// `decoder.training`, also read by the train tool: a flat mapping over the trainer's parts.
