@@ -62,14 +62,22 @@ TrialTraining train_trial_decoder(const std::vector<eeg::Recording>& calibration
     set.trials.append_train_only(epoch_covariances(train_only, extra, stop).trials);
   }
   auto classifier = make_trial_classifier(config.method);
+  TrialTraining out;
+  const auto* selected = dynamic_cast<const SelectedClassifier*>(classifier.get());
+  if (selected == nullptr && config.cv_folds > 0) {
+    stop.poll("calibration cross-validation");
+    out.calibration_cv =
+        cross_validate_trials(*classifier, set.trials, config.cv_folds, config.cv_seed);
+  }
   stop.poll("training");
   classifier->fit(set.trials);
-  TrialTraining out;
+  if (selected != nullptr) out.calibration_cv = selected->chosen_figures();
   DecoderModel& m = out.model;
   m.channels = set.channels;
   m.preprocessing = config.epochs.preprocessing;
   m.covariance_window = config.covariance_window;
   export_model(*classifier, m);
+  if (out.calibration_cv.auc > 0) m.calibration_cv_auc = out.calibration_cv.auc;
   out.description = classifier->describe();
   std::size_t plus = 0;
   for (const int l : set.trials.labels) plus += l > 0 ? 1 : 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "decoder/decoder_model.h"
+#include "decoder/model_selection.h"
 #include "decoder/trial_epochs.h"
 
 namespace mindstep::decoder {
@@ -18,6 +19,11 @@ struct TrialTrainerConfig {
   std::string method = "selected-online";
   EpochConfig epochs;
   double covariance_window = 128.0;  ///< N of eq. 6 for the online recursion
+  /// Folds of a calibration CV of a method that does not cross-validate itself (all but
+  /// selected-online, whose selection CV is reported instead), so a session can say whether the
+  /// user's model works; 0: none (the figures stay 0). Costs `cv_folds` more fits.
+  std::size_t cv_folds = 0;
+  std::uint64_t cv_seed = 42;
 };
 
 /// The methods train_trial_decoder accepts (those with an online form).
@@ -26,6 +32,9 @@ const std::vector<std::string>& exportable_methods();
 struct TrialTraining {
   DecoderModel model;
   std::string description;  ///< what the fit chose (lambda, selected candidate and its CV AUC)
+  /// Calibration CV of the method (selected-online: of the chosen candidate, from the selection);
+  /// all 0 when not cross-validated.
+  CvFigures calibration_cv;
 };
 
 /// Throws std::invalid_argument for a method without an online form, missing classes or channels.

@@ -83,6 +83,33 @@ TEST(TrialTrainer, SelectedOnlineReportsItsCvAucAndOfflineOnlyMethodsAreRefused)
   EXPECT_THROW(train_trial_decoder(runs, tc), std::invalid_argument);
 }
 
+// The calibration CV of a method is the CV of a fresh classifier on the same trials and folds
+// (recomputed here with cross_validate_trials), and selected-online reports its selection's.
+TEST(TrialTrainer, CalibrationCvFiguresAreTheMethodsCv) {
+  const auto runs = synthetic_runs();
+  TrialTrainerConfig tc;
+  tc.method = "csp-lda";
+  tc.epochs = motor_epochs();
+  EXPECT_EQ(train_trial_decoder(runs, tc).calibration_cv.auc, 0.0);  // cv_folds 0: none
+  tc.cv_folds = 4;
+  tc.cv_seed = 3;
+  const TrialTraining t = train_trial_decoder(runs, tc);
+  const EpochSet set = epoch_covariances(runs, motor_epochs());
+  const CvFigures expected =
+      cross_validate_trials(*make_trial_classifier("csp-lda"), set.trials, 4, 3);
+  EXPECT_DOUBLE_EQ(t.calibration_cv.auc, expected.auc);
+  EXPECT_DOUBLE_EQ(t.calibration_cv.accuracy, expected.accuracy);
+  EXPECT_EQ(t.calibration_cv.fold_auc.size(), 4u);
+  EXPECT_DOUBLE_EQ(t.model.calibration_cv_auc, expected.auc);
+  EXPECT_GT(t.calibration_cv.accuracy, 0.7);
+
+  tc.method = "selected-online";
+  const TrialTraining s = train_trial_decoder(runs, tc);
+  EXPECT_DOUBLE_EQ(s.calibration_cv.auc, s.model.calibration_cv_auc);
+  EXPECT_GT(s.calibration_cv.accuracy, 0.5);
+  EXPECT_EQ(s.calibration_cv.fold_auc.size(), 5u);  // the selection's own 5 folds
+}
+
 TEST(TrialEpochs, TheChainDelayIsTheResamplerPlusTheBandPassGroupDelay) {
   const auto p = EpochConfig::moabb_preprocessing();
   const double d160 = chain_delay_s(p, 160.0);
