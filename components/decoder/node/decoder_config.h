@@ -7,6 +7,7 @@
 
 #include "common/config.h"
 #include "common/config_archive.h"
+#include "decoder/node/calibration_training.h"
 #include "decoder/online_decoder.h"
 #include "decoder/trainer.h"
 
@@ -16,6 +17,17 @@ enum class DecoderMode { Online, CalibrateThenOnline };
 
 inline const common::Choices<DecoderMode> kDecoderModes{
     {{"online", DecoderMode::Online}, {"calibrate_then_online", DecoderMode::CalibrateThenOnline}}};
+
+/// What drives the decoder. Wall: the EEG, plus a 128-Hz wall-clock watchdog that publishes
+/// c_t = 0 (NO_INPUT) while the input is missing; chunks arriving while there is no model yet are
+/// dropped. Stream: the EEG alone (a lockstep deployment, every component on the simulated
+/// clock): no wall-clock output, and no chunk dropped, those arriving before the stream info,
+/// before the model or during the training being queued and decoded in order once it is ready;
+/// the calibration ends at a sample index, not at an arrival. Runs are then bit-identical.
+enum class DecoderClock { Wall, Stream };
+
+inline const common::Choices<DecoderClock> kDecoderClocks{
+    {{"wall", DecoderClock::Wall}, {"stream", DecoderClock::Stream}}};
 
 /// `decoder.hysteresis` (eq. 7).
 template <class Archive>
@@ -29,7 +41,8 @@ void Serialize(Archive* a, HysteresisConfig& h) {
            "after a command of class k, the next one only once P(k) has been <= p_thresh since");
 }
 
-/// `decoder.training`, also read by the train tool: a flat mapping over the trainer's parts.
+/// The eq. 4-5 trainer's keys of `decoder.training`, also read by the train tool: a flat mapping
+/// over the trainer's parts.
 template <class Archive>
 void Serialize(Archive* a, TrainerConfig& t) {
   a->Visit("lambda", &t.lambda, "lambda of eq. 4");
@@ -47,6 +60,17 @@ void Serialize(Archive* a, TrainerConfig& t) {
   a->Visit("max_iterations", &t.solver.max_iterations, "solver iterations at most");
 }
 
+/// `decoder.training` of the process: the method, then the eq. 4-5 trainer's keys.
+template <class Archive>
+void Serialize(Archive* a, NodeTrainingConfig& t) {
+  a->Visit("method", &t.method,
+           "calibration trainer: paper (eq. 4-5 on the keys below), or on [0, 3] s epochs at "
+           "8-32 Hz: paper-literal, paper-whitened, csp-lda, selected-online (the best of "
+           "csp-lda and paper-whitened by calibration CV)",
+           kTrainingMethods);
+  Serialize(a, static_cast<TrainerConfig&>(t));
+}
+
 /// The trainer of the decoder process: cue labels of both the synthetic paradigm ("left" /
 /// "right") and PhysioNet/BCI2000 files ("T1" left fist, "T2" right fist), so streams and
 /// recordings train without extra settings.
@@ -56,15 +80,19 @@ struct DecoderNodeConfig {
   std::string decoder_id = "decoder";
   std::string stream_id = "eeg";  ///< EEG stream to decode
   DecoderMode mode = DecoderMode::Online;
+  DecoderClock clock = DecoderClock::Wall;
   std::filesystem::path model;   ///< online: model to load; calibrate: where to save it
   double stale_after_s = 0.05;   ///< no chunk for this long: output c_t = 0 (NO_INPUT)
   double info_timeout_s = 30.0;  ///< wait this long for the stream info
   OnlineDecoderConfig online;
-  TrainerConfig trainer = node_trainer_defaults();
+  NodeTrainingConfig trainer{node_trainer_defaults()};
   /// calibrate_then_online: the calibration ends at the marker with this label (sent by the
   /// source after the last cue), or after calibration_duration_s of EEG, whichever comes first.
   std::string calibration_end_marker = "calibration_end";
   double calibration_duration_s = 0.0;  ///< 0: only the marker ends it
+  /// Written at exit, also after SIGINT/SIGTERM (decoder_run_summary.h); an output, relative to
+  /// the working directory; empty: none.
+  std::filesystem::path summary_file;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -72,18 +100,25 @@ struct DecoderNodeConfig {
     a->Visit(MINDSTEP_NVP(decoder_id), "key of the DecoderOutput samples");
     a->Visit(MINDSTEP_NVP(stream_id), "EEG stream to decode");
     a->Visit(MINDSTEP_NVP(mode), "online, or calibrate on the stream's cues first", kDecoderModes);
+    a->Visit(MINDSTEP_NVP(clock),
+             "wall: NO_INPUT outputs at 128 Hz while the EEG is missing; stream: driven by the EEG "
+             "alone, nothing dropped (lockstep)",
+             kDecoderClocks);
     a->Visit(
         MINDSTEP_NVP(model),
         "online: model to load (relative to the configuration file); calibrate: where to save it "
         "(relative to the working directory)");
-    a->Visit(MINDSTEP_NVP(stale_after_s), "no chunk for this long: c_t = 0 (NO_INPUT), s",
+    a->Visit(MINDSTEP_NVP(stale_after_s),
+             "no chunk for this long: c_t = 0 (NO_INPUT), s; ignored with clock stream",
              Range::above(0));
     a->Visit(MINDSTEP_NVP(info_timeout_s), "wait this long for the stream info, s");
     a->Visit("hysteresis", &online.hysteresis, "hysteresis of eq. 7");
-    a->Visit("training", &trainer, "training (eq. 4-5)");
+    a->Visit("training", &trainer, "calibration training");
     a->Visit(MINDSTEP_NVP(calibration_end_marker), "marker label that ends the calibration");
     a->Visit(MINDSTEP_NVP(calibration_duration_s),
              "or this much EEG ends it, s; 0: only the marker", Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(summary_file),
+             "run summary written at exit (YAML, working directory); empty: none");
   }
 };
 

@@ -1,377 +1,32 @@
-// mindstep-decoder: the motor-imagery decoder process (paper §4). Subscribes an EEG stream,
-// publishes P(k=+1), the logit and the command c_t at 128 Hz. When the EEG source disappears
-// (liveliness lost, or no chunk for stale_after_s) it keeps publishing at 128 Hz with c_t = 0 and
-// status NO_INPUT, and resumes without a restart when data returns.
-// Mode calibrate_then_online records a cued calibration from the stream, trains (eq. 4-5), saves
-// the model and goes online on the same stream.
+// mindstep-decoder: the motor-imagery decoder process (paper §4). Online (decoder_node.h):
+// subscribes an EEG stream, publishes P(k=+1), the logit and the command c_t at 128 Hz. With
+// decoder.clock wall, when the EEG source disappears (liveliness lost, or no chunk for
+// stale_after_s) it keeps publishing at 128 Hz with c_t = 0 and status NO_INPUT, and resumes
+// without a restart when data returns; with clock stream it is driven by the EEG alone.
+// Mode calibrate_then_online records a cued calibration from the stream, trains
+// (decoder.training.method), saves the model and goes online on the same stream.
+// Offline: `train` and `evaluate` on recordings (below).
 
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
-#include <cmath>
-#include <mutex>
-#include <optional>
+#include <cstdio>
 
 #include "common/clock.h"
 #include "decoder/decoder_model.h"
 #include "decoder/evaluation.h"
 #include "decoder/moabb_evaluation.h"
 #include "decoder/node/decoder_config.h"
-#include "decoder/online_decoder.h"
+#include "decoder/node/decoder_node.h"
 #include "decoder/trainer.h"
 #include "decoder/trial_trainer.h"
 #include "eeg/eeg_file_reader.h"
-#include "mindstep/msg/DecoderOutputPubSubTypes.h"
-#include "mindstep/msg/EegChunkPubSubTypes.h"
-#include "mindstep/msg/EegStreamInfoPubSubTypes.h"
-#include "mindstep/msg/MarkerPubSubTypes.h"
 #include "runtime/component_main.h"
-#include "runtime/heartbeat.h"
-#include "runtime/periodic_loop.h"
-#include "runtime/reader.h"
 #include "runtime/shutdown.h"
-#include "runtime/writer.h"
 
 using namespace mindstep;
 
 namespace {
-
-class DecoderNode {
- public:
-  DecoderNode(runtime::ComponentContext& ctx, decoder::DecoderNodeConfig cfg)
-      : ctx_(ctx),
-        cfg_(std::move(cfg)),
-        participant_(ctx.dds, "decoder"),
-        heartbeat_(participant_, "decoder", ctx.health),
-        output_writer_(participant_, runtime::topics::kDecoderOutput),
-        info_reader_(participant_, runtime::topics::kEegInfo),
-        chunk_reader_(participant_, runtime::topics::kEegChunk,
-                      {[this](const msg::EegChunk& c, const auto&) { on_chunk(c); },
-                       [this](int alive) { on_liveliness(alive); },
-                       [this] { ctx_.health.add_deadline_miss(); }}),
-        marker_reader_(participant_, runtime::topics::kMarker,
-                       {[this](const msg::Marker& m, const auto&) { on_marker(m); }, {}, {}}) {
-    out_.decoder_id(cfg_.decoder_id);
-  }
-
-  int run() {
-    wait_for_info();
-    if (runtime::Shutdown::requested()) return 0;
-    if (cfg_.mode == decoder::DecoderMode::Online) {
-      const auto model = decoder::load_model(cfg_.model);
-      std::lock_guard lock(mutex_);
-      start_online(model);
-    } else {
-      std::lock_guard lock(mutex_);
-      calibrating_ = true;
-      spdlog::info("recording the calibration (ends at marker '{}'{})", cfg_.calibration_end_marker,
-                   cfg_.calibration_duration_s > 0
-                       ? fmt::format(" or after {} s", cfg_.calibration_duration_s)
-                       : "");
-    }
-    ctx_.health.set_state(runtime::ComponentState::Running);
-    runtime::PeriodicLoop loop(std::chrono::nanoseconds(7'812'500), &ctx_.health);  // 128 Hz
-    loop.run([this](std::uint64_t) {
-      watchdog_tick();
-      if (calibration_done_.exchange(false)) train_and_go_online();
-      return true;
-    });
-    spdlog::info("decoded {} outputs, {} while the input was missing, {} rejected chunks",
-                 published_, published_no_input_, decoder_ ? decoder_->rejected_chunks() : 0);
-    return 0;
-  }
-
- private:
-  void wait_for_info() {
-    const auto end =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg_.info_timeout_s);
-    msg::EegStreamInfo info;
-    while (!runtime::Shutdown::requested()) {
-      if (info_reader_.wait_take(info, std::chrono::milliseconds(100)) &&
-          info.stream_id().to_string() == cfg_.stream_id) {
-        std::lock_guard lock(mutex_);
-        info_ = info;
-        labels_.clear();
-        for (const auto& c : info.channels()) labels_.push_back(c.label().to_string());
-        spdlog::info("stream '{}': {} channels at {} Hz ({})", cfg_.stream_id, labels_.size(),
-                     info.sample_rate_hz(), info.description().to_string());
-        return;
-      }
-      if (std::chrono::steady_clock::now() > end) {
-        throw std::runtime_error(
-            "no EEG stream info for stream '" + cfg_.stream_id +
-            "' within decoder.info_timeout_s = " + std::to_string(cfg_.info_timeout_s) + " s");
-      }
-    }
-  }
-
-  // A restarted or replaced source announces itself with new stream info: take its clock, and
-  // rebuild the pipeline when its channels or rate changed. Called with mutex_ held.
-  void refresh_info() {
-    msg::EegStreamInfo info;
-    while (info_reader_.take(info)) {
-      if (info.stream_id().to_string() != cfg_.stream_id) continue;
-      std::vector<std::string> labels;
-      for (const auto& c : info.channels()) labels.push_back(c.label().to_string());
-      const bool changed = labels != labels_ || info.sample_rate_hz() != info_->sample_rate_hz();
-      info_ = info;
-      labels_ = labels;
-      expected_sample_.reset();
-      if (changed && model_) {
-        spdlog::info("stream '{}' changed: {} channels at {} Hz; rebuilding the decoder",
-                     cfg_.stream_id, labels_.size(), info.sample_rate_hz());
-        try {
-          start_online(*model_);
-        } catch (const std::exception& e) {
-          spdlog::error("cannot decode the new stream: {}", e.what());
-          ctx_.health.set_message(e.what());
-          decoder_.reset();
-        }
-      }
-    }
-  }
-
-  // Called with mutex_ held.
-  void start_online(const decoder::DecoderModel& model) {
-    model_ = model;
-    decoder::OnlineDecoderConfig oc = cfg_.online;
-    oc.max_chunk_samples = std::max<std::size_t>(oc.max_chunk_samples, 4096);
-    decoder_ =
-        std::make_unique<decoder::OnlineDecoder>(model, labels_, info_->sample_rate_hz(), oc);
-    chunk_.resize(static_cast<Eigen::Index>(oc.max_chunk_samples),
-                  static_cast<Eigen::Index>(labels_.size()));
-    spdlog::info("online: {} model with {} channels, lambda {}, rank {}, calibration CV AUC {}",
-                 model.method, model.channels.size(), model.training.lambda, model.training.rank,
-                 model.calibration_cv_auc);
-    if (model.calibration_cv_auc > 0 && model.calibration_cv_auc < 0.6) {
-      spdlog::warn(
-          "the calibration CV AUC {:.2f} is near chance: this user's commands will be "
-          "unreliable",
-          model.calibration_cv_auc);
-    }
-  }
-
-  double stream_time_s(std::int64_t source_time_ns) const {
-    return static_cast<double>(source_time_ns - info_->start_time_ns()) * 1e-9;
-  }
-
-  void on_chunk(const msg::EegChunk& c) {
-    std::lock_guard lock(mutex_);
-    ctx_.health.add_in();
-    if (!info_ || c.stream_id().to_string() != cfg_.stream_id) return;
-    last_chunk_ns_ = common::monotonic_ns();
-    last_source_ns_ = c.source_time_ns();
-    const auto n = static_cast<Eigen::Index>(c.sample_count());
-    const auto ch = static_cast<Eigen::Index>(c.channel_count());
-    if (ch != static_cast<Eigen::Index>(labels_.size()) ||
-        c.samples().size() != std::size_t(n * ch)) {
-      ++bad_shape_;
-      ctx_.health.set_message(
-          "chunk " + std::to_string(c.sequence_number()) + ": " + std::to_string(ch) +
-          " channels x " + std::to_string(n) + " samples, " + std::to_string(c.samples().size()) +
-          " values; stream has " + std::to_string(labels_.size()) + " channels");
-      spdlog::warn("rejected chunk {}: shape does not match the stream info", c.sequence_number());
-      publish_safe(msg::DECODER_BAD_INPUT, c.source_time_ns(), c.publish_time_ns());
-      return;
-    }
-    // A gap in sample indices (lost chunks, restarted source): restart filters and hysteresis,
-    // whose state no longer matches the signal.
-    if (expected_sample_ && c.first_sample_index() != *expected_sample_ && decoder_) {
-      spdlog::warn("EEG sample gap: expected {}, got {}; decoder restarted", *expected_sample_,
-                   c.first_sample_index());
-      decoder_->reset();
-    }
-    expected_sample_ = c.first_sample_index() + c.sample_count();
-    if (input_lost_) {
-      spdlog::info("EEG input back");
-      input_lost_ = false;
-      if (decoder_) decoder_->reset();
-    }
-    if (calibrating_) {
-      record(c);
-      return;
-    }
-    if (!decoder_) return;
-    if (n > chunk_.rows()) {
-      publish_safe(msg::DECODER_BAD_INPUT, c.source_time_ns(), c.publish_time_ns());
-      return;
-    }
-    const float* s = c.samples().data();
-    for (Eigen::Index r = 0; r < n; ++r) {
-      for (Eigen::Index k = 0; k < ch; ++k) chunk_(r, k) = s[r * ch + k];
-    }
-    const auto result = decoder_->process(chunk_.topRows(n), stream_time_s(c.source_time_ns()));
-    if (result.status != decoder::ChunkStatus::kOk) {
-      ++rejected_;
-      if (rejected_ < 10 || rejected_ % 100 == 0) {
-        spdlog::warn("rejected chunk {} ({}), {} so far; c_t = 0", c.sequence_number(),
-                     decoder::to_string(result.status), rejected_);
-      }
-      ctx_.health.set_message(std::string("rejected chunk: ") + decoder::to_string(result.status));
-    }
-    for (const auto& o : result.outputs) {
-      out_.sequence_number(seq_++);
-      out_.source_time_ns(info_->start_time_ns() +
-                          static_cast<std::int64_t>(std::llround(o.source_time_s * 1e9)));
-      out_.input_publish_time_ns(c.publish_time_ns());
-      out_.p_plus(o.p_plus);
-      out_.logit(o.logit);
-      out_.command(static_cast<std::int16_t>(o.valid ? o.command : 0));
-      out_.status(o.valid ? msg::DECODER_OK : msg::DECODER_BAD_INPUT);
-      out_.publish_time_ns(common::wall_time_ns());
-      output_writer_.write(out_);
-      ++published_;
-      ctx_.health.add_out();
-    }
-  }
-
-  void record(const msg::EegChunk& c) {
-    const auto n = static_cast<std::size_t>(c.sample_count());
-    if (calib_first_sample_ < 0)
-      calib_first_sample_ = static_cast<std::int64_t>(c.first_sample_index());
-    calib_samples_.insert(calib_samples_.end(), c.samples().begin(), c.samples().end());
-    calib_rows_ += n;
-    if (cfg_.calibration_duration_s > 0 &&
-        calib_rows_ >= cfg_.calibration_duration_s * info_->sample_rate_hz()) {
-      end_calibration();
-    }
-  }
-
-  void on_marker(const msg::Marker& m) {
-    std::lock_guard lock(mutex_);
-    if (!calibrating_ || !info_ || m.stream_id().to_string() != cfg_.stream_id) return;
-    const std::string label = m.label().to_string();
-    if (label == cfg_.calibration_end_marker) {
-      end_calibration();
-      return;
-    }
-    const double first_s =
-        calib_first_sample_ < 0 ? 0.0 : calib_first_sample_ / info_->sample_rate_hz();
-    calib_annotations_.push_back(
-        {stream_time_s(m.source_time_ns()) - first_s, m.duration_s(), label});
-  }
-
-  void end_calibration() {
-    if (!calibrating_) return;
-    calibrating_ = false;
-    calibration_done_ = true;
-  }
-
-  void train_and_go_online() {
-    eeg::Recording rec;
-    {
-      std::lock_guard lock(mutex_);
-      rec.source = "calibration stream '" + cfg_.stream_id + "'";
-      rec.sample_rate_hz = info_->sample_rate_hz();
-      rec.labels = labels_;
-      rec.units.assign(labels_.size(), "uV");
-      const auto ch = static_cast<Eigen::Index>(labels_.size());
-      rec.samples =
-          Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-              calib_samples_.data(), static_cast<Eigen::Index>(calib_rows_), ch)
-              .cast<double>();
-      rec.annotations = calib_annotations_;
-      calib_samples_.clear();
-      calib_samples_.shrink_to_fit();
-    }
-    spdlog::info("calibration: {:.1f} s of EEG, {} markers; training (lambda {})", rec.duration_s(),
-                 rec.annotations.size(), cfg_.trainer.lambda);
-    const auto t0 = common::monotonic_ns();
-    decoder::DecoderModel model;
-    try {
-      model = decoder::train({rec}, cfg_.trainer);
-    } catch (const decoder::StopRequested& e) {
-      spdlog::info("{}; no model", e.what());
-      return;
-    }
-    model.training.source_files = {rec.source};
-    spdlog::info("trained in {:.2f} s: {} + / {} - trials, training accuracy {:.3f}, rank {}",
-                 (common::monotonic_ns() - t0) * 1e-9, model.training.n_plus_trials,
-                 model.training.n_minus_trials, model.training.training_accuracy,
-                 model.training.rank);
-    if (!cfg_.model.empty()) {
-      decoder::save_model(model, cfg_.model);
-      spdlog::info("model saved to {}", cfg_.model.string());
-    }
-    std::lock_guard lock(mutex_);
-    start_online(model);
-  }
-
-  void on_liveliness(int alive) {
-    std::lock_guard lock(mutex_);
-    if (alive == 0 && info_) {
-      spdlog::warn("EEG source lost (liveliness); c_t = 0 until data returns");
-      input_lost_ = true;
-    }
-  }
-
-  // Called with mutex_ held.
-  void publish_safe(msg::DecoderStatus status, std::int64_t source_time_ns,
-                    std::int64_t input_publish_ns) {
-    out_.sequence_number(seq_++);
-    out_.source_time_ns(source_time_ns);
-    out_.input_publish_time_ns(input_publish_ns);
-    out_.p_plus(0.5);
-    out_.logit(0.0);
-    out_.command(0);
-    out_.status(status);
-    out_.publish_time_ns(common::wall_time_ns());
-    output_writer_.write(out_);
-    ++published_;
-    ctx_.health.add_out();
-  }
-
-  void watchdog_tick() {
-    std::lock_guard lock(mutex_);
-    refresh_info();
-    if (!decoder_) return;
-    const bool stale = last_chunk_ns_ == 0 ||
-                       (common::monotonic_ns() - last_chunk_ns_) * 1e-9 > cfg_.stale_after_s;
-    if (stale || input_lost_) {
-      if (!input_lost_) {
-        spdlog::warn("no EEG for {} s; c_t = 0 until data returns", cfg_.stale_after_s);
-        input_lost_ = true;
-      }
-      // Stamp on the stream's clock: the last source time seen, advanced by the time since.
-      const std::int64_t source_ns =
-          last_source_ns_ == 0 ? 0 : last_source_ns_ + (common::monotonic_ns() - last_chunk_ns_);
-      publish_safe(msg::DECODER_NO_INPUT, source_ns, 0);
-      ++published_no_input_;
-    }
-  }
-
-  runtime::ComponentContext& ctx_;
-  decoder::DecoderNodeConfig cfg_;
-  runtime::Participant participant_;
-  runtime::HeartbeatPublisher heartbeat_;
-  runtime::Writer<msg::DecoderOutputPubSubType> output_writer_;
-  runtime::Reader<msg::EegStreamInfoPubSubType> info_reader_;
-
-  std::mutex mutex_;
-  std::optional<msg::EegStreamInfo> info_;
-  std::vector<std::string> labels_;
-  std::optional<decoder::DecoderModel> model_;
-  std::unique_ptr<decoder::OnlineDecoder> decoder_;
-  Eigen::MatrixXd chunk_;
-  msg::DecoderOutput out_;
-  std::uint64_t seq_ = 0, published_ = 0, published_no_input_ = 0, rejected_ = 0, bad_shape_ = 0;
-  std::int64_t last_chunk_ns_ = 0;   // monotonic receive time of the last chunk
-  std::int64_t last_source_ns_ = 0;  // source time of the last chunk
-  std::optional<std::uint64_t> expected_sample_;
-  bool input_lost_ = false;
-
-  bool calibrating_ = false;
-  std::atomic<bool> calibration_done_{false};
-  std::vector<float> calib_samples_;
-  std::size_t calib_rows_ = 0;
-  std::int64_t calib_first_sample_ = -1;
-  std::vector<eeg::Annotation> calib_annotations_;
-
-  // Readers last: their callbacks use the members above, so they are destroyed first.
-  runtime::Reader<msg::EegChunkPubSubType> chunk_reader_;
-  runtime::Reader<msg::MarkerPubSubType> marker_reader_;
-};
 
 // Offline modes: `train` fits W, b (eq. 4-5) on calibration recordings and saves the model;
 // `evaluate` cross-validates the paper's classifier on a recording set. Both use the same
@@ -577,7 +232,7 @@ int main(int argc, char** argv) {
                                       off->train_only);
         }
         if (*off->evaluate) return evaluate_files(cfg, off->inputs, off->folds, off->seed);
-        DecoderNode node(ctx, std::move(cfg));
+        decoder::DecoderNode node(ctx, std::move(cfg));
         return node.run();
       }};
   main.config_keys = decoder::decoder_config_keys;
