@@ -10,6 +10,7 @@ add_library(mindstep_eeg
   cue_paradigm.cc
   intent_script.cc
   synthetic_recording.cc
+  recorded_trial_eeg.cc
 )
 mindstep_expose_headers(mindstep_eeg eeg)
 target_link_libraries(mindstep_eeg

@@ -53,4 +53,6 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/components/eeg/synthetic_eeg.cc")
 endif()
 if(TARGET mindstep_decoder_node)
   mindstep_add_test(decoder_config_test SOURCES decoder_config_test.cc LIBS mindstep_decoder_node)
+  mindstep_add_test(decoder_node_parts_test SOURCES decoder_node_parts_test.cc LIBS mindstep_decoder_node
+    TIMEOUT 120)
 endif()
