@@ -6,3 +6,5 @@ mindstep_add_test(eeg_intent_script_test SOURCES intent_script_test.cc LIBS mind
 mindstep_add_test(eeg_synthetic_recording_test SOURCES synthetic_recording_test.cc LIBS mindstep_eeg)
 mindstep_add_test(eeg_random_test SOURCES random_test.cc LIBS mindstep_eeg)
 mindstep_add_test(eeg_limits_test SOURCES eeg_limits_test.cc LIBS mindstep_eeg)
+mindstep_add_test(eeg_recorded_trial_eeg_test SOURCES recorded_trial_eeg_test.cc
+  LIBS mindstep_eeg mindstep_allocation_counter Biosig::biosig)
