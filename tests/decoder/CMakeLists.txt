@@ -25,6 +25,13 @@ mindstep_add_test(decoder_unit_tests
   LIBS mindstep_decoder
   TIMEOUT 120)
 
+# The real-EEG user (RecordedTrialEeg on S002, skipped without ../shared) through the online
+# decoder.
+mindstep_add_test(decoder_recorded_trial_online_test
+  SOURCES recorded_trial_online_test.cc
+  LIBS mindstep_decoder
+  TIMEOUT 120)
+
 # Separate binary: it replaces global operator new to count allocations.
 mindstep_add_test(decoder_online_tests
   SOURCES online_decoder_test.cc

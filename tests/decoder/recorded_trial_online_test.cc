@@ -1,0 +1,104 @@
+// The real-EEG user, end to end without DDS: a decoder trained on S002's calibration runs (R04,
+// R08, executed R03/R07/R11 train-only; train_trial_decoder), run online (OnlineDecoder, 1/8-s
+// chunks) over 60 s of RecordedTrialEeg from the unseen run R12 driven by an alternating intent
+// script, says left when the user imagines left: mean P(+1) is higher in the Left stretches
+// than in the Right ones. S002 has a calibration CV AUC of ~0.95 (README, "Decoder on real EEG").
+#include <gtest/gtest.h>
+
+#include "decoder/online_decoder.h"
+#include "decoder/trial_trainer.h"
+#include "eeg/recorded_trial_eeg.h"
+#include "support/shared_data.h"
+
+namespace mindstep::decoder {
+namespace {
+
+struct StretchMeans {
+  double left = 0, right = 0;
+  std::size_t left_n = 0, right_n = 0;
+  int commands_plus_in_left = 0, commands_plus_in_right = 0;
+};
+
+// 60 s, 5 s per intent, Left first; outputs of the first second of a stretch are left out (the
+// covariance window of eq. 6 still holds the previous intent).
+StretchMeans run_online(const DecoderModel& model, eeg::RecordedTrialEeg& user) {
+  OnlineDecoder decoder(model, user.labels(), user.sample_rate_hz());
+  const double fs = user.sample_rate_hz();
+  const auto chunk = static_cast<Eigen::Index>(fs / 8);
+  Eigen::MatrixXd x(chunk, static_cast<Eigen::Index>(user.labels().size()));
+  StretchMeans m;
+  for (Eigen::Index first = 0; first < static_cast<Eigen::Index>(60 * fs); first += chunk) {
+    const double t = static_cast<double>(first) / fs;
+    const bool left = static_cast<int>(t / 5) % 2 == 0;
+    user.set_intent(left ? eeg::Intent::Left : eeg::Intent::Right);
+    user.generate(x);
+    const auto result = decoder.process(x, t);
+    EXPECT_EQ(result.status, ChunkStatus::kOk);
+    for (const auto& o : result.outputs) {
+      if (std::fmod(o.source_time_s, 5.0) < 1.0) continue;
+      if (left) {
+        m.left += o.p_plus;
+        ++m.left_n;
+        m.commands_plus_in_left += o.command > 0;
+      } else {
+        m.right += o.p_plus;
+        ++m.right_n;
+        m.commands_plus_in_right += o.command > 0;
+      }
+    }
+  }
+  m.left /= static_cast<double>(m.left_n);
+  m.right /= static_cast<double>(m.right_n);
+  return m;
+}
+
+TEST(RecordedTrialOnline, S002DecodesTheIntendedSide) {
+  const auto folder = test::shared_path("data/eeg/eegmmidb");
+  if (folder.empty()) {
+    GTEST_SKIP() << "shared data missing: " << test::shared_dir() / "data/eeg/eegmmidb"
+                 << " (set MINDSTEP_SHARED_DIR to the shared folder to run this test)";
+  }
+  eeg::SubjectSession s;
+  try {
+    s = eeg::read_subject_session(folder, "S002");
+  } catch (const std::invalid_argument& e) {
+    GTEST_SKIP() << "shared data missing: " << e.what();
+  }
+  // csp-lda: what selected-online chooses for S002 (the same figures, measured), in a tenth of
+  // its training time (0.6 s against 7 s), which keeps this test in the unit tier.
+  for (const char* method : {"csp-lda"}) {
+    TrialTrainerConfig tc;
+    tc.method = method;
+    const TrialTraining t = train_trial_decoder(s.calibration, tc, s.train_only);
+    eeg::RecordedTrialEegConfig rc;
+    rc.seed = 5;
+    eeg::RecordedTrialEeg user(s.online, rc);
+    const StretchMeans m = run_online(t.model, user);
+    RecordProperty(std::string(method) + "_mean_p_plus_left_x1000",
+                   static_cast<int>(m.left * 1000));
+    RecordProperty(std::string(method) + "_mean_p_plus_right_x1000",
+                   static_cast<int>(m.right * 1000));
+    EXPECT_EQ(m.left_n, m.right_n);
+    // Measured (seed 5): 0.767 in the Left stretches, 0.487 in the Right ones.
+    EXPECT_GT(m.left, m.right + 0.1) << method << ": left " << m.left << ", right " << m.right;
+    EXPECT_GT(m.commands_plus_in_left, m.commands_plus_in_right) << method;
+  }
+}
+
+TEST(RecordedTrialOnline, TheSessionHelperNamesTheMissingFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "mindstep_empty_session";
+  std::filesystem::create_directories(dir);
+  try {
+    eeg::subject_session_files(dir, "S009");
+    FAIL() << "no files";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find((dir / "S009R04.edf").string()), std::string::npos) << m;
+    EXPECT_NE(m.find((dir / "S009R12.edf").string()), std::string::npos) << m;
+    EXPECT_NE(m.find((dir / "S009" / "S009R11.edf").string()), std::string::npos) << m;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mindstep::decoder
