@@ -11,6 +11,7 @@ add_library(mindstep_eeg
   intent_script.cc
   synthetic_recording.cc
   bmi_user.cc
+  recorded_trial_eeg.cc
 )
 mindstep_expose_headers(mindstep_eeg eeg)
 target_link_libraries(mindstep_eeg
