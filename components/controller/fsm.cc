@@ -61,8 +61,8 @@ void FsmConfig::validate() const {
                 "a finite value > 0 (m)");
   require_field("FsmConfig", operator_state >= -1, "operator_state", operator_state,
                 "a plan state index, or -1 (none)");
-  require_field("FsmConfig", finite_nonneg(operator_after_s), "operator_after_s",
-                operator_after_s, "a finite value >= 0 (s; 0: only the operator)");
+  require_field("FsmConfig", finite_nonneg(operator_after_s), "operator_after_s", operator_after_s,
+                "a finite value >= 0 (s; 0: only the operator)");
   waypoint.validate();
 }
 
@@ -110,9 +110,9 @@ Fsm::Fsm(const plans::ContactPlan& plan, const robot::RobotModel& robot, const r
       (static_cast<std::size_t>(config_.operator_state) >= plan_.states.size() ||
        plan_.states[static_cast<std::size_t>(config_.operator_state)].transition !=
            plans::TransitionType::AddContact)) {
-    throw std::invalid_argument("FsmConfig.operator_state = " +
-                                std::to_string(config_.operator_state) + ": plan '" +
-                                plan_.plan_id + "' has no contact-adding transition to that state");
+    throw std::invalid_argument(
+        "FsmConfig.operator_state = " + std::to_string(config_.operator_state) + ": plan '" +
+        plan_.plan_id + "' has no contact-adding transition to that state");
   }
   for (const robot::ContactSurface& s : robot.surfaces) {
     robot_surfaces_.push_back(s.name);

@@ -184,8 +184,8 @@ struct FsmOutput {
   /// Robot surface index of the moving link, -1 outside "Move contact link"; the moving_* and
   /// way-point fields below are meaningful only when it is >= 0.
   int moving_surface = -1;
-  Eigen::Vector3d moving_position = Eigen::Vector3d::Zero();  ///< measured, world, m
-  Eigen::Vector3d moving_target_position = Eigen::Vector3d::Zero();               ///< world, m
+  Eigen::Vector3d moving_position = Eigen::Vector3d::Zero();         ///< measured, world, m
+  Eigen::Vector3d moving_target_position = Eigen::Vector3d::Zero();  ///< world, m
   Eigen::Quaterniond moving_target_orientation = Eigen::Quaterniond::Identity();  ///< -> world
   /// Feed-forward velocity of moving_target_position, m/s (zero from the FSM, see com_velocity).
   Eigen::Vector3d moving_target_velocity = Eigen::Vector3d::Zero();

@@ -10,6 +10,10 @@
 //  - refractory_s: after a command of one sign, no command of that sign for refractory_s;
 //  - rearm: after a command of class k, the next one of class k only once P(k) has been at or
 //    below P_thresh since (one command per excursion of P(k) above the threshold).
+//  - dwell_s: a command of class k only once P(k) has stayed above P_thresh for dwell_s (the
+//    Graz BCI's "dwell time": a classifier trained on left against right imagery is
+//    overconfident on rest, where its probability swings across the threshold for fractions of
+//    a second; a user's imagery holds it there for seconds).
 // Each rule applies per sign: a +1 never delays a -1.
 
 #include <cstdint>
@@ -26,6 +30,9 @@ struct HysteresisConfig {
   /// After a command of class k, the next command of class k only once P(k) has fallen to
   /// P_thresh or below since.
   bool rearm = false;
+  /// P(k) must have stayed above P_thresh this long before a command of class k (s, >= 0; 0: eq.
+  /// 7, the step itself).
+  double dwell_s = 0.0;
   /// Rate at which update() is called (the decoder's 128-Hz grid; the online decoder sets it
   /// from the model); turns refractory_s into steps.
   double step_rate_hz = 128.0;
@@ -65,6 +72,7 @@ class Hysteresis {
   // Per class (index 0: k = +1, 1: k = -1).
   struct ClassState {
     std::int64_t steps_since_command = -1;  // -1: no command yet
+    std::int64_t steps_above = 0;           // consecutive steps with P(k) > P_thresh
     bool armed = true;
   };
   bool allowed(const ClassState& s, int cls) const;
@@ -72,6 +80,7 @@ class Hysteresis {
 
   HysteresisConfig config_;
   std::int64_t refractory_steps_ = 1;
+  std::int64_t dwell_steps_ = 0;
   int previous_class_ = 0;  // c_{t-1} in class terms (k = +1 -> +1)
   ClassState state_[2];
 };

@@ -51,6 +51,7 @@ UserProfile user_profile(const std::string& name) {
     p.fatigue_per_min = 0.01;
     p.min_strength = 0.7;
     p.erd_depth = 0.6;
+    p.anticipation_s = 2.5;
   } else if (name == "average") {
     // the defaults
   } else if (name == "poor") {
@@ -62,7 +63,7 @@ UserProfile user_profile(const std::string& name) {
     p.fatigue_per_min = 0.04;
     p.min_strength = 0.4;
     p.erd_depth = 0.3;
-    p.anticipation_s = 0.5;
+    p.anticipation_s = 1.2;
   } else {
     throw std::invalid_argument("user profile '" + name +
                                 "': unknown; expected good, average or poor");
@@ -185,20 +186,17 @@ Intent BmiUser::want_height(double t, const UserView& seen) {
     if (rel >= h.after_s) wanted_ = h.height_m;
   }
   if (std::isnan(wanted_) || seen.touching_down) return Intent::Rest;
-  const double error = wanted_ - seen.waypoint_height;
+  // The user judges where the sphere will come to rest, not where it is: the loop lags (the
+  // decoder keeps deciding for a second or two after the imagery stops), so a user who has
+  // watched it for a while lets go early — where the sphere, at the speed it is seen moving,
+  // would be after anticipation_s.
+  const double predicted = wanted_ - (seen.waypoint_height + seen_speed_ * profile_.anticipation_s);
   const double tol = profile_.tolerance_m;
-  // Already imagining towards the target: keep on until the sphere, at the speed it is seen
-  // moving, would arrive within the anticipation time (or is within half the tolerance).
-  if (intent_ == Intent::Left || (pending_at_ >= 0.0 && pending_ == Intent::Left)) {
-    const double lead = std::max(0.0, seen_speed_) * profile_.anticipation_s;
-    if (error > std::max(0.5 * tol, lead)) return Intent::Left;
-  }
-  if (intent_ == Intent::Right || (pending_at_ >= 0.0 && pending_ == Intent::Right)) {
-    const double lead = std::max(0.0, -seen_speed_) * profile_.anticipation_s;
-    if (-error > std::max(0.5 * tol, lead)) return Intent::Right;
-  }
-  if (error > tol) return Intent::Left;
-  if (error < -tol) return Intent::Right;
+  // Once imagining, go on until within half the tolerance (no chatter at the band's edge).
+  const bool up = intent_ == Intent::Left || (pending_at_ >= 0.0 && pending_ == Intent::Left);
+  const bool down = intent_ == Intent::Right || (pending_at_ >= 0.0 && pending_ == Intent::Right);
+  if (predicted > (up ? 0.5 * tol : tol)) return Intent::Left;
+  if (predicted < -(down ? 0.5 * tol : tol)) return Intent::Right;
   return Intent::Rest;
 }
 

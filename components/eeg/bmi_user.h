@@ -20,12 +20,12 @@ namespace mindstep::eeg {
 
 /// What the user sees of the robot at one moment (one controller status).
 struct UserView {
-  double time = -1.0;          ///< robot time of the view, s (< 0: nothing seen yet)
-  bool moving = false;         ///< a contact link is moving ("Move contact link")
-  bool touching_down = false;  ///< ... and going down onto its goal (past the threshold)
-  bool stalled = false;        ///< the moving link is stuck
-  bool done = false;           ///< the plan is done
-  int plan_state = -1;         ///< target state of the current transition
+  double time = -1.0;            ///< robot time of the view, s (< 0: nothing seen yet)
+  bool moving = false;           ///< a contact link is moving ("Move contact link")
+  bool touching_down = false;    ///< ... and going down onto its goal (past the threshold)
+  bool stalled = false;          ///< the moving link is stuck
+  bool done = false;             ///< the plan is done
+  int plan_state = -1;           ///< target state of the current transition
   double waypoint_height = 0.0;  ///< the sphere's height along v, m
   Eigen::Vector3d link_position = Eigen::Vector3d::Zero();  ///< moving link, world, m
 };
@@ -38,7 +38,7 @@ struct UserProfile {
   double reaction_time_s = 0.45;  ///< mean time from seeing a reason to act to imagining, s
   double reaction_sd_s = 0.08;    ///< its spread (normal, truncated at min_reaction_s)
   double min_reaction_s = 0.25;
-  double switch_time_s = 0.5;  ///< rest between one imagery and the opposite one, s
+  double switch_time_s = 0.5;       ///< rest between one imagery and the opposite one, s
   double lapse_rate_per_min = 1.0;  ///< attention lapses (Poisson): the user rests, blind
   double lapse_duration_s = 1.5;    ///< mean lapse length (exponential), s
   double fatigue_per_min = 0.02;    ///< imagery strength lost per minute of session
@@ -50,7 +50,7 @@ struct UserProfile {
   double tolerance_m = 0.012;
   /// ... and stops imagining once the sphere, moving at the speed it is seen moving, would
   /// arrive within this long (a user learns the loop's lag and lets go early), s.
-  double anticipation_s = 0.8;
+  double anticipation_s = 2.0;
 
   /// Throws std::invalid_argument naming the field, its value and what was expected.
   void validate() const;

@@ -61,8 +61,7 @@ inline constexpr std::array kAll{kEegInfo,          kEegChunk,
                                  kRobotState,       kRobotStateLockstep,
                                  kJointTorques,     kJointTorquesLockstep,
                                  kControllerStatus, kControllerStatusLockstep,
-                                 kHeartbeat,
-                                 kOperatorCommand};
+                                 kHeartbeat,        kOperatorCommand};
 }  // namespace topics
 
 /// Name of the participant profile every component uses.

@@ -26,8 +26,8 @@ BrainSession::BrainSession(std::unique_ptr<eeg::LiveEeg> eeg, std::vector<Intent
       user_(std::move(user)) {
   validate_schedule(cues_);
   if (!(calibration_s >= 0.0) || (!cues_.empty() && cues_.back().end_s > calibration_s + 1e-9)) {
-    throw std::invalid_argument("brain session: the calibration (" +
-                                std::to_string(calibration_s) + " s) must hold every cue");
+    throw std::invalid_argument("brain session: the calibration (" + std::to_string(calibration_s) +
+                                " s) must hold every cue");
   }
   if (!(config_.decision_period_s > 0.0) || !(config_.visual_latency_s >= 0.0)) {
     throw std::invalid_argument(
@@ -48,9 +48,8 @@ BrainSession::BrainSession(std::unique_ptr<eeg::LiveEeg> eeg, eeg::Recording cal
     throw std::invalid_argument("brain session: the calibration recording '" + calibration.source +
                                 "' (" + std::to_string(calibration.sample_rate_hz) + " Hz, " +
                                 std::to_string(calibration.labels.size()) +
-                                " channels) does not match the live EEG (" +
-                                std::to_string(fs_) + " Hz, " +
-                                std::to_string(eeg_->labels().size()) + " channels)");
+                                " channels) does not match the live EEG (" + std::to_string(fs_) +
+                                " Hz, " + std::to_string(eeg_->labels().size()) + " channels)");
   }
   calibration_samples_ = calibration.n_samples();
   const double end_s = static_cast<double>(calibration_samples_) / fs_;
@@ -65,7 +64,8 @@ StreamDescription BrainSession::description() const {
   d.sample_rate_hz = fs_;
   d.labels = eeg_->labels();
   d.units.assign(d.labels.size(), "uV");
-  for (const auto& l : d.labels) d.positions.push_back(eeg::position_10_10(eeg::canonical_label(l)));
+  for (const auto& l : d.labels)
+    d.positions.push_back(eeg::position_10_10(eeg::canonical_label(l)));
   return d;
 }
 
@@ -76,8 +76,8 @@ double BrainSession::next_sample_time() const {
 void BrainSession::generate(Eigen::Ref<Eigen::MatrixXd> out) {
   Eigen::Index done = 0;
   if (sample_ < calibration_samples_) {
-    const auto n = static_cast<Eigen::Index>(
-        std::min<std::uint64_t>(static_cast<std::uint64_t>(out.rows()), calibration_samples_ - sample_));
+    const auto n = static_cast<Eigen::Index>(std::min<std::uint64_t>(
+        static_cast<std::uint64_t>(out.rows()), calibration_samples_ - sample_));
     generate_calibration(out.topRows(n));
     done = n;
   }
@@ -170,7 +170,8 @@ void BrainSession::take_events(double until_stream_s, std::vector<SourceEvent>& 
 
 void BrainSession::add_view(double seen_at, const eeg::UserView& view) {
   views_.emplace_back(seen_at, view);
-  if (view.moving && seen_.size() < seen_.capacity()) seen_.push_back({seen_at, view.waypoint_height});
+  if (view.moving && seen_.size() < seen_.capacity())
+    seen_.push_back({seen_at, view.waypoint_height});
 }
 
 BrainSessionReport BrainSession::report() const {

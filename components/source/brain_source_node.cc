@@ -26,8 +26,8 @@ eeg::UserView to_view(const msg::ControllerStatus& s) {
   v.done = s.fsm_state() == msg::FSM_DONE;
   v.plan_state = static_cast<int>(s.plan_state_index());
   v.waypoint_height = s.waypoint_height();
-  v.link_position = Eigen::Vector3d(s.link_position()[0], s.link_position()[1],
-                                    s.link_position()[2]);
+  v.link_position =
+      Eigen::Vector3d(s.link_position()[0], s.link_position()[1], s.link_position()[2]);
   return v;
 }
 
@@ -82,13 +82,12 @@ BrainSourceNode::BrainSourceNode(runtime::ComponentContext& ctx, SourceConfig cf
       publisher_(participant_, cfg_.stream_id, channels_, max_chunk_) {
   block_.resize(static_cast<Eigen::Index>(max_chunk_), static_cast<Eigen::Index>(channels_));
   events_.reserve(64);
-  status_reader_.emplace(participant_,
-                         cfg_.pace == Pace::Lockstep ? runtime::topics::kControllerStatusLockstep
-                                                     : runtime::topics::kControllerStatus,
-                         runtime::Reader<msg::ControllerStatusPubSubType>::Callbacks{
-                             [this](const msg::ControllerStatus& s, const auto&) { on_status(s); },
-                             {},
-                             {}});
+  status_reader_.emplace(
+      participant_,
+      cfg_.pace == Pace::Lockstep ? runtime::topics::kControllerStatusLockstep
+                                  : runtime::topics::kControllerStatus,
+      runtime::Reader<msg::ControllerStatusPubSubType>::Callbacks{
+          [this](const msg::ControllerStatus& s, const auto&) { on_status(s); }, {}, {}});
 }
 
 void BrainSourceNode::on_status(const msg::ControllerStatus& s) {
@@ -107,16 +106,16 @@ int BrainSourceNode::run() {
   const double calibration_s = static_cast<double>(session_->calibration_samples()) / fs_;
   // Online sample 0 is at robot time 0 in lockstep: the calibration happened before the robot
   // started, at negative robot times. In real time the stream clock is the wall clock.
-  const std::int64_t start_ns =
-      cfg_.pace == Pace::Lockstep
-          ? -static_cast<std::int64_t>(std::llround(calibration_s * 1e9))
-          : common::wall_time_ns();
+  const std::int64_t start_ns = cfg_.pace == Pace::Lockstep
+                                    ? -static_cast<std::int64_t>(std::llround(calibration_s * 1e9))
+                                    : common::wall_time_ns();
   const auto nominal = static_cast<std::size_t>(std::llround(cfg_.chunk_duration_s * fs_));
   publisher_.publish_info(d, start_ns, nominal);
-  spdlog::info("streaming '{}' ({}, {} channels at {} Hz): {:.1f} s of calibration, then the user "
-               "online ({})",
-               cfg_.stream_id, d.description, channels_, fs_, calibration_s,
-               cfg_.pace == Pace::Lockstep ? "lockstep on the robot's clock" : "real time");
+  spdlog::info(
+      "streaming '{}' ({}, {} channels at {} Hz): {:.1f} s of calibration, then the user "
+      "online ({})",
+      cfg_.stream_id, d.description, channels_, fs_, calibration_s,
+      cfg_.pace == Pace::Lockstep ? "lockstep on the robot's clock" : "real time");
   ctx_.health.set_state(runtime::ComponentState::Running);
   stream_calibration();
   const int rc = runtime::Shutdown::requested() ? 0
@@ -159,7 +158,8 @@ void BrainSourceNode::stream_calibration() {
   std::uint64_t k = 0;
   while (session_->samples_generated() < n_cal && !runtime::Shutdown::requested()) {
     const auto end = std::min<std::uint64_t>(
-        n_cal, static_cast<std::uint64_t>(std::floor((k + 1) * cfg_.chunk_duration_s * fs_ + 1e-9)));
+        n_cal,
+        static_cast<std::uint64_t>(std::floor((k + 1) * cfg_.chunk_duration_s * fs_ + 1e-9)));
     if (end > session_->samples_generated())
       publish(static_cast<std::size_t>(end - session_->samples_generated()));
     if (k++ % 16 == 15) {
@@ -175,8 +175,8 @@ void BrainSourceNode::stream_calibration() {
 // Online chunk j holds the samples of robot time [j d, (j+1) d).
 void BrainSourceNode::publish_online_chunk() {
   const std::uint64_t n_cal = session_->calibration_samples();
-  const auto end = n_cal + static_cast<std::uint64_t>(
-                               std::floor((online_chunk_ + 1) * cfg_.chunk_duration_s * fs_ + 1e-9));
+  const auto end = n_cal + static_cast<std::uint64_t>(std::floor(
+                               (online_chunk_ + 1) * cfg_.chunk_duration_s * fs_ + 1e-9));
   if (end > session_->samples_generated())
     publish(static_cast<std::size_t>(end - session_->samples_generated()));
   ++online_chunk_;

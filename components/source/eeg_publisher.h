@@ -24,8 +24,8 @@ std::size_t checked_max_chunk(double chunk_duration_s, double fs, std::size_t ch
 
 class EegPublisher {
  public:
-  EegPublisher(runtime::Participant& participant, std::string stream_id,
-               std::size_t channels, std::size_t max_chunk);
+  EegPublisher(runtime::Participant& participant, std::string stream_id, std::size_t channels,
+               std::size_t max_chunk);
 
   /// Announces the stream; start_ns is the source time of sample 0.
   void publish_info(const StreamDescription& d, std::int64_t start_ns, std::size_t nominal_chunk);

@@ -94,24 +94,24 @@ inline const common::Choices<Pace> kPaces{
 /// `source.user`: the simulated BMI user who watches the robot (backend "user"). The calibration
 /// is `source.synthetic.calibration`'s cues (synthetic EEG) or the recorded subject's other runs.
 struct UserSourceConfig {
-  std::string eeg = "synthetic";   ///< synthetic (source.synthetic.subject) or recorded
-  std::string profile = "average";  ///< good, average, poor (eeg::user_profile)
-  std::uint64_t seed = 1;           ///< the user's reactions and lapses
+  std::string eeg = "synthetic";        ///< synthetic (source.synthetic.subject) or recorded
+  std::string profile = "average";      ///< good, average, poor (eeg::user_profile)
+  std::uint64_t seed = 1;               ///< the user's reactions and lapses
   std::string goal = "height_profile";  ///< height_profile (Figure 6) or clear_obstacle (Figure 9)
   int plan_state = -1;  ///< the contact-adding transition the user steers; -1: every one
   /// height_profile: Figure 6's up, down, up after the default way-point (h = 0.10 m).
   std::vector<eeg::HeightTarget> profile_heights{
       {0.0, 0.10}, {6.0, 0.16}, {18.0, 0.08}, {30.0, 0.14}};
-  double clear_rise_m = 0.06;  ///< clear_obstacle: "up" until the foot rose this much, m ...
-  double max_push_s = 8.0;     ///< ... for at most this long, s
+  double clear_rise_m = 0.06;      ///< clear_obstacle: "up" until the foot rose this much, m ...
+  double max_push_s = 8.0;         ///< ... for at most this long, s
   double visual_latency_s = 0.15;  ///< screen and perception delay, s
   double decision_period_s = 1.0 / 128;
   /// Lockstep: the EEG runs at most this far ahead of the newest controller status (robot time,
   /// s); it must exceed controller.status_period_s + one decoder step (1/128 s) + one tick, and
   /// be at most visual_latency_s (the user never needs a status that has not come).
   double lead_s = 0.05;
-  double start_timeout_s = 600.0;  ///< lockstep: wait this long for the first status, s
-  double status_timeout_s = 20.0;  ///< ... and then this long between statuses, s
+  double start_timeout_s = 600.0;      ///< lockstep: wait this long for the first status, s
+  double status_timeout_s = 20.0;      ///< ... and then this long between statuses, s
   std::filesystem::path summary_file;  ///< what the user did and how the way-point followed
   /// recorded: a PhysioNet EEGMMIDB subject folder (S001 holding S001R04.edf ...).
   std::filesystem::path recorded_folder;
@@ -129,8 +129,7 @@ struct UserSourceConfig {
     a->Visit(MINDSTEP_NVP(clear_rise_m), "clear_obstacle: imagine up until the foot rose this, m",
              Range::above_at_most(0, 1));
     a->Visit(MINDSTEP_NVP(max_push_s), "... for at most this long, s", Range::above(0));
-    a->Visit(MINDSTEP_NVP(visual_latency_s), "screen and perception delay, s",
-             Range::at_least(0));
+    a->Visit(MINDSTEP_NVP(visual_latency_s), "screen and perception delay, s", Range::at_least(0));
     a->Visit(MINDSTEP_NVP(decision_period_s), "the user reconsiders this often, s",
              Range::above_at_most(0, 1));
     a->Visit(MINDSTEP_NVP(lead_s), "lockstep: EEG ahead of the newest status, s",

@@ -12,19 +12,20 @@
 using namespace mindstep;
 
 int main(int argc, char** argv) {
-  runtime::ComponentMain main{"source",
-                              "EEG signal source: synthetic motor imagery, file replay, or the simulated BMI user",
-                              {},
-                              [](runtime::ComponentContext& ctx) {
-                                source::SourceConfig cfg = source::read_source_config(ctx.config);
-                                ctx.config.finish();
-                                if (cfg.backend == "user") {
-                                  source::BrainSourceNode node(ctx, std::move(cfg));
-                                  return node.run();
-                                }
-                                source::SourceNode node(ctx, std::move(cfg));
-                                return node.run();
-                              }};
+  runtime::ComponentMain main{
+      "source",
+      "EEG signal source: synthetic motor imagery, file replay, or the simulated BMI user",
+      {},
+      [](runtime::ComponentContext& ctx) {
+        source::SourceConfig cfg = source::read_source_config(ctx.config);
+        ctx.config.finish();
+        if (cfg.backend == "user") {
+          source::BrainSourceNode node(ctx, std::move(cfg));
+          return node.run();
+        }
+        source::SourceNode node(ctx, std::move(cfg));
+        return node.run();
+      }};
   main.config_keys = source::source_config_keys;
   main.effective_config = [](common::ConfigNode& root) {
     return source::dump_source_config(source::read_source_config(root));

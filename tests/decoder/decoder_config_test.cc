@@ -46,7 +46,7 @@ TEST(DecoderConfig, TheOnlineModelIsNextToTheFile) {
 TEST(DecoderConfig, MisspeltKeysAndBadValuesNameTheirPath) {
   EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {p_thres: 0.7}}")
                 .find("decoder.yaml: decoder.hysteresis.p_thres: unknown key (expected one of: "
-                      "p_thresh, plus_command, rearm, refractory_s)"),
+                      "dwell_s, p_thresh, plus_command, rearm, refractory_s)"),
             0u);
   EXPECT_EQ(error_of("decoder: {model: m, training: {lamda: 3}}")
                 .find("decoder.yaml: decoder.training.lamda: unknown key"),
@@ -72,11 +72,16 @@ TEST(DecoderConfig, CommandRateRulesOfEquationSeven) {
   const auto c = read_decoder_config(root);
   EXPECT_EQ(c.online.hysteresis.refractory_s, 0.25);
   EXPECT_TRUE(c.online.hysteresis.rearm);
-  // The defaults are eq. 7 taken literally.
+  // The node's defaults are the rate users steer with (issue 20): one command per 0.5 s once P
+  // has held for 0.5 s; zero for both is eq. 7 taken literally.
   auto plain = common::ConfigNode::load_string("decoder: {model: m}", "decoder.yaml");
   const auto d = read_decoder_config(plain);
-  EXPECT_EQ(d.online.hysteresis.refractory_s, 0.0);
+  EXPECT_EQ(d.online.hysteresis.refractory_s, 0.5);
+  EXPECT_EQ(d.online.hysteresis.dwell_s, 0.5);
   EXPECT_FALSE(d.online.hysteresis.rearm);
+  auto literal = common::ConfigNode::load_string(
+      "decoder: {model: m, hysteresis: {refractory_s: 0, dwell_s: 0}}", "decoder.yaml");
+  EXPECT_EQ(read_decoder_config(literal).online.hysteresis.dwell_s, 0.0);
   EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {refractory_s: -1}}"),
             "decoder.yaml: decoder.hysteresis.refractory_s: '-1': expected >= 0");
   EXPECT_EQ(error_of("decoder: {model: m, hysteresis: {rearm: maybe}}")

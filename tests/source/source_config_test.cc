@@ -65,7 +65,7 @@ TEST(SourceConfigFile, MisspeltKeysAndBadValuesNameTheirPath) {
             "source.yaml: source.synthetic.duration_s: '-1': expected >= 0 (0: end of the "
             "schedule, or endless)");
   EXPECT_EQ(error_of("source: {backend: tape}"),
-            "source.yaml: source.backend: 'tape': expected synthetic or file");
+            "source.yaml: source.backend: 'tape': expected synthetic, file or user");
   EXPECT_EQ(error_of("source: {file: {class_labels: {T1: up}}}"),
             "source.yaml: source.file.class_labels: T1: 'up': expected rest, left or right");
   EXPECT_EQ(error_of("source: {synthetic: {script: \"0 rest\\n\", script_file: s.txt}}"),

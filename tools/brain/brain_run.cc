@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <memory>
 #include <utility>
@@ -89,7 +90,8 @@ BrainRunResult run_brain(const BrainRunConfig& c) {
                         static_cast<Eigen::Index>(session->description().labels.size()));
   std::deque<Timed> commands;
   std::uint64_t j = 0;  // online chunks generated
-  double status_time = 0.0, done_at = -1.0;
+  double status_time = 0.0, done_at = -1.0, last_p = 0.5;
+  const auto trace_every = static_cast<std::uint64_t>(std::llround(c.trace_period_s * 1000));
   for (std::uint64_t k = 0;; ++k) {
     const double t = loop.sim.state().time;
     // The EEG (and with it the decoder) runs up to lead_s ahead of the newest status.
@@ -100,6 +102,7 @@ BrainRunResult run_brain(const BrainRunConfig& c) {
       session->generate(block);
       for (const auto& o : dec.process(block, static_cast<double>(begin) / fs).outputs) {
         if (o.valid && o.command != 0) commands.push_back({o.source_time_s, o.command});
+        last_p = o.p_plus;
       }
       ++j;
     }
@@ -110,14 +113,21 @@ BrainRunResult run_brain(const BrainRunConfig& c) {
     }
     const plant::StepStatus status = loop.step(command);
     const controller::FsmOutput& f = loop.out.fsm;
-    if (f.command == controller::CommandResult::Applied) ++(command > 0 ? r.commands_up : r.commands_down);
+    if (f.command == controller::CommandResult::Applied)
+      ++(command > 0 ? r.commands_up : r.commands_down);
     if (f.stall_detected) ++r.stalls;
-    if (f.moving_surface >= 0) r.max_waypoint_height = std::max(r.max_waypoint_height, f.waypoint_height);
+    if (f.moving_surface >= 0)
+      r.max_waypoint_height = std::max(r.max_waypoint_height, f.waypoint_height);
     if (k % status_every == 0) {
       status_time = t;
       session->add_view(t, view_of(loop.out, t));
     }
     r.time = loop.sim.state().time;
+    if (trace_every > 0 && k % trace_every == 0) {
+      std::printf("t %7.3f  intent %-5s  wanted %6.3f  height %6.3f  p %.2f  up %d down %d\n", t,
+                  eeg::to_string(session->user().intent()).c_str(), session->user().wanted_height(),
+                  f.waypoint_height, last_p, r.commands_up, r.commands_down);
+    }
     if (status == plant::StepStatus::Diverged) {
       r.outcome = climb::ClimbOutcome::Diverged;
       break;
@@ -130,7 +140,8 @@ BrainRunResult run_brain(const BrainRunConfig& c) {
     if (f.phase == controller::FsmPhase::Done && done_at < 0.0) done_at = r.time;
     if (done_at >= 0.0 && r.time >= done_at + c.judge.hold_time) {
       r.detail = climb::final_contact_problems(loop, c.judge);
-      r.outcome = r.detail.empty() ? climb::ClimbOutcome::Climbed : climb::ClimbOutcome::BadFinalState;
+      r.outcome =
+          r.detail.empty() ? climb::ClimbOutcome::Climbed : climb::ClimbOutcome::BadFinalState;
       break;
     }
     if (r.time >= c.time_limit) {
@@ -142,7 +153,8 @@ BrainRunResult run_brain(const BrainRunConfig& c) {
   }
   r.user = session->report();
   const auto& s = loop.sim.state().robot;
-  r.final_state.assign(s.joint_positions.data(), s.joint_positions.data() + s.joint_positions.size());
+  r.final_state.assign(s.joint_positions.data(),
+                       s.joint_positions.data() + s.joint_positions.size());
   for (int i = 0; i < 3; ++i) r.final_state.push_back(s.base_position[i]);
   r.final_state.insert(r.final_state.end(), s.joint_velocities.data(),
                        s.joint_velocities.data() + s.joint_velocities.size());

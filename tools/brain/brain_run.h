@@ -31,19 +31,22 @@ struct BrainRunConfig {
   eeg::UserProfile profile;
   std::uint64_t user_seed = 1;
   source::BrainSessionConfig session;
-  double lead_s = 0.05;           ///< EEG ahead of the newest status, s
-  double status_period_s = 0.01;  ///< controller status (what the user sees), s
+  double lead_s = 0.05;                            ///< EEG ahead of the newest status, s
+  double status_period_s = 0.01;                   ///< controller status (what the user sees), s
   std::string decoder_method = "selected-online";  ///< decoder::train_trial_decoder
   decoder::HysteresisConfig hysteresis;
-  double time_limit = 90.0;  ///< simulated, s
+  double time_limit = 90.0;   ///< simulated, s
   climb::ClimbOptions judge;  ///< hold time and final-contact tolerances
+  /// Print, every trace_period_s, what the user imagines and wants, the decoder's p and the
+  /// way-point height (0: no trace).
+  double trace_period_s = 0.0;
 };
 
 struct BrainRunResult {
   climb::ClimbOutcome outcome = climb::ClimbOutcome::TimedOut;
   double time = 0.0;  ///< simulated, when the outcome was decided
   std::string detail;
-  std::string decoder;     ///< what the calibration chose
+  std::string decoder;  ///< what the calibration chose
   double calibration_auc = 0.0;
   int commands_up = 0, commands_down = 0;
   int stalls = 0;

@@ -38,7 +38,11 @@ struct Args {
   int sessions = 1, trials_per_class = 20;
   double sample_rate = 512.0;
   std::string method = "selected-online";
-  double refractory = 0.25;
+  double refractory = 0.5;
+  double p_thresh = 0.6;
+  double dwell = 0.5;
+  double anticipation = -1.0;  // < 0: the profile's
+  double trace = 0.0;
   bool rearm = false;
   double tolerance = 0.02;
   double operator_after = 40.0;
@@ -57,13 +61,17 @@ brain::BrainRunConfig make_config(const Args& a, const fs::path& models, int see
   c.models_dir = models;
   c.profile = mindstep::eeg::user_profile(a.profile);
   c.user_seed = static_cast<std::uint64_t>(seed);
+  if (a.anticipation >= 0.0) c.profile.anticipation_s = a.anticipation;
   c.subject.sample_rate_hz = a.sample_rate;
   c.subject.seed = static_cast<std::uint64_t>(1000 + seed);
   c.calibration.sessions = a.sessions;
   c.calibration.trials_per_class = a.trials_per_class;
   c.calibration.seed = static_cast<std::uint64_t>(seed);
   c.decoder_method = a.method;
+  c.trace_period_s = a.trace;
   c.hysteresis.refractory_s = a.refractory;
+  c.hysteresis.p_thresh = a.p_thresh;
+  c.hysteresis.dwell_s = a.dwell;
   c.hysteresis.rearm = a.rearm;
   if (a.task == "figure6") {
     c.scene = "stair";
@@ -103,8 +111,8 @@ void print_run(const Args& a, const Run& run) {
       r.detail.c_str(), r.calibration_auc, r.decoder.c_str(), r.commands_up, r.commands_down,
       r.stalls, r.max_waypoint_height, r.user.up_s, r.user.down_s, r.user.user.lapses);
   for (const auto& s : r.user.segments) {
-    std::printf("    %6.2f-%6.2f s: wanted %.3f m, reached %.3f m, mean error %.3f m\n",
-                s.start_s, s.end_s, s.wanted_m, s.final_m, s.mean_abs_error_m);
+    std::printf("    %6.2f-%6.2f s: wanted %.3f m, reached %.3f m, mean error %.3f m\n", s.start_s,
+                s.end_s, s.wanted_m, s.final_m, s.mean_abs_error_m);
   }
   (void)a;
 }
@@ -143,8 +151,9 @@ int run_all(const Args& a, const fs::path& models) {
 
 int main(int argc, char** argv) {
   namespace common = mindstep::common;
-  CLI::App app{"Brain-in-the-loop climbs in one process (simulated user, decoder, controller, "
-               "plant; lockstep)"};
+  CLI::App app{
+      "Brain-in-the-loop climbs in one process (simulated user, decoder, controller, "
+      "plant; lockstep)"};
   Args a;
   app.add_option("--models", a.models, "models folder; default $MINDSTEP_SOURCE_DIR/models");
   app.add_option("--task", a.task, "figure6 (stair, up/down/up) or figure9 (stair_kerb)")
@@ -157,11 +166,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   app.add_option("--first-seed", a.first_seed, "first user seed")->capture_default_str();
-  app.add_option("--jobs", a.jobs, "runs at a time")->check(CLI::Range(1, 64))->capture_default_str();
+  app.add_option("--jobs", a.jobs, "runs at a time")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   app.add_option("--sessions", a.sessions, "calibration sessions")
       ->check(CLI::Range(1, 10))
       ->capture_default_str();
-  app.add_option("--trials-per-class", a.trials_per_class, "calibration trials per class and session")
+  app.add_option("--trials-per-class", a.trials_per_class,
+                 "calibration trials per class and session")
       ->check(CLI::Range(5, 200))
       ->capture_default_str();
   app.add_option("--sample-rate", a.sample_rate, "synthetic EEG rate, Hz")
@@ -172,6 +184,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
   app.add_flag("--rearm", a.rearm, "decoder.hysteresis.rearm");
+  app.add_option("--anticipation", a.anticipation,
+                 "the user's anticipation_s (default: the profile's)");
+  app.add_option("--trace", a.trace, "print the user, p and the way-point every this many s");
+  app.add_option("--dwell", a.dwell, "decoder.hysteresis.dwell_s")->check(CLI::Range(0.0, 60.0));
+  app.add_option("--p-thresh", a.p_thresh, "decoder.hysteresis.p_thresh")
+      ->check(CLI::Range(0.5, 0.99))
+      ->capture_default_str();
   app.add_option("--tolerance", a.tolerance, "figure6: largest final error per segment, m")
       ->capture_default_str();
   app.add_option("--operator-after", a.operator_after, "figure6: operator's next step after, s")

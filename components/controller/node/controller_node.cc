@@ -50,10 +50,9 @@ ControllerNode::ControllerNode(runtime::ComponentContext& ctx, ControllerNodeCon
           })),
       in_(model_) {
   if (cfg_.use_decoder) {
-    decoder_reader_.emplace(
-        participant_, runtime::topics::kDecoderOutput,
-        on_sample<msg::DecoderOutputPubSubType>(
-            [this](const msg::DecoderOutput& d) { on_decoder_output(d); }));
+    decoder_reader_.emplace(participant_, runtime::topics::kDecoderOutput,
+                            on_sample<msg::DecoderOutputPubSubType>(
+                                [this](const msg::DecoderOutput& d) { on_decoder_output(d); }));
   }
   if (cfg_.plan_file.empty()) request_plan();
   start_deadline_ =
@@ -373,9 +372,9 @@ void ControllerNode::account(const DecoderCommand& command) {
     spdlog::debug("command {:+d} {}", command.command, command_result_name(f.command));
   }
   if (f.contact_removed >= 0 || f.contact_added >= 0 || f.threshold_crossed) {
-    std::string line = fmt::format("t = {:.3f} s: {} (plan state {}){}", in_.time,
-                                   fsm_phase_name(f.phase), f.target_state,
-                                   f.forced ? ", forced by the operator" : "");
+    std::string line =
+        fmt::format("t = {:.3f} s: {} (plan state {}){}", in_.time, fsm_phase_name(f.phase),
+                    f.target_state, f.forced ? ", forced by the operator" : "");
     spdlog::info("{}", line);
     if (summary_.transitions.size() < 1000) summary_.transitions.push_back(std::move(line));
   }

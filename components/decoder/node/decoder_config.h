@@ -39,6 +39,9 @@ void Serialize(Archive* a, HysteresisConfig& h) {
            common::Range::at_least(0));
   a->Visit("rearm", &h.rearm,
            "after a command of class k, the next one only once P(k) has been <= p_thresh since");
+  a->Visit("dwell_s", &h.dwell_s,
+           "a command of class k only once P(k) has stayed above p_thresh this long, s; 0: eq. 7",
+           common::Range::at_least(0));
 }
 
 /// The eq. 4-5 trainer's keys of `decoder.training`, also read by the train tool: a flat mapping
@@ -84,7 +87,16 @@ struct DecoderNodeConfig {
   std::filesystem::path model;   ///< online: model to load; calibrate: where to save it
   double stale_after_s = 0.05;   ///< no chunk for this long: output c_t = 0 (NO_INPUT)
   double info_timeout_s = 30.0;  ///< wait this long for the stream info
-  OnlineDecoderConfig online;
+  /// The command rate users steer with (issue 20, measured with the simulated user by
+  /// mindstep-brain): eq. 7 sends a command every other step while P stays above P_thresh;
+  /// the node default lets one command through per refractory_s = 0.5 s (1 cm/s at δh = 5 mm)
+  /// once P has held above P_thresh for dwell_s = 0.5 s. refractory_s: 0, dwell_s: 0 is eq. 7.
+  OnlineDecoderConfig online = [] {
+    OnlineDecoderConfig o;
+    o.hysteresis.refractory_s = 0.5;
+    o.hysteresis.dwell_s = 0.5;
+    return o;
+  }();
   NodeTrainingConfig trainer{node_trainer_defaults()};
   /// calibrate_then_online: the calibration ends at the marker with this label (sent by the
   /// source after the last cue), or after calibration_duration_s of EEG, whichever comes first.
