@@ -53,3 +53,23 @@ if(TARGET mindstep-plant AND TARGET mindstep-controller AND TARGET mindstep-scri
     MINDSTEP_SCRIPTED_DECODER_EXE="$<TARGET_FILE:mindstep-scripted-decoder>")
   add_dependencies(figure9_loopback_test mindstep-plant mindstep-controller mindstep-scripted-decoder)
 endif()
+
+if(TARGET mindstep_brain)
+  # The brain in the loop in one process, lockstep (tools/brain): Figure 6 through the decoder,
+  # Figure 9 with and without the user's "up", repeatability (~70 s of CPU in Release).
+  mindstep_add_test(brain_closed_loop_test SOURCES brain_closed_loop_test.cc
+    LIBS mindstep_brain TIMEOUT 600 LABELS closed_loop)
+endif()
+
+if(TARGET mindstep-plant AND TARGET mindstep-controller AND TARGET mindstep-decoder AND
+   TARGET mindstep-source)
+  # Figure 9 with a brain over DDS, four processes in lockstep, twice (bit-identical): ~1 min.
+  mindstep_add_test(brain_loopback_test SOURCES brain_loopback_test.cc TIMEOUT 400 LABELS process)
+  target_compile_definitions(brain_loopback_test PRIVATE
+    MINDSTEP_PLANT_EXE="$<TARGET_FILE:mindstep-plant>"
+    MINDSTEP_CONTROLLER_EXE="$<TARGET_FILE:mindstep-controller>"
+    MINDSTEP_DECODER_EXE="$<TARGET_FILE:mindstep-decoder>"
+    MINDSTEP_SOURCE_EXE="$<TARGET_FILE:mindstep-source>")
+  add_dependencies(brain_loopback_test mindstep-plant mindstep-controller mindstep-decoder
+    mindstep-source)
+endif()

@@ -74,6 +74,7 @@ BrainRunResult run_brain(const BrainRunConfig& c) {
 
   decoder::TrialTrainerConfig tc;
   tc.method = c.decoder_method;
+  tc.covariance_window = c.covariance_window;
   tc.epochs.labels.plus_texts = {"left"};
   tc.epochs.labels.minus_texts = {"right"};
   const auto training = decoder::train_trial_decoder({record_calibration(*session)}, tc);
@@ -159,6 +160,48 @@ BrainRunResult run_brain(const BrainRunConfig& c) {
   r.final_state.insert(r.final_state.end(), s.joint_velocities.data(),
                        s.joint_velocities.data() + s.joint_velocities.size());
   return r;
+}
+
+namespace {
+
+BrainRunConfig shipped(const std::filesystem::path& models, int seed) {
+  BrainRunConfig c;
+  c.models_dir = models;
+  c.profile = eeg::user_profile("average");
+  c.user_seed = static_cast<std::uint64_t>(seed);
+  c.subject.sample_rate_hz = 512.0;
+  c.subject.seed = static_cast<std::uint64_t>(1000 + seed);
+  c.calibration.sessions = 1;
+  c.calibration.trials_per_class = 20;
+  c.calibration.seed = static_cast<std::uint64_t>(seed);
+  // The decoder node's defaults (decoder/node/decoder_config.h).
+  c.hysteresis.refractory_s = 0.5;
+  c.hysteresis.dwell_s = 0.5;
+  return c;
+}
+
+}  // namespace
+
+BrainRunConfig figure6_config(const std::filesystem::path& models, int seed) {
+  BrainRunConfig c = shipped(models, seed);
+  c.scene = "stair";
+  c.plan = plans::load_contact_plan(models / "plans/stair.yaml");
+  c.goal.kind = eeg::GoalKind::HeightProfile;
+  c.goal.plan_state = 2;
+  c.goal.profile = {{0.0, 0.10}, {6.0, 0.16}, {18.0, 0.08}, {30.0, 0.14}};
+  c.controller.fsm.operator_state = 2;
+  c.controller.fsm.operator_after_s = 40.0;
+  c.time_limit = 80.0;
+  return c;
+}
+
+BrainRunConfig figure9_config(const std::filesystem::path& models, int seed) {
+  BrainRunConfig c = shipped(models, seed);
+  c.scene = "stair_kerb";
+  c.plan = plans::load_contact_plan(models / "plans/stair_kerb.yaml");
+  c.goal.kind = eeg::GoalKind::ClearObstacle;
+  c.time_limit = 60.0;
+  return c;
 }
 
 }  // namespace mindstep::brain

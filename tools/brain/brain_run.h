@@ -34,6 +34,7 @@ struct BrainRunConfig {
   double lead_s = 0.05;                            ///< EEG ahead of the newest status, s
   double status_period_s = 0.01;                   ///< controller status (what the user sees), s
   std::string decoder_method = "selected-online";  ///< decoder::train_trial_decoder
+  double covariance_window = 128.0;                ///< N of eq. 6 online, 128-Hz steps
   decoder::HysteresisConfig hysteresis;
   double time_limit = 90.0;   ///< simulated, s
   climb::ClimbOptions judge;  ///< hold time and final-contact tolerances
@@ -56,5 +57,14 @@ struct BrainRunResult {
 };
 
 BrainRunResult run_brain(const BrainRunConfig& config);
+
+/// The two experiments with the shipped user and decoder settings (average user, one calibration
+/// session of 20 trials per class at 512 Hz, the node's command rate), user seed `seed` (the
+/// subject's and the calibration's seeds follow it):
+/// Figure 6 — the stair plan, the user steers the way-point of plan state 2 up, down, up
+/// (0.10, 0.16, 0.08, 0.14 m at 0, 6, 18, 30 s), the operator's next step after 40 s;
+BrainRunConfig figure6_config(const std::filesystem::path& models_dir, int seed);
+/// Figure 9 — stair_kerb's one-step plan, the user imagines "up" when the foot stalls.
+BrainRunConfig figure9_config(const std::filesystem::path& models_dir, int seed);
 
 }  // namespace mindstep::brain

@@ -43,6 +43,8 @@ struct Args {
   double dwell = 0.5;
   double anticipation = -1.0;  // < 0: the profile's
   double trace = 0.0;
+  bool passive = false;
+  double window = 128.0;
   bool rearm = false;
   double tolerance = 0.02;
   double operator_after = 40.0;
@@ -57,36 +59,24 @@ fs::path models_folder(const Args& args) {
 }
 
 brain::BrainRunConfig make_config(const Args& a, const fs::path& models, int seed) {
-  brain::BrainRunConfig c;
-  c.models_dir = models;
+  brain::BrainRunConfig c = a.task == "figure6" ? brain::figure6_config(models, seed)
+                                                : brain::figure9_config(models, seed);
   c.profile = mindstep::eeg::user_profile(a.profile);
-  c.user_seed = static_cast<std::uint64_t>(seed);
   if (a.anticipation >= 0.0) c.profile.anticipation_s = a.anticipation;
   c.subject.sample_rate_hz = a.sample_rate;
-  c.subject.seed = static_cast<std::uint64_t>(1000 + seed);
   c.calibration.sessions = a.sessions;
   c.calibration.trials_per_class = a.trials_per_class;
-  c.calibration.seed = static_cast<std::uint64_t>(seed);
   c.decoder_method = a.method;
+  c.covariance_window = a.window;
   c.trace_period_s = a.trace;
+  if (a.passive) c.goal.plan_state = 1000000;  // a step that never comes: the user only rests
   c.hysteresis.refractory_s = a.refractory;
   c.hysteresis.p_thresh = a.p_thresh;
   c.hysteresis.dwell_s = a.dwell;
   c.hysteresis.rearm = a.rearm;
   if (a.task == "figure6") {
-    c.scene = "stair";
-    c.plan = mindstep::plans::load_contact_plan(models / "plans/stair.yaml");
-    c.goal.kind = mindstep::eeg::GoalKind::HeightProfile;
-    c.goal.plan_state = 2;
-    c.goal.profile = {{0.0, 0.10}, {6.0, 0.16}, {18.0, 0.08}, {30.0, 0.14}};
-    c.controller.fsm.operator_state = 2;
     c.controller.fsm.operator_after_s = a.operator_after;
     c.time_limit = a.operator_after + 40.0;
-  } else {
-    c.scene = "stair_kerb";
-    c.plan = mindstep::plans::load_contact_plan(models / "plans/stair_kerb.yaml");
-    c.goal.kind = mindstep::eeg::GoalKind::ClearObstacle;
-    c.time_limit = 60.0;
   }
   return c;
 }
@@ -184,6 +174,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();
   app.add_flag("--rearm", a.rearm, "decoder.hysteresis.rearm");
+  app.add_option("--window", a.window, "N of eq. 6 online (128-Hz steps)")
+      ->check(CLI::Range(16.0, 2048.0))
+      ->capture_default_str();
+  app.add_flag("--passive", a.passive,
+               "the user never steers (rests throughout): what the decoder's errors alone do");
   app.add_option("--anticipation", a.anticipation,
                  "the user's anticipation_s (default: the profile's)");
   app.add_option("--trace", a.trace, "print the user, p and the way-point every this many s");
