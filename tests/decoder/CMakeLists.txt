@@ -58,6 +58,15 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/components/eeg/synthetic_eeg.cc")
     TIMEOUT 120
     LABELS acceptance)
 endif()
+# decoder.clock stream with the source and decoder processes over DDS (label process).
+if(TARGET mindstep-decoder AND TARGET mindstep-source)
+  mindstep_add_test(decoder_stream_clock_test SOURCES decoder_stream_clock_test.cc
+    LIBS mindstep_runtime yaml-cpp TIMEOUT 300 LABELS process)
+  target_compile_definitions(decoder_stream_clock_test PRIVATE
+    MINDSTEP_SOURCE_EXE="$<TARGET_FILE:mindstep-source>"
+    MINDSTEP_DECODER_EXE="$<TARGET_FILE:mindstep-decoder>")
+  add_dependencies(decoder_stream_clock_test mindstep-source mindstep-decoder)
+endif()
 if(TARGET mindstep_decoder_node)
   mindstep_add_test(decoder_config_test SOURCES decoder_config_test.cc LIBS mindstep_decoder_node)
   mindstep_add_test(decoder_node_parts_test SOURCES decoder_node_parts_test.cc LIBS mindstep_decoder_node

@@ -102,6 +102,7 @@ TEST(DecoderRunSummary, TheFileHoldsEveryFigure) {
   s.calibration.cv_auc = 0.875;
   s.calibration.cv_accuracy = 0.8125;
   s.calibration.training_s = 1.5;
+  s.calibration_samples = 19200;
   s.timing.samples = 1000;
   s.timing.buffering_ns = 500'000;  // 0.5 us per sample
   s.timing.steps_no_command = 790;
@@ -124,6 +125,7 @@ TEST(DecoderRunSummary, TheFileHoldsEveryFigure) {
   EXPECT_DOUBLE_EQ(r["calibration"]["cv_auc"].as<double>(), 0.875);
   EXPECT_DOUBLE_EQ(r["calibration"]["cv_accuracy"].as<double>(), 0.8125);
   EXPECT_DOUBLE_EQ(r["calibration"]["training_s"].as<double>(), 1.5);
+  EXPECT_EQ(r["calibration"]["eeg_samples"].as<int>(), 19200);
   EXPECT_DOUBLE_EQ(r["timing"]["buffering_us_per_sample"].as<double>(), 0.5);
   EXPECT_DOUBLE_EQ(r["timing"]["classification_us_no_command"].as<double>(), 0.7);
   EXPECT_DOUBLE_EQ(r["timing"]["classification_us_command"].as<double>(), 0.9);

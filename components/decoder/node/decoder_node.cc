@@ -71,10 +71,12 @@ int DecoderNode::run_loop() {
   if (runtime::Shutdown::requested()) return 0;
   if (cfg_.mode == DecoderMode::Online) {
     const auto model = load_model(cfg_.model);
-    std::lock_guard lock(mutex_);
-    start_online(model);
-    phase_ = Phase::Online;
-    replay_pending();
+    {
+      std::lock_guard lock(mutex_);
+      start_online(model);
+      phase_ = Phase::Draining;
+    }
+    drain_pending();
   } else {
     std::lock_guard lock(mutex_);
     phase_ = Phase::Calibrating;
@@ -184,12 +186,14 @@ void DecoderNode::on_chunk(const msg::EegChunk& c) {
 }
 
 // Called with mutex_ held: a chunk, live or queued, in stream order.
-void DecoderNode::dispatch(const msg::EegChunk& c) {
-  const bool ready = phase_ == Phase::Calibrating || (phase_ == Phase::Online && decoder_);
+void DecoderNode::dispatch(const msg::EegChunk& c, bool from_queue) {
+  const bool online = phase_ == Phase::Online || (phase_ == Phase::Draining && from_queue);
+  const bool ready = phase_ == Phase::Calibrating || (online && decoder_);
   if (!ready) {
-    // Stream clock: kept for when the stream info, the model or the training is there. Wall
-    // clock: dropped, as is a chunk of a stream that cannot be decoded (Online without decoder).
-    if (stream_clock() && phase_ != Phase::Online) pending_.push_back(c);
+    // Stream clock: kept for when the stream info, the model or the training is there, or
+    // behind the queue being drained. Wall clock: dropped, as is a chunk of a stream that cannot
+    // be decoded (online without a decoder).
+    if (stream_clock() && !online) pending_.push_back(c);
     return;
   }
   if (!check_shape(c)) return;
@@ -213,13 +217,33 @@ void DecoderNode::dispatch(const msg::EegChunk& c) {
   decode(c);
 }
 
-// Called with mutex_ held. A chunk queued meanwhile (the calibration ending mid-replay) goes
-// behind the ones replayed, so the order stays the stream's.
+// Called with mutex_ held, when the calibration starts: the chunks that came before the stream
+// info (few). One queued meanwhile (the calibration ending mid-replay) goes behind the ones
+// replayed, so the order stays the stream's.
 void DecoderNode::replay_pending() {
   std::deque<msg::EegChunk> queued;
   queued.swap(pending_);
-  if (!queued.empty()) spdlog::info("decoding {} queued chunks", queued.size());
+  if (!queued.empty()) spdlog::info("recording {} queued chunks", queued.size());
   for (const auto& c : queued) dispatch(c);
+}
+
+// Called without mutex_, in the Draining phase: decodes the queue front to back, one chunk per
+// lock, so the reader's callback is never held up for long (its history is bounded: a blocked
+// callback would lose chunks) and the chunks arriving meanwhile join the back of the queue.
+void DecoderNode::drain_pending() {
+  std::size_t decoded = 0;
+  for (;;) {
+    std::lock_guard lock(mutex_);
+    if (pending_.empty()) {
+      phase_ = Phase::Online;
+      if (decoded > 0) spdlog::info("decoded {} queued chunks", decoded);
+      return;
+    }
+    const msg::EegChunk c = std::move(pending_.front());
+    pending_.pop_front();
+    dispatch(c, /*from_queue=*/true);
+    ++decoded;
+  }
 }
 
 bool DecoderNode::check_shape(const msg::EegChunk& c) {
@@ -365,24 +389,30 @@ void DecoderNode::end_calibration() {
   calibration_done_ = true;
 }
 
+// The samples are moved out under the lock and converted outside it (a long calibration is
+// tens of MB), so the chunk callback keeps queueing meanwhile.
 eeg::Recording DecoderNode::take_calibration() {
-  std::lock_guard lock(mutex_);
   eeg::Recording rec;
-  rec.source = "calibration stream '" + cfg_.stream_id + "'";
-  rec.sample_rate_hz = info_->sample_rate_hz();
-  rec.labels = labels_;
-  rec.units.assign(labels_.size(), "uV");
-  const auto ch = static_cast<Eigen::Index>(labels_.size());
+  std::vector<float> samples;
+  std::size_t rows = 0;
+  {
+    std::lock_guard lock(mutex_);
+    rec.source = "calibration stream '" + cfg_.stream_id + "'";
+    rec.sample_rate_hz = info_->sample_rate_hz();
+    rec.labels = labels_;
+    const double first_s =
+        calib_first_sample_ < 0 ? 0.0 : calib_first_sample_ / info_->sample_rate_hz();
+    rec.annotations = calib_annotations_;
+    for (auto& a : rec.annotations) a.onset_s -= first_s;
+    samples.swap(calib_samples_);
+    rows = calib_rows_;
+  }
+  rec.units.assign(rec.labels.size(), "uV");
+  const auto ch = static_cast<Eigen::Index>(rec.labels.size());
   rec.samples =
       Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-          calib_samples_.data(), static_cast<Eigen::Index>(calib_rows_), ch)
+          samples.data(), static_cast<Eigen::Index>(rows), ch)
           .cast<double>();
-  const double first_s =
-      calib_first_sample_ < 0 ? 0.0 : calib_first_sample_ / info_->sample_rate_hz();
-  rec.annotations = calib_annotations_;
-  for (auto& a : rec.annotations) a.onset_s -= first_s;
-  calib_samples_.clear();
-  calib_samples_.shrink_to_fit();
   return rec;
 }
 
@@ -412,11 +442,14 @@ void DecoderNode::train_and_go_online() {
     save_model(result.model, cfg_.model);
     spdlog::info("model saved to {}", cfg_.model.string());
   }
-  std::lock_guard lock(mutex_);
-  start_online(result.model);
-  calibration_ = std::move(result);
-  phase_ = Phase::Online;
-  replay_pending();
+  {
+    std::lock_guard lock(mutex_);
+    start_online(result.model);
+    calibration_ = std::move(result);
+    calibration_samples_ = rec.n_samples();
+    phase_ = Phase::Draining;
+  }
+  drain_pending();
 }
 
 void DecoderNode::on_liveliness(int alive) {
@@ -482,6 +515,7 @@ bool DecoderNode::write_summary_file() {
     s.no_input = published_no_input_;
     s.rejected_chunks = rejected_ + bad_shape_;
     s.calibration = calibration_;
+    s.calibration_samples = calibration_samples_;
     s.calibration.model = DecoderModel{};  // the model file has it; the summary has figures
     s.timing = timing_of_replaced_;
     if (decoder_) s.timing += decoder_->timing();

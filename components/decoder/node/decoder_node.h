@@ -39,7 +39,9 @@ class DecoderNode {
   int run();
 
  private:
-  enum class Phase { WaitingInfo, Calibrating, Training, Online };
+  // Draining: online, but the chunks queued meanwhile (stream clock) are decoded first; a live
+  // chunk joins the back of the queue until it is empty.
+  enum class Phase { WaitingInfo, Calibrating, Training, Draining, Online };
 
   int run_loop();
   void wait_for_info();
@@ -49,8 +51,9 @@ class DecoderNode {
   bool stream_clock() const { return cfg_.clock == DecoderClock::Stream; }
 
   void on_chunk(const msg::EegChunk& c);
-  void dispatch(const msg::EegChunk& c);
+  void dispatch(const msg::EegChunk& c, bool from_queue = false);
   void replay_pending();
+  void drain_pending();
   bool check_shape(const msg::EegChunk& c);
   void decode(const msg::EegChunk& c);
   void publish(const DecoderOutput& o, std::int64_t input_publish_ns);
@@ -101,6 +104,7 @@ class DecoderNode {
   std::optional<std::uint64_t> calib_end_sample_;  // stream clock: first sample not calibrated
   std::vector<eeg::Annotation> calib_annotations_;
   CalibrationOutcome calibration_;
+  std::uint64_t calibration_samples_ = 0;
 
   // Readers last: their callbacks use the members above, so they are destroyed first.
   runtime::Reader<msg::EegChunkPubSubType> chunk_reader_;

@@ -6,8 +6,9 @@
 namespace mindstep::decoder {
 
 namespace {
-void emit_calibration(YAML::Emitter& y, const CalibrationOutcome& c) {
+void emit_calibration(YAML::Emitter& y, const CalibrationOutcome& c, std::uint64_t samples) {
   y << YAML::Key << "calibration" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "eeg_samples" << YAML::Value << samples;
   y << YAML::Key << "method" << YAML::Value << c.method;
   y << YAML::Key << "chosen" << YAML::Value << c.chosen;
   y << YAML::Key << "description" << YAML::Value << c.description;
@@ -43,7 +44,7 @@ std::string summary_yaml(const DecoderRunSummary& s, const YAML::Node& config) {
   y << YAML::Key << "outputs_not_ok" << YAML::Value << s.not_ok;
   y << YAML::Key << "outputs_no_input" << YAML::Value << s.no_input;
   y << YAML::Key << "rejected_chunks" << YAML::Value << s.rejected_chunks;
-  if (!s.calibration.method.empty()) emit_calibration(y, s.calibration);
+  if (!s.calibration.method.empty()) emit_calibration(y, s.calibration, s.calibration_samples);
   emit_timing(y, s.timing);
   y << YAML::EndMap;
   if (config && !config.IsNull()) y << YAML::Key << "config" << YAML::Value << config;

@@ -26,6 +26,7 @@ struct DecoderRunSummary {
   std::uint64_t rejected_chunks = 0;
   /// Set when the run calibrated; empty method otherwise.
   CalibrationOutcome calibration;
+  std::uint64_t calibration_samples = 0;  ///< EEG samples recorded for the calibration
   DecoderTiming timing;
 };
 
