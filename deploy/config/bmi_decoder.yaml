@@ -7,4 +7,8 @@ decoder:
   hysteresis:
     p_thresh: 0.6
   training:
+    # The per-user selection over the decoders with an online form (csp-lda, paper-whitened),
+    # by calibration CV (README, "Decoder on real EEG"); `paper` is the eq. 4-5 trainer with the
+    # lambda below.
+    method: selected-online
     lambda: 14

@@ -28,6 +28,9 @@ TEST(DecoderConfig, TheBmiDemoFileReadsAsWritten) {
   EXPECT_EQ(c.model, "bmi_demo_model.yaml");  // an output of the calibration: as written
   EXPECT_EQ(c.online.hysteresis.p_thresh, 0.6);
   EXPECT_EQ(c.trainer.lambda, 14.0);
+  EXPECT_EQ(c.trainer.method, TrainingMethod::SelectedOnline);
+  EXPECT_EQ(c.clock, DecoderClock::Wall);
+  EXPECT_TRUE(c.summary_file.empty());
   EXPECT_EQ(c.trainer.labels.plus_texts, (std::vector<std::string>{"left", "T1"}));
   EXPECT_EQ(c.trainer.labels.minus_texts, (std::vector<std::string>{"right", "T2"}));
   EXPECT_EQ(c.stale_after_s, 0.05);
@@ -64,6 +67,22 @@ TEST(DecoderConfig, MisspeltKeysAndBadValuesNameTheirPath) {
             0u);
   EXPECT_EQ(error_of("decoder: {model: m, training: {sample_stride: -2}}"),
             "decoder.yaml: decoder.training.sample_stride: '-2': expected >= 0");
+}
+
+TEST(DecoderConfig, ClockMethodAndSummaryKeys) {
+  auto root = common::ConfigNode::load_string(
+      "decoder: {mode: calibrate_then_online, clock: stream, summary_file: run.yaml, training: "
+      "{method: paper, lambda: 3}}",
+      "deploy/x/decoder.yaml");
+  const auto c = read_decoder_config(root);
+  EXPECT_EQ(c.clock, DecoderClock::Stream);
+  EXPECT_EQ(c.trainer.method, TrainingMethod::Paper);
+  EXPECT_EQ(c.trainer.lambda, 3.0);
+  EXPECT_EQ(c.summary_file, std::filesystem::path("run.yaml"));  // an output: as written
+  auto plain = common::ConfigNode::load_string("decoder: {model: m}", "decoder.yaml");
+  EXPECT_EQ(read_decoder_config(plain).trainer.method, TrainingMethod::SelectedOnline);
+  EXPECT_EQ(error_of("decoder: {model: m, clock: simulated}"),
+            "decoder.yaml: decoder.clock: 'simulated': expected wall or stream");
 }
 
 TEST(DecoderConfig, CommandRateRulesOfEquationSeven) {

@@ -17,12 +17,14 @@ struct StretchMeans {
   double left = 0, right = 0;
   std::size_t left_n = 0, right_n = 0;
   int commands_plus_in_left = 0, commands_plus_in_right = 0;
+  int commands = 0;  // of either sign, over the whole run
 };
 
 // 60 s, 5 s per intent, Left first; outputs of the first second of a stretch are left out (the
 // covariance window of eq. 6 still holds the previous intent).
-StretchMeans run_online(const DecoderModel& model, eeg::RecordedTrialEeg& user) {
-  OnlineDecoder decoder(model, user.labels(), user.sample_rate_hz());
+StretchMeans run_online(const DecoderModel& model, eeg::RecordedTrialEeg& user,
+                        const OnlineDecoderConfig& config = {}) {
+  OnlineDecoder decoder(model, user.labels(), user.sample_rate_hz(), config);
   const double fs = user.sample_rate_hz();
   const auto chunk = static_cast<Eigen::Index>(fs / 8);
   Eigen::MatrixXd x(chunk, static_cast<Eigen::Index>(user.labels().size()));
@@ -35,6 +37,7 @@ StretchMeans run_online(const DecoderModel& model, eeg::RecordedTrialEeg& user) 
     const auto result = decoder.process(x, t);
     EXPECT_EQ(result.status, ChunkStatus::kOk);
     for (const auto& o : result.outputs) {
+      m.commands += o.command != 0 ? 1 : 0;
       if (std::fmod(o.source_time_s, 5.0) < 1.0) continue;
       if (left) {
         m.left += o.p_plus;
@@ -83,6 +86,46 @@ TEST(RecordedTrialOnline, S002DecodesTheIntendedSide) {
     EXPECT_GT(m.left, m.right + 0.1) << method << ": left " << m.left << ", right " << m.right;
     EXPECT_GT(m.commands_plus_in_left, m.commands_plus_in_right) << method;
   }
+}
+
+// The command rate of eq. 7 on this real user, per rule (the figures the shipped default is
+// chosen from): the literal rule sends several commands per second, the refractory time at most
+// one per 0.25 s and sign, re-arming one per excursion of P above the threshold.
+TEST(RecordedTrialOnline, S002CommandRatePerHysteresisRule) {
+  const auto folder = test::shared_path("data/eeg/eegmmidb");
+  if (folder.empty()) {
+    GTEST_SKIP() << "shared data missing: " << test::shared_dir() / "data/eeg/eegmmidb"
+                 << " (set MINDSTEP_SHARED_DIR to the shared folder to run this test)";
+  }
+  eeg::SubjectSession s;
+  try {
+    s = eeg::read_subject_session(folder, "S002");
+  } catch (const std::invalid_argument& e) {
+    GTEST_SKIP() << "shared data missing: " << e.what();
+  }
+  TrialTrainerConfig tc;
+  tc.method = "csp-lda";
+  const TrialTraining t = train_trial_decoder(s.calibration, tc, s.train_only);
+  int counts[3] = {0, 0, 0};
+  for (int rule = 0; rule < 3; ++rule) {
+    OnlineDecoderConfig oc;
+    oc.hysteresis.refractory_s = rule == 1 ? 0.25 : 0.0;
+    oc.hysteresis.rearm = rule == 2;
+    eeg::RecordedTrialEegConfig rc;
+    rc.seed = 5;
+    eeg::RecordedTrialEeg user(s.online, rc);
+    const StretchMeans m = run_online(t.model, user, oc);
+    counts[rule] = m.commands;
+    EXPECT_GE(m.commands_plus_in_left, m.commands_plus_in_right) << "rule " << rule;
+  }
+  RecordProperty("commands_per_min_literal", counts[0]);
+  RecordProperty("commands_per_min_refractory_0_25", counts[1]);
+  RecordProperty("commands_per_min_rearm", counts[2]);
+  // At most one command per 0.25 s and sign: 2 x 4 x 60 over the minute.
+  EXPECT_LE(counts[1], 480);
+  EXPECT_LT(counts[1], counts[0]);
+  EXPECT_LT(counts[2], counts[0]);
+  EXPECT_GT(counts[2], 0);
 }
 
 TEST(RecordedTrialOnline, TheSessionHelperNamesTheMissingFile) {
