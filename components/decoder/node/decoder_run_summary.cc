@@ -35,6 +35,7 @@ void emit_timing(YAML::Emitter& y, const DecoderTiming& t) {
 
 std::string summary_yaml(const DecoderRunSummary& s, const YAML::Node& config) {
   YAML::Emitter y;
+  y.SetDoublePrecision(6);  // measurements: six significant digits, not the last bit
   y << YAML::BeginMap << YAML::Key << "decoder_run" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "clock" << YAML::Value << s.clock;
   y << YAML::Key << "mode" << YAML::Value << s.mode;
