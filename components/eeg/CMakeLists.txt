@@ -10,6 +10,7 @@ add_library(mindstep_eeg
   cue_paradigm.cc
   intent_script.cc
   synthetic_recording.cc
+  bmi_user.cc
   recorded_trial_eeg.cc
 )
 mindstep_expose_headers(mindstep_eeg eeg)
