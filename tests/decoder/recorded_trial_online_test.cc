@@ -106,26 +106,36 @@ TEST(RecordedTrialOnline, S002CommandRatePerHysteresisRule) {
   TrialTrainerConfig tc;
   tc.method = "csp-lda";
   const TrialTraining t = train_trial_decoder(s.calibration, tc, s.train_only);
-  int counts[3] = {0, 0, 0};
-  for (int rule = 0; rule < 3; ++rule) {
+  // Rules: eq. 7 literally, refractory 0.25 s, rearm, and the decoder process's default
+  // (refractory 0.5 s once P has held above the threshold for a 0.5-s dwell).
+  int counts[4] = {0, 0, 0, 0};
+  int wrong_side[4] = {0, 0, 0, 0};  // +1 during Right stretches
+  for (int rule = 0; rule < 4; ++rule) {
     OnlineDecoderConfig oc;
-    oc.hysteresis.refractory_s = rule == 1 ? 0.25 : 0.0;
+    oc.hysteresis.refractory_s = rule == 1 ? 0.25 : rule == 3 ? 0.5 : 0.0;
     oc.hysteresis.rearm = rule == 2;
+    oc.hysteresis.dwell_s = rule == 3 ? 0.5 : 0.0;
     eeg::RecordedTrialEegConfig rc;
     rc.seed = 5;
     eeg::RecordedTrialEeg user(s.online, rc);
     const StretchMeans m = run_online(t.model, user, oc);
     counts[rule] = m.commands;
+    wrong_side[rule] = m.commands_plus_in_right;
     EXPECT_GE(m.commands_plus_in_left, m.commands_plus_in_right) << "rule " << rule;
   }
   RecordProperty("commands_per_min_literal", counts[0]);
   RecordProperty("commands_per_min_refractory_0_25", counts[1]);
   RecordProperty("commands_per_min_rearm", counts[2]);
-  // At most one command per 0.25 s and sign: 2 x 4 x 60 over the minute.
+  RecordProperty("commands_per_min_node_default", counts[3]);
+  RecordProperty("plus_in_right_node_default", wrong_side[3]);
+  // At most one command per 0.25 s and sign: 2 x 4 x 60 over the minute; per 0.5 s: 2 x 2 x 60.
   EXPECT_LE(counts[1], 480);
+  EXPECT_LE(counts[3], 240);
   EXPECT_LT(counts[1], counts[0]);
   EXPECT_LT(counts[2], counts[0]);
+  EXPECT_LE(counts[3], counts[1]);
   EXPECT_GT(counts[2], 0);
+  EXPECT_GT(counts[3], 0);
 }
 
 TEST(RecordedTrialOnline, TheSessionHelperNamesTheMissingFile) {
