@@ -4,13 +4,17 @@
 # (Figure 5's highlighted transition) by imagining left (up) and right (down) arm movements while
 # watching the robot: up, down, up (Figure 6). The operator's "next step" ends the brain-controlled
 # phase (here the rule controller.fsm.operator_after_s, as the paper's operator did after 300 s)
-# and the autonomous controller completes the climb. Every component runs on the plant's
+# and the autonomous controller completes the climb. The contact plan comes from the planner
+# process (the controller's PlanRequest). Every component runs on the plant's
 # simulated clock (lockstep), the EEG source included: a run repeats bit for bit.
 deployment:
   name: brain-stair
   domain_id: 31
   max_duration_s: 900
   components:
+    - name: planner   # answers the controller's PlanRequest (Figure 5's contact plan)
+      executable: mindstep-planner
+      config: config/planner_stair.yaml
     - name: plant
       executable: mindstep-plant
       config: config/plant_brain_stair.yaml

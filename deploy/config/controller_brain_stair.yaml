@@ -1,4 +1,6 @@
-# The whole-body controller of the brain-steered stair climb: the Figure 5 plan; the transition
+# The whole-body controller of the brain-steered stair climb: the Figure 5 plan, requested from
+# the planner process (plan_file empty; models/plans/stair.yaml is the hand-written one); the
+# transition
 # to plan state 2 (the left foot onto the step, the first contact-adding one) is the
 # brain-controlled phase: the foot holds at the way-point the user steers (eq. 8-9, δh = 5 mm)
 # until the operator's next step, here the rule operator_after_s. Commands act at their EEG
@@ -6,7 +8,7 @@
 controller:
   robot: ../../models/hrp2/robot.yaml
   scene: ../../models/scenes/stair.yaml
-  plan_file: ../../models/plans/stair.yaml
+  plan_file: 
   robot_id: hrp2
   mode: lockstep
   use_decoder: true

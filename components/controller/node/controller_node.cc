@@ -135,6 +135,7 @@ bool ControllerNode::acquire_plan() {
   plans::validate_contact_plan(plan_, model_, scene_, "planned '" + plan_.plan_id + "'");
   spdlog::info("plan received from the planner: {} states{}", plan_.states.size(),
                plan_.complete ? "" : " (partial)");
+  summary_.plan_report = plan_.report;
   return true;
 }
 

@@ -64,6 +64,7 @@ void write_run_summary(const std::filesystem::path& file, const RunSummary& s,
   }
   std::fprintf(f, "transitions:%s\n", s.transitions.empty() ? " []" : "");
   for (const std::string& t : s.transitions) std::fprintf(f, "  - \"%s\"\n", t.c_str());
+  if (!s.plan_report.empty()) std::fprintf(f, "plan_report: \"%s\"\n", s.plan_report.c_str());
   if (!s.stall_report.empty()) std::fprintf(f, "stall: \"%s\"\n", s.stall_report.c_str());
   if (!s.fall_report.empty()) std::fprintf(f, "fall: \"%s\"\n", s.fall_report.c_str());
   std::fprintf(f, "%s\n", config_line.c_str());

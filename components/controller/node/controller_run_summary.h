@@ -47,6 +47,8 @@ struct RunSummary {
   std::vector<double> command_latency_us;
   /// Every FSM transition, in words ("t = 3.210 s: Move contact link to way-point (plan state 2)").
   std::vector<std::string> transitions;
+  /// The planner's report when the plan came from the planner process (its search and time).
+  std::string plan_report;
 
   double tick_mean_us() const { return ticks > 0 ? tick_sum_us / static_cast<double>(ticks) : 0.0; }
 };

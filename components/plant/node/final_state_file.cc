@@ -27,10 +27,11 @@ void write_final_state(const PlantState& s, const RunStats& st, const std::files
   std::fprintf(
       f,
       "stats torques %llu rejected %llu missing %llu late %llu saturated %llu overruns %llu "
-      "jitter_us %.3f max_period_us %.3f wall_s %.6f\n",
+      "jitter_us %.3f max_period_us %.3f wall_s %.6f step_mean_us %.3f step_max_us %.3f\n",
       (unsigned long long)st.torques, (unsigned long long)st.rejected,
       (unsigned long long)st.missing, (unsigned long long)st.late, (unsigned long long)st.saturated,
-      (unsigned long long)st.overruns, st.jitter_us, st.max_period_us, st.wall_s);
+      (unsigned long long)st.overruns, st.jitter_us, st.max_period_us, st.wall_s, st.step_mean_us,
+      st.step_max_us);
   std::fclose(f);
 }
 

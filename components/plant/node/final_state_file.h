@@ -13,6 +13,8 @@ namespace mindstep::plant {
 struct RunStats {
   std::uint64_t torques = 0, rejected = 0, missing = 0, late = 0, saturated = 0, overruns = 0;
   double jitter_us = 0, max_period_us = 0, wall_s = 0;
+  /// Cost of one simulation step (PlantSimulation::step: dynamics, contact, integration), us.
+  double step_mean_us = 0, step_max_us = 0;
 };
 
 /// Writes `state` and `stats` to `file`; throws std::runtime_error when it cannot be opened.

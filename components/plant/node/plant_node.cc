@@ -186,7 +186,11 @@ void PlantNode::take_torque() {
 }
 
 void PlantNode::step() {
+  const std::int64_t t0 = common::monotonic_ns();
   const auto status = sim_->step(tau_);
+  const double us = static_cast<double>(common::monotonic_ns() - t0) * 1e-3;
+  step_sum_us_ += us;
+  step_max_us_ = std::max(step_max_us_, us);
   if (status == StepStatus::TorqueSaturated) ++saturated_;
   if (status == StepStatus::Diverged)
     throw std::runtime_error("simulation diverged at step " + std::to_string(sim_->state().step));
@@ -220,7 +224,9 @@ void PlantNode::report(double wall) {
                       .overruns = snap.overruns,
                       .jitter_us = snap.period_jitter_us,
                       .max_period_us = snap.period_max_us,
-                      .wall_s = wall};
+                      .wall_s = wall,
+                      .step_mean_us = s.step > 0 ? step_sum_us_ / static_cast<double>(s.step) : 0.0,
+                      .step_max_us = step_max_us_};
     write_final_state(s, st, cfg_.final_state_file);
   }
   state_writer_.wait_for_acknowledgments(1.0);

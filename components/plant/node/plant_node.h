@@ -64,6 +64,7 @@ class PlantNode {
   msg::RobotState state_msg_;
   Eigen::VectorXd tau_;
   std::uint64_t missing_ = 0, late_ = 0, saturated_ = 0;
+  double step_sum_us_ = 0.0, step_max_us_ = 0.0;  // cost of the simulation steps
   std::optional<RunRecord> record_;
 
   // Last: its callback uses the inbox, so it is destroyed first.
