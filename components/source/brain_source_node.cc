@@ -96,6 +96,7 @@ void BrainSourceNode::on_status(const msg::ControllerStatus& s) {
   ++statuses_received_;
   status_time_ = std::max(status_time_, static_cast<double>(s.source_time_ns()) * 1e-9);
   any_status_ = true;
+  last_status_ = std::chrono::steady_clock::now();
   if (s.fsm_state() == msg::FSM_DONE) done_seen_ = true;
   cv_.notify_all();
 }
@@ -204,8 +205,11 @@ int BrainSourceNode::run_lockstep() {
       since = std::chrono::steady_clock::now();
       continue;
     }
+    // Quiet since the last chunk and the last status: the first status may come long after the
+    // last chunk (the decoder trains in between).
     const double limit = any_status_ ? cfg_.user.status_timeout_s : cfg_.user.start_timeout_s;
-    if (std::chrono::steady_clock::now() - since > std::chrono::duration<double>(limit)) {
+    const auto quiet_since = any_status_ ? std::max(since, last_status_) : since;
+    if (std::chrono::steady_clock::now() - quiet_since > std::chrono::duration<double>(limit)) {
       if (done_seen_) return 0;  // the controller finished and left
       spdlog::error("no controller status for {} s (newest at robot time {:.3f} s)", limit,
                     status_time_);

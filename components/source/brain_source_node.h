@@ -9,6 +9,7 @@
 // wall clock.
 
 #include <Eigen/Core>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -69,6 +70,7 @@ class BrainSourceNode {
   double status_time_ = 0.0;  // robot time of the newest status (0 before any: EEG up to lead_s)
   bool any_status_ = false;
   bool done_seen_ = false;
+  std::chrono::steady_clock::time_point last_status_{};  // arrival of the newest status
   std::uint64_t statuses_received_ = 0;
 
   // Last: its callbacks use the members above.

@@ -28,7 +28,9 @@ using namespace std::chrono_literals;
 
 namespace {
 
-constexpr int kDomain = 171;
+// One domain per clock: CTest runs the two tests of this file at the same time, and an observer
+// on a shared domain would see the other test's decoder too.
+constexpr int kStreamDomain = 171, kWallDomain = 172;
 constexpr std::uint64_t kStreamSamples = 170 * 256;  // duration_s x sample_rate_hz below
 
 struct Output {
@@ -59,7 +61,8 @@ std::string write_file(const std::string& name, const std::string& text) {
 // One run: the outputs observed, and the decoder's exit code.
 std::vector<Output> run_once(const std::string& tag, const std::string& clock, int& decoder_exit) {
   const std::string qos = (test::source_dir() / "deploy/qos/mindstep_qos.xml").string();
-  const auto source_cfg = write_file("source.yaml", R"(
+  const int domain = clock == "wall" ? kWallDomain : kStreamDomain;
+  const auto source_cfg = write_file(tag + "_source.yaml", R"(
 source:
   pace: fast
   wait_for_readers: 1
@@ -76,7 +79,7 @@ source:
                      "\n  model: " + temp(tag + "_model.yaml").string() +
                      "\n  summary_file: " + summary.string() + "\n  training: {method: csp-lda}\n");
   runtime::DdsSettings s;
-  s.domain_id = kDomain;
+  s.domain_id = domain;
   s.qos_file = qos;
   runtime::Participant participant(s, "observer");
   std::mutex m;
@@ -90,7 +93,7 @@ source:
        },
        {},
        {}});
-  const std::string dom = std::to_string(kDomain);
+  const std::string dom = std::to_string(domain);
   pid_t decoder = test::spawn({MINDSTEP_DECODER_EXE, "--config", decoder_cfg, "--domain", dom,
                                "--qos", qos, "--log-level", "warn"});
   pid_t source = test::spawn({MINDSTEP_SOURCE_EXE, "--config", source_cfg, "--domain", dom, "--qos",

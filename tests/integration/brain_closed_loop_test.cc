@@ -75,7 +75,7 @@ TEST(BrainClosedLoop, TheUsersUpClearsTheKerb) {
 // The same seeds, the same run, to the last bit of the plant's state.
 TEST(BrainClosedLoop, TheSameSeedRepeatsBitForBit) {
   BrainRunConfig c = figure9_config(models(), 3);
-  c.time_limit = 12.0;
+  c.time_limit = 8.0;
   const BrainRunResult a = run_brain(c);
   const BrainRunResult b = run_brain(c);
   ASSERT_EQ(a.final_state.size(), b.final_state.size());
@@ -83,6 +83,7 @@ TEST(BrainClosedLoop, TheSameSeedRepeatsBitForBit) {
     EXPECT_EQ(a.final_state[i], b.final_state[i]) << "coordinate " << i;
   }
   EXPECT_EQ(a.commands_up, b.commands_up);
+  EXPECT_GT(a.commands_up, 0) << "8 s: the first stall (3.5 s) has been answered";
   // Another user seed is another run.
   c.user_seed = 4;
   c.subject.seed = 1004;

@@ -3,12 +3,14 @@
 // to end (the EEG on the robot's clock, commands applied at their EEG time). The user's decoded
 // "up" clears the kerb, and a second run with the same seeds repeats the first bit for bit: every
 // recorded robot state, the model the decoder trained, the final state. The calibration is
-// shortened (one session of 20 trials per class, 512 Hz) to keep the test to about a minute.
+// shortened (one session of 20 trials per class, 512 Hz); the two runs go side by side, about a
+// minute in all.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <map>
 #include <sstream>
 #include <string>
@@ -107,7 +109,11 @@ BrainRun run(int domain, const std::string& tag) {
 }
 
 TEST(BrainLoopback, TheUsersUpClearsTheKerbAndTheRunRepeatsBitForBit) {
+  // The two runs at once, on two domains: each is paced by the round trips of its lockstep
+  // loop more than by the CPU, and what they compute must not depend on what runs beside them.
+  auto second = std::async(std::launch::async, [] { return run(192, "b"); });
   const BrainRun a = run(191, "a");
+  const BrainRun b = second.get();
   ASSERT_EQ(a.controller_exit, 0) << "the climb did not complete";
   EXPECT_EQ(a.controller.at("outcome"), "done");
   EXPECT_EQ(a.source_exit, 0);
@@ -117,7 +123,6 @@ TEST(BrainLoopback, TheUsersUpClearsTheKerbAndTheRunRepeatsBitForBit) {
   EXPECT_GT(std::stod(a.user.at("imagined_up_s")), 1.0);
   EXPECT_GT(a.record.size(), 100000u) << "no state record";
 
-  const BrainRun b = run(192, "b");
   ASSERT_EQ(b.controller_exit, 0);
   EXPECT_EQ(a.model, b.model) << "the decoder trained differently";
   EXPECT_TRUE(a.record == b.record) << "the robot-state records differ";
