@@ -65,3 +65,23 @@ if(TARGET mindstep-function-length)
   exit_code_test(function_length_bad_value 3 "--max needs a number"
                  $<TARGET_FILE:mindstep-function-length> --max many ${scratch})
 endif()
+
+# The brain-in-the-loop tools (issue 20).
+if(TARGET mindstep-brain)
+  exit_code_test(brain_unknown_option 3 "--no-such-option" $<TARGET_FILE:mindstep-brain>
+                 --no-such-option)
+  exit_code_test(brain_bad_task 3 "--task" $<TARGET_FILE:mindstep-brain> --task figure7)
+  exit_code_test(brain_no_models 2 "not_a_folder" $<TARGET_FILE:mindstep-brain>
+                 --models ${scratch}/not_a_folder)
+endif()
+if(TARGET mindstep-brain-report)
+  exit_code_test(brain_report_missing_run 2 "brain_stair_summary.yaml"
+                 $<TARGET_FILE:mindstep-brain-report> ${scratch}/no_run_here)
+  exit_code_test(brain_report_unknown_option 3 "--no-such-option"
+                 $<TARGET_FILE:mindstep-brain-report> ${scratch} --no-such-option)
+endif()
+if(TARGET mindstep-operator)
+  exit_code_test(operator_bad_action 3 "action" $<TARGET_FILE:mindstep-operator> jump)
+  exit_code_test(operator_nobody_listens 1 "no component acknowledged"
+                 $<TARGET_FILE:mindstep-operator> next-step --domain 229 --wait 0.5)
+endif()
