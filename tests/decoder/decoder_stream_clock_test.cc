@@ -30,8 +30,8 @@ namespace {
 
 // One domain per clock: CTest runs the two tests of this file at the same time, and an observer
 // on a shared domain would see the other test's decoder too.
-constexpr int kStreamDomain = 171, kWallDomain = 172;
-constexpr std::uint64_t kStreamSamples = 170 * 256;  // duration_s x sample_rate_hz below
+constexpr int kStreamDomain = 211, kWallDomain = 212;  // not used by another test
+constexpr std::uint64_t kStreamSamples = 170 * 256;    // duration_s x sample_rate_hz below
 
 struct Output {
   std::uint64_t seq;
