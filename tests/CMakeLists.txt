@@ -1,6 +1,7 @@
 # Helpers shared by all tests (locating ../shared, skipping with a message when it is absent).
 add_library(mindstep_test_support STATIC support/shared_data.cc support/shared_data.h
-  support/child_process.cc support/child_process.h support/edf_writer.cc support/edf_writer.h)
+  support/child_process.cc support/child_process.h support/edf_writer.cc support/edf_writer.h
+  support/summary_file.cc support/summary_file.h)
 target_include_directories(mindstep_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(mindstep_test_support PRIVATE MINDSTEP_DEFAULT_SHARED_DIR="${MINDSTEP_SHARED_DIR}")
 target_link_libraries(mindstep_test_support PUBLIC GTest::gtest mindstep_options)

@@ -102,7 +102,8 @@ void BrainSourceNode::on_status(const msg::ControllerStatus& s) {
 }
 
 int BrainSourceNode::run() {
-  if (cfg_.wait_for_readers > 0) wait_for_readers();
+  if (cfg_.wait_for_readers > 0)
+    publisher_.wait_for_readers(cfg_.wait_for_readers, cfg_.wait_timeout_s);
   const auto d = session_->description();
   const double calibration_s = static_cast<double>(session_->calibration_samples()) / fs_;
   // Online sample 0 is at robot time 0 in lockstep: the calibration happened before the robot
@@ -124,19 +125,6 @@ int BrainSourceNode::run() {
                                                 : run_realtime();
   finish();
   return rc;
-}
-
-void BrainSourceNode::wait_for_readers() {
-  spdlog::info("waiting for {} EEG reader(s)", cfg_.wait_for_readers);
-  const auto end =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg_.wait_timeout_s);
-  while (publisher_.readers() < cfg_.wait_for_readers && !runtime::Shutdown::requested()) {
-    if (std::chrono::steady_clock::now() > end) {
-      throw std::runtime_error("no EEG reader matched within source.wait_timeout_s = " +
-                               std::to_string(cfg_.wait_timeout_s) + " s");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
 }
 
 void BrainSourceNode::publish(std::size_t count) {

@@ -39,7 +39,6 @@ class BrainSourceNode {
 
  private:
   void on_status(const msg::ControllerStatus& s);
-  void wait_for_readers();
   void stream_calibration();
   int run_lockstep();
   int run_realtime();

@@ -1,10 +1,15 @@
 #include "source/eeg_publisher.h"
 
+#include <spdlog/spdlog.h>
+
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "common/clock.h"
+#include "runtime/shutdown.h"
 #include "runtime/topics.h"
 
 namespace mindstep::source {
@@ -87,6 +92,18 @@ void EegPublisher::publish_marker(const SourceEvent& e) {
   marker_.code(e.code);
   marker_.publish_time_ns(common::wall_time_ns());
   marker_writer_.write(marker_);
+}
+
+void EegPublisher::wait_for_readers(int readers, double timeout_s) {
+  spdlog::info("waiting for {} EEG reader(s)", readers);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (chunk_writer_.matched() < readers && !runtime::Shutdown::requested()) {
+    if (std::chrono::steady_clock::now() > end) {
+      throw std::runtime_error("no EEG reader matched within source.wait_timeout_s = " +
+                               std::to_string(timeout_s) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 }
 
 void EegPublisher::wait_for_acknowledgments(double seconds) {

@@ -43,6 +43,9 @@ class EegPublisher {
     return chunk_writer_.wait_for_acknowledgments(seconds);
   }
   void wait_for_acknowledgments(double seconds);
+  /// Blocks until `readers` chunk readers matched (or a stop request); throws
+  /// std::runtime_error naming source.wait_timeout_s after `timeout_s`.
+  void wait_for_readers(int readers, double timeout_s);
 
  private:
   const std::string stream_id_;

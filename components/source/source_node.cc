@@ -27,7 +27,8 @@ SourceNode::SourceNode(runtime::ComponentContext& ctx, SourceConfig cfg)
       publisher_(participant_, cfg_.stream_id, channels_, max_chunk_) {}
 
 int SourceNode::run() {
-  if (cfg_.wait_for_readers > 0) wait_for_readers();
+  if (cfg_.wait_for_readers > 0)
+    publisher_.wait_for_readers(cfg_.wait_for_readers, cfg_.wait_timeout_s);
   start_stream();
   ctx_.health.set_state(runtime::ComponentState::Running);
   std::uint64_t k = 0;
@@ -35,19 +36,6 @@ int SourceNode::run() {
   if (!ended_ && (cfg_.pace == Pace::RealTime || cfg_.realtime_from_s >= 0)) run_realtime(k);
   finish();
   return 0;
-}
-
-void SourceNode::wait_for_readers() {
-  spdlog::info("waiting for {} EEG reader(s)", cfg_.wait_for_readers);
-  const auto end =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(cfg_.wait_timeout_s);
-  while (publisher_.readers() < cfg_.wait_for_readers && !runtime::Shutdown::requested()) {
-    if (std::chrono::steady_clock::now() > end) {
-      throw std::runtime_error("no EEG reader matched within source.wait_timeout_s = " +
-                               std::to_string(cfg_.wait_timeout_s) + " s");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
 }
 
 void SourceNode::start_stream() {

@@ -28,7 +28,6 @@ class SourceNode {
   int run();
 
  private:
-  void wait_for_readers();
   void start_stream();
   std::uint64_t run_fast();  // returns the index of the next chunk
   void run_realtime(std::uint64_t first_chunk);

@@ -18,23 +18,12 @@
 
 #include "support/child_process.h"
 #include "support/shared_data.h"
+#include "support/summary_file.h"
 
 namespace {
 
-using Lines = std::map<std::string, std::string>;
-
-Lines read_lines(const std::filesystem::path& file) {
-  Lines lines;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    const auto sp = line.find(':');
-    if (sp == std::string::npos || line.front() == ' ') continue;
-    std::string value = line.substr(sp + 1);
-    if (!value.empty() && value.front() == ' ') value.erase(0, 1);
-    lines[line.substr(0, sp)] = value;
-  }
-  return lines;
-}
+using Lines = mindstep::test::SummaryLines;
+using mindstep::test::read_summary_lines;
 
 std::string read_all(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -99,8 +88,8 @@ BrainRun run(int domain, const std::string& tag) {
   r.source_exit = mindstep::test::stop(source, 0);  // ends once the statuses stop after done
   r.decoder_exit = mindstep::test::stop(decoder);
   r.plant_exit = mindstep::test::stop(plant);
-  r.controller = read_lines(f("summary.yaml"));
-  r.user = read_lines(f("user.yaml"));
+  r.controller = read_summary_lines(f("summary.yaml"));
+  r.user = read_summary_lines(f("user.yaml"));
   r.record = read_all(f("run.csv"));
   r.final_state = without_wall_time(read_all(f("final.txt")));
   r.model = read_all(f("model.yaml"));

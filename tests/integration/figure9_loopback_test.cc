@@ -21,6 +21,7 @@
 
 #include "support/child_process.h"
 #include "support/shared_data.h"
+#include "support/summary_file.h"
 
 namespace {
 
@@ -30,20 +31,8 @@ constexpr double kKerbTop = 0.29;   // m
 constexpr double kTread = 0.15;     // m
 constexpr double kHalfSole = 0.115;  // m, sole centre to toe / heel
 
-using Lines = std::map<std::string, std::string>;
-
-Lines read_lines(const std::filesystem::path& file) {
-  Lines lines;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    const auto sp = line.find(':');
-    if (sp == std::string::npos) continue;
-    std::string value = line.substr(sp + 1);
-    if (!value.empty() && value.front() == ' ') value.erase(0, 1);
-    lines[line.substr(0, sp)] = value;
-  }
-  return lines;
-}
+using Lines = mindstep::test::SummaryLines;
+using mindstep::test::read_summary_lines;
 
 std::array<double, 3> vec3(const std::string& text) {
   std::array<double, 3> v{NAN, NAN, NAN};
@@ -112,8 +101,8 @@ Figure9Run run_figure9(int domain, const std::string& tag, bool with_decoder,
   if (with_decoder)
     r.decoder_exit = mindstep::test::stop(decoder, r.controller_exit == 0 ? 0 : SIGTERM);
   r.plant_exit = mindstep::test::stop(plant);
-  r.summary = read_lines(summary_file);
-  r.decoder = read_lines(decoder_file);
+  r.summary = read_summary_lines(summary_file);
+  r.decoder = read_summary_lines(decoder_file);
   return r;
 }
 
