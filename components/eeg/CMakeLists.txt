@@ -12,6 +12,7 @@ add_library(mindstep_eeg
   synthetic_recording.cc
   bmi_user.cc
   recorded_trial_eeg.cc
+  recording_concat.cc
 )
 mindstep_expose_headers(mindstep_eeg eeg)
 target_link_libraries(mindstep_eeg

@@ -5,6 +5,7 @@ add_library(mindstep_source STATIC
   eeg_backend.h
   file_backend.cc file_backend.h
   intent_schedule.cc intent_schedule.h
+  recorded_user_session.cc recorded_user_session.h
   source_config.cc source_config.h
   synthetic_backend.cc synthetic_backend.h)
 mindstep_expose_headers(mindstep_source source)

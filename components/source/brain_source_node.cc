@@ -12,6 +12,7 @@
 #include "runtime/periodic_loop.h"
 #include "runtime/shutdown.h"
 #include "runtime/topics.h"
+#include "source/recorded_user_session.h"
 
 namespace mindstep::source {
 
@@ -63,7 +64,9 @@ std::unique_ptr<BrainSession> make_brain_session(const SourceConfig& cfg) {
   const UserSourceConfig& u = cfg.user;
   eeg::BmiUser user(make_user_goal(u), eeg::user_profile(u.profile), u.seed);
   if (u.eeg == "recorded") {
-    throw std::invalid_argument("source.user.eeg: recorded is not available in this build");
+    // The trial order follows the user's seed: another user seed, another run of R12's trials.
+    return make_recorded_session(u.recorded_folder, u.recorded_subject, std::move(user), u.seed,
+                                 session_config(u));
   }
   return std::make_unique<BrainSession>(std::make_unique<eeg::SyntheticLiveEeg>(cfg.subject),
                                         cfg.calibration_cues, cfg.calibration_s, std::move(user),

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "eeg/intent_script.h"
+#include "source/recorded_user_session.h"
 #include "source/synthetic_backend.h"
 
 namespace mindstep::source {
@@ -77,7 +78,11 @@ void read_user(SourceConfig& c, common::ConfigNode& s) {
   }
   if (w.eeg == "recorded" && w.recorded_folder.empty()) {
     throw common::ConfigError(u.where("recorded_folder") +
-                              "the recorded user needs an EEGMMIDB subject folder");
+                              "the recorded user needs an EEGMMIDB folder");
+  }
+  if (w.eeg == "recorded" && !is_eegmmidb_subject(w.recorded_subject)) {
+    throw common::ConfigError(u.where("recorded_subject") + "'" + w.recorded_subject +
+                              "': expected an EEGMMIDB subject, S and three digits (S001)");
   }
   if (w.lead_s > w.visual_latency_s) {
     throw common::ConfigError(u.where("lead_s") + std::to_string(w.lead_s) +

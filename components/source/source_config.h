@@ -113,8 +113,11 @@ struct UserSourceConfig {
   double start_timeout_s = 600.0;      ///< lockstep: wait this long for the first status, s
   double status_timeout_s = 20.0;      ///< ... and then this long between statuses, s
   std::filesystem::path summary_file;  ///< what the user did and how the way-point followed
-  /// recorded: a PhysioNet EEGMMIDB subject folder (S001 holding S001R04.edf ...).
+  /// recorded: a PhysioNet EEGMMIDB folder (S001/S001R04.edf ..., or S001R04.edf ...) ...
   std::filesystem::path recorded_folder;
+  /// ... and the subject whose runs are the calibration and the online EEG (source/
+  /// recorded_user_session.h).
+  std::string recorded_subject;
 
   template <class Archive>
   void Serialize(Archive* a) {
@@ -139,8 +142,8 @@ struct UserSourceConfig {
     a->Visit(MINDSTEP_NVP(status_timeout_s), "... then this long between statuses, s",
              Range::above(0));
     a->Visit(MINDSTEP_NVP(summary_file), "user summary written at the end; empty: none");
-    a->Visit(MINDSTEP_NVP(recorded_folder), "recorded: EEGMMIDB subject folder",
-             common::InputPath{});
+    a->Visit(MINDSTEP_NVP(recorded_folder), "recorded: EEGMMIDB folder", common::InputPath{});
+    a->Visit(MINDSTEP_NVP(recorded_subject), "recorded: EEGMMIDB subject, e.g. S001");
   }
 };
 

@@ -11,6 +11,8 @@
 #include "decoder/online_decoder.h"
 #include "decoder/trial_trainer.h"
 #include "eeg/live_eeg.h"
+#include "eeg/recorded_trial_eeg.h"
+#include "source/recorded_user_session.h"
 
 namespace mindstep::brain {
 
@@ -29,18 +31,6 @@ eeg::UserView view_of(const controller::WholeBodyControllerOutput& out, double t
   v.waypoint_height = f.waypoint_height;
   v.link_position = f.moving_position;
   return v;
-}
-
-std::unique_ptr<source::BrainSession> make_session(const BrainRunConfig& c) {
-  eeg::SyntheticEegConfig subject = c.subject;
-  subject.erd_depth = c.profile.erd_depth;
-  const eeg::CueParadigm paradigm(c.calibration);
-  std::vector<source::IntentSegment> cues;
-  for (const auto& cue : paradigm.cues())
-    cues.push_back({cue.onset_s, cue.onset_s + cue.duration_s, cue.intent, cue.text, true});
-  return std::make_unique<source::BrainSession>(
-      std::make_unique<eeg::SyntheticLiveEeg>(subject), std::move(cues),
-      paradigm.duration_s() + 1.0, eeg::BmiUser(c.goal, c.profile, c.user_seed), c.session);
 }
 
 // The calibration as the decoder process records it: every sample and cue up to the end marker.
@@ -64,20 +54,61 @@ struct Timed {
   int command;
 };
 
+// The session after its calibration, and the decoder trained on that calibration.
+struct Calibrated {
+  std::unique_ptr<source::BrainSession> session;
+  decoder::TrialTraining training;
+};
+
+// The synthetic subject: its cued calibration streamed and recorded as the decoder process does.
+Calibrated calibrate_synthetic(const BrainRunConfig& c, decoder::TrialTrainerConfig tc) {
+  eeg::SyntheticEegConfig subject = c.subject;
+  subject.erd_depth = c.profile.erd_depth;
+  const eeg::CueParadigm paradigm(c.calibration);
+  std::vector<source::IntentSegment> cues;
+  for (const auto& cue : paradigm.cues())
+    cues.push_back({cue.onset_s, cue.onset_s + cue.duration_s, cue.intent, cue.text, true});
+  Calibrated out;
+  out.session = std::make_unique<source::BrainSession>(
+      std::make_unique<eeg::SyntheticLiveEeg>(subject), std::move(cues),
+      paradigm.duration_s() + 1.0, eeg::BmiUser(c.goal, c.profile, c.user_seed), c.session);
+  tc.epochs.labels.plus_texts = {"left"};
+  tc.epochs.labels.minus_texts = {"right"};
+  out.training = decoder::train_trial_decoder({record_calibration(*out.session)}, tc);
+  return out;
+}
+
+// The real subject: trained on its runs as they are (the executed ones train-only, so the CV AUC
+// is over imagery trials alone), online from R12's trials in the order the user intends; the
+// session has no calibration phase.
+Calibrated calibrate_real(const BrainRunConfig& c, decoder::TrialTrainerConfig tc) {
+  eeg::SubjectSession runs = eeg::read_subject_session(c.real_eeg->folder, c.real_eeg->subject);
+  tc.epochs.labels.plus_texts = {"T1"};  // left fist: up
+  tc.epochs.labels.minus_texts = {"T2"};
+  Calibrated out;
+  out.training = decoder::train_trial_decoder(runs.calibration, tc, runs.train_only);
+  out.session = std::make_unique<source::BrainSession>(
+      source::online_trials(std::move(runs.online), c.user_seed),
+      std::vector<source::IntentSegment>{}, 0.0, eeg::BmiUser(c.goal, c.profile, c.user_seed),
+      c.session);
+  return out;
+}
+
+Calibrated calibrate(const BrainRunConfig& c) {
+  decoder::TrialTrainerConfig tc;
+  tc.method = c.decoder_method;
+  tc.covariance_window = c.covariance_window;
+  return c.real_eeg ? calibrate_real(c, tc) : calibrate_synthetic(c, tc);
+}
+
 }  // namespace
 
 BrainRunResult run_brain(const BrainRunConfig& c) {
   BrainRunResult r;
-  auto session = make_session(c);
+  Calibrated cal = calibrate(c);
+  auto& session = cal.session;
+  const decoder::TrialTraining& training = cal.training;
   const double fs = session->sample_rate_hz();
-  const std::uint64_t n_cal = session->calibration_samples();
-
-  decoder::TrialTrainerConfig tc;
-  tc.method = c.decoder_method;
-  tc.covariance_window = c.covariance_window;
-  tc.epochs.labels.plus_texts = {"left"};
-  tc.epochs.labels.minus_texts = {"right"};
-  const auto training = decoder::train_trial_decoder({record_calibration(*session)}, tc);
   r.decoder = training.description;
   r.calibration_auc = training.model.calibration_cv_auc;
   decoder::OnlineDecoderConfig oc;

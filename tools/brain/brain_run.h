@@ -7,6 +7,7 @@
 // (seeded); the harness of the brain closed-loop tests and of mindstep-brain.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,14 @@
 
 namespace mindstep::brain {
 
+/// The real-EEG user: a PhysioNet eegmmidb subject's runs in place of the synthetic subject
+/// (source/recorded_user_session.h). The decoder is trained on the calibration runs R04/R08
+/// with R03/R07/R11 as train-only trials; online the user's intents pick trials of R12.
+struct RealEegUser {
+  std::filesystem::path folder;  ///< the eegmmidb folder
+  std::string subject;           ///< "S001"
+};
+
 struct BrainRunConfig {
   std::filesystem::path models_dir;
   std::string scene = "stair";
@@ -27,6 +36,8 @@ struct BrainRunConfig {
   controller::WholeBodyControllerConfig controller;
   eeg::SyntheticEegConfig subject;  ///< erd_depth is taken from the user profile
   eeg::CueParadigmConfig calibration;
+  /// Set: the real-EEG user instead of `subject` and `calibration` (their fields unused).
+  std::optional<RealEegUser> real_eeg;
   eeg::UserGoal goal;
   eeg::UserProfile profile;
   std::uint64_t user_seed = 1;

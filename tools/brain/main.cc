@@ -6,6 +6,7 @@
 // followed what the user wanted.
 //   mindstep-brain --task figure6 --seeds 10
 //   mindstep-brain --task figure9 --seeds 10 --profile poor
+//   mindstep-brain --task figure9 --seeds 5 --real-eeg ../shared/data/eeg/eegmmidb --subject S002
 // Exit codes as every mindstep program: 0 when every run climbed (and, for figure6, the
 // way-point ended each profile segment within --tolerance), 1 otherwise, 2 bad model files,
 // 3 bad command line.
@@ -24,6 +25,7 @@
 
 #include "brain/brain_run.h"
 #include "common/exit_code.h"
+#include "source/recorded_user_session.h"
 
 namespace {
 
@@ -48,6 +50,8 @@ struct Args {
   bool rearm = false;
   double tolerance = 0.02;
   double operator_after = 40.0;
+  std::string real_eeg;  // eegmmidb folder: the real-EEG user instead of the synthetic subject
+  std::string subject;
 };
 
 fs::path models_folder(const Args& args) {
@@ -74,6 +78,7 @@ brain::BrainRunConfig make_config(const Args& a, const fs::path& models, int see
   c.hysteresis.p_thresh = a.p_thresh;
   c.hysteresis.dwell_s = a.dwell;
   c.hysteresis.rearm = a.rearm;
+  if (!a.real_eeg.empty()) c.real_eeg = brain::RealEegUser{a.real_eeg, a.subject};
   if (a.task == "figure6") {
     c.controller.fsm.operator_after_s = a.operator_after;
     c.time_limit = a.operator_after + 40.0;
@@ -132,8 +137,9 @@ int run_all(const Args& a, const fs::path& models) {
   for (std::thread& t : threads) t.join();
   int ok = 0;
   for (const Run& r : runs) ok += r.ok ? 1 : 0;
-  std::printf("%s, %s user: %d of %d runs climbed%s\n", a.task.c_str(), a.profile.c_str(), ok,
-              a.seeds, a.task == "figure6" ? " with every profile segment reached" : "");
+  std::printf("%s, %s user%s%s: %d of %d runs climbed%s\n", a.task.c_str(), a.profile.c_str(),
+              a.subject.empty() ? "" : " on the real EEG of ", a.subject.c_str(), ok, a.seeds,
+              a.task == "figure6" ? " with every profile segment reached" : "");
   return ok == a.seeds ? mindstep::common::kExitOk : mindstep::common::kExitRuntime;
 }
 
@@ -190,6 +196,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--operator-after", a.operator_after, "figure6: operator's next step after, s")
       ->capture_default_str();
+  auto* real = app.add_option("--real-eeg", a.real_eeg,
+                              "eegmmidb folder: the real-EEG user (a subject's runs; 160 Hz) "
+                              "instead of the synthetic subject");
+  app.add_option("--subject", a.subject, "--real-eeg: the subject, e.g. S001")
+      ->check([](const std::string& s) {
+        return mindstep::source::is_eegmmidb_subject(s)
+                   ? std::string()
+                   : "'" + s + "': expected S and three digits (S001)";
+      })
+      ->needs(real);
+  real->needs(app.get_option("--subject"));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
