@@ -50,7 +50,8 @@ struct Args {
   bool rearm = false;
   double tolerance = 0.02;
   double operator_after = 40.0;
-  std::string real_eeg;  // eegmmidb folder: the real-EEG user instead of the synthetic subject
+  double time_limit = -1.0;  // < 0: the task's
+  std::string real_eeg;      // eegmmidb folder: the real-EEG user instead of the synthetic subject
   std::string subject;
 };
 
@@ -83,6 +84,7 @@ brain::BrainRunConfig make_config(const Args& a, const fs::path& models, int see
     c.controller.fsm.operator_after_s = a.operator_after;
     c.time_limit = a.operator_after + 40.0;
   }
+  if (a.time_limit > 0.0) c.time_limit = a.time_limit;
   return c;
 }
 
@@ -196,6 +198,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--operator-after", a.operator_after, "figure6: operator's next step after, s")
       ->capture_default_str();
+  app.add_option("--time-limit", a.time_limit,
+                 "simulated s before a run times out (default: figure6 operator-after + 40, "
+                 "figure9 60)");
   auto* real = app.add_option("--real-eeg", a.real_eeg,
                               "eegmmidb folder: the real-EEG user (a subject's runs; 160 Hz) "
                               "instead of the synthetic subject");
