@@ -1,2 +1,3 @@
 mindstep_add_test(source_backend_test SOURCES source_backend_test.cc LIBS mindstep_source)
 mindstep_add_test(source_config_test SOURCES source_config_test.cc LIBS mindstep_source)
+mindstep_add_test(source_recorded_user_session_test SOURCES recorded_user_session_test.cc LIBS mindstep_source)

@@ -72,6 +72,40 @@ TEST(SourceConfigFile, MisspeltKeysAndBadValuesNameTheirPath) {
             "source.yaml: source.synthetic.script: give either script or script_file, not both");
 }
 
+TEST(SourceConfigFile, TheRealEegUserFileReadsAsWritten) {
+  auto root =
+      common::ConfigNode::load_file(test::source_dir() / "deploy/config/brain_source_real.yaml");
+  const auto c = read_source_config(root);
+  EXPECT_EQ(c.backend, "user");
+  EXPECT_EQ(c.pace, Pace::Lockstep);
+  EXPECT_EQ(c.user.eeg, "recorded");
+  EXPECT_EQ(c.user.recorded_subject, "S002");
+  EXPECT_EQ(c.user.goal, "clear_obstacle");
+  // Resolved against the file's folder: the shared folder next to the checkout.
+  EXPECT_EQ(c.user.recorded_folder.lexically_normal(),
+            (test::source_dir() / "../shared/data/eeg/eegmmidb").lexically_normal());
+  EXPECT_TRUE(c.calibration_cues.empty()) << "the recorded user's calibration is its runs";
+}
+
+TEST(SourceConfigFile, TheRecordedUserNeedsAFolderAndASubject) {
+  const std::string user = "source: {backend: user, pace: lockstep, user: {eeg: recorded";
+  EXPECT_EQ(error_of(user + ", recorded_subject: S001}}"),
+            "source.yaml: source.user.recorded_folder: the recorded user needs an EEGMMIDB folder");
+  EXPECT_EQ(error_of(user + ", recorded_folder: eeg}}"),
+            "source.yaml: source.user.recorded_subject: '': expected an EEGMMIDB subject, S and "
+            "three digits (S001)");
+  EXPECT_EQ(error_of(user + ", recorded_folder: eeg, recorded_subject: S1}}"),
+            "source.yaml: source.user.recorded_subject: 'S1': expected an EEGMMIDB subject, S and "
+            "three digits (S001)");
+  EXPECT_EQ(error_of(user + ", recorded_folder: eeg, recorded_subject: s001}}"),
+            "source.yaml: source.user.recorded_subject: 's001': expected an EEGMMIDB subject, S "
+            "and three digits (S001)");
+  EXPECT_EQ(error_of(user + ", recorded_folder: eeg, recorded_subject: S001}}"), "(no error)");
+  // The synthetic user needs neither.
+  EXPECT_EQ(error_of("source: {backend: user, pace: lockstep, user: {eeg: synthetic}}"),
+            "(no error)");
+}
+
 TEST(SourceConfigFile, TheDumpReadsBackToTheSameConfiguration) {
   auto root = common::ConfigNode::load_file(test::source_dir() / "deploy/config/bmi_source.yaml");
   const auto c = read_source_config(root);
