@@ -61,6 +61,13 @@ if(TARGET mindstep_brain)
     LIBS mindstep_brain TIMEOUT 600 LABELS closed_loop)
 endif()
 
+if(TARGET mindstep_brain)
+  # The real-EEG user (eegmmidb S001-S006, ../shared) on Figure 9 in one process: the subjects
+  # with calibration CV AUC >= 0.75 climb; two runs at a time, about 3 min on 2 cores.
+  mindstep_add_test(brain_real_eeg_test SOURCES brain_real_eeg_test.cc
+    LIBS mindstep_brain TIMEOUT 900 LABELS acceptance)
+endif()
+
 if(TARGET mindstep-plant AND TARGET mindstep-controller AND TARGET mindstep-decoder AND
    TARGET mindstep-source)
   # Figure 9 with a brain over DDS, four processes in lockstep, twice (bit-identical): ~1 min.
