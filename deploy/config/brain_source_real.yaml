@@ -19,4 +19,7 @@ source:
     profile: average
     seed: 1
     goal: clear_obstacle
+    # The robot waits for the decoder's first outputs, so no status comes while the decoder
+    # trains on the 75 trials of 64 channels: 20 s on a loaded 2-core machine, the default's limit.
+    status_timeout_s: 120
     summary_file: brain_real_user.yaml

@@ -8,8 +8,8 @@
 //   mindstep-brain --task figure9 --seeds 10 --profile poor
 //   mindstep-brain --task figure9 --seeds 5 --real-eeg ../shared/data/eeg/eegmmidb --subject S002
 // Exit codes as every mindstep program: 0 when every run climbed (and, for figure6, the
-// way-point ended each profile segment within --tolerance), 1 otherwise, 2 bad model files,
-// 3 bad command line.
+// way-point ended each profile segment within --tolerance), 1 otherwise, 2 bad model files or a
+// --real-eeg folder without the subject's runs, 3 bad command line.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -25,6 +25,7 @@
 
 #include "brain/brain_run.h"
 #include "common/exit_code.h"
+#include "eeg/recorded_trial_eeg.h"
 #include "source/recorded_user_session.h"
 
 namespace {
@@ -222,6 +223,14 @@ int main(int argc, char** argv) {
     std::cerr << "mindstep-brain: " << (models / "hrp2/robot.yaml").string()
               << ": not found (--models or MINDSTEP_SOURCE_DIR)\n";
     return common::kExitBadInput;
+  }
+  if (!a.real_eeg.empty()) {
+    try {
+      mindstep::eeg::subject_session_files(a.real_eeg, a.subject);  // every run there?
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "mindstep-brain: --real-eeg: " << e.what() << '\n';
+      return common::kExitBadInput;
+    }
   }
   return run_all(a, models);
 }
