@@ -4,7 +4,9 @@
 // plant — the deployment of deploy/brain_stair.yaml without DDS, on the same clock rules: the
 // EEG runs at most lead_s ahead of the newest controller status, the user sees a status
 // visual_latency_s after its robot time, and every command acts at its EEG time. Deterministic
-// (seeded); the harness of the brain closed-loop tests and of mindstep-brain.
+// (seeded); the harness of the brain closed-loop tests and of mindstep-brain. The user's EEG is
+// the synthetic subject's, or a real eegmmidb subject's recorded trials (RealEegUser; 160 Hz,
+// which the decoder resamples to its 128-Hz steps).
 
 #include <filesystem>
 #include <optional>
