@@ -5,7 +5,10 @@
 // decoding errors reach the way-point. Figure 9 on stair_kerb (user seed 1, 180 s simulated, as
 // the table of `mindstep-brain --task figure9 --real-eeg ... --time-limit 180`): every subject
 // whose calibration CV AUC is >= 0.75 climbs; the others are reported, not judged. Prints the
-// table. Skips without ../shared (the data are not in the repository). About 3 minutes on 2 cores.
+// table. Skips without ../shared (the data are not in the repository).
+// When written it failed on S004 (CV AUC 0.844, 0 of 5 user seeds climb in 180 s): its R12 left
+// trials decode mostly as "down" and its rest always, so the way-point sits at its 2-cm floor.
+// S001 and S002 climb (5 of 5 seeds). The acceptance is asserted as the issue states it.
 
 #include <gtest/gtest.h>
 
