@@ -63,7 +63,7 @@ endif()
 
 if(TARGET mindstep_brain)
   # The real-EEG user (eegmmidb S001-S006, ../shared) on Figure 9 in one process: the subjects
-  # with calibration CV AUC >= 0.75 climb; two runs at a time, about 3 min on 2 cores.
+  # with calibration CV AUC >= 0.75 climb (the others only calibrate); two runs at a time, ~2 min.
   mindstep_add_test(brain_real_eeg_test SOURCES brain_real_eeg_test.cc
     LIBS mindstep_brain TIMEOUT 900 LABELS acceptance)
 endif()

@@ -4,8 +4,9 @@
 // the simulated user's "up" and rest play that subject's unseen R12 trials, so the subject's own
 // decoding errors reach the way-point. Figure 9 on stair_kerb (user seed 1, 180 s simulated, as
 // the table of `mindstep-brain --task figure9 --real-eeg ... --time-limit 180`): every subject
-// whose calibration CV AUC is >= 0.75 climbs; the others are reported, not judged. Prints the
-// table. Skips without ../shared (the data are not in the repository).
+// whose calibration CV AUC is >= 0.75 climbs; the others are reported (their AUC), not run. Prints
+// the table. Skips without ../shared (the data are not in the repository). Two runs at a time:
+// 117 s wall on the 2-core machine with another 2-job run beside it.
 // When written it failed on S004 (CV AUC 0.844, 0 of 5 user seeds climb in 180 s): its R12 left
 // trials decode mostly as "down" and its rest always, so the way-point sits at its 2-cm floor.
 // S001 and S002 climb (5 of 5 seeds). The acceptance is asserted as the issue states it.
@@ -42,7 +43,8 @@ TEST(BrainRealEeg, SubjectsWithACalibrationAucOf075OrMoreClimbTheKerb) {
     for (std::size_t i = next++; i < rows.size(); i = next++) {
       BrainRunConfig c = figure9_config(test::source_dir() / "models", 1);
       c.real_eeg = RealEegUser{folder, rows[i].subject};
-      c.time_limit = 180.0;  // the real user is slower than the synthetic one (60 s)
+      c.time_limit = 180.0;                 // the real user is slower than the synthetic one (60 s)
+      c.min_calibration_auc = kAucToClimb;  // the others are not judged: their 180 s are saved
       try {
         rows[i].result = run_brain(c);
       } catch (const std::exception& e) {
@@ -59,7 +61,13 @@ TEST(BrainRealEeg, SubjectsWithACalibrationAucOf075OrMoreClimbTheKerb) {
   std::printf("| --- | --- | --- | --- | --- | --- |\n");
   for (const Row& row : rows) {
     const BrainRunResult& r = row.result;
-    const std::string decoder = r.decoder.substr(0, r.decoder.find(' '));
+    std::string decoder = r.decoder.substr(0, r.decoder.find(' '));
+    if (!decoder.empty() && decoder.back() == ':') decoder.pop_back();
+    if (!r.steered) {
+      std::printf("| %s | %.3f | %s | not run (AUC < %.2f) | | |\n", row.subject.c_str(),
+                  r.calibration_auc, decoder.c_str(), kAucToClimb);
+      continue;
+    }
     std::printf("| %s | %.3f | %s | %s at %.1f s | %d / %d | %d |\n", row.subject.c_str(),
                 r.calibration_auc, decoder.c_str(), climb::to_string(r.outcome), r.time,
                 r.commands_up, r.commands_down, r.stalls);
@@ -68,7 +76,7 @@ TEST(BrainRealEeg, SubjectsWithACalibrationAucOf075OrMoreClimbTheKerb) {
   int judged = 0;
   for (const Row& row : rows) {
     ASSERT_TRUE(row.error.empty()) << row.subject << ": " << row.error;
-    if (row.result.calibration_auc < kAucToClimb) continue;
+    if (!row.result.steered) continue;
     ++judged;
     EXPECT_EQ(row.result.outcome, climb::ClimbOutcome::Climbed)
         << row.subject << " (CV AUC " << row.result.calibration_auc

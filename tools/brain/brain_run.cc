@@ -111,6 +111,11 @@ BrainRunResult run_brain(const BrainRunConfig& c) {
   const double fs = session->sample_rate_hz();
   r.decoder = training.description;
   r.calibration_auc = training.model.calibration_cv_auc;
+  if (r.calibration_auc < c.min_calibration_auc) {
+    r.steered = false;
+    r.detail = "not steered: calibration CV AUC below " + std::to_string(c.min_calibration_auc);
+    return r;
+  }
   decoder::OnlineDecoderConfig oc;
   oc.hysteresis = c.hysteresis;
   decoder::OnlineDecoder dec(training.model, session->description().labels, fs, oc);

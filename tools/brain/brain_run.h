@@ -49,7 +49,10 @@ struct BrainRunConfig {
   std::string decoder_method = "selected-online";  ///< decoder::train_trial_decoder
   double covariance_window = 128.0;                ///< N of eq. 6 online, 128-Hz steps
   decoder::HysteresisConfig hysteresis;
-  double time_limit = 90.0;   ///< simulated, s
+  double time_limit = 90.0;  ///< simulated, s
+  /// A calibration whose CV AUC is below this is not used to steer (the result says not steered),
+  /// as a BMI session stops after a failed calibration; 0: always steer.
+  double min_calibration_auc = 0.0;
   climb::ClimbOptions judge;  ///< hold time and final-contact tolerances
   /// Print, every trace_period_s, what the user imagines and wants, the decoder's p and the
   /// way-point height (0: no trace).
@@ -62,6 +65,7 @@ struct BrainRunResult {
   std::string detail;
   std::string decoder;  ///< what the calibration chose
   double calibration_auc = 0.0;
+  bool steered = true;  ///< false: calibration below min_calibration_auc, no climb was run
   int commands_up = 0, commands_down = 0;
   int stalls = 0;
   double max_waypoint_height = 0.0;
