@@ -4,9 +4,12 @@
 // plant — the deployment of deploy/brain_stair.yaml without DDS, on the same clock rules: the
 // EEG runs at most lead_s ahead of the newest controller status, the user sees a status
 // visual_latency_s after its robot time, and every command acts at its EEG time. Deterministic
-// (seeded); the harness of the brain closed-loop tests and of mindstep-brain.
+// (seeded); the harness of the brain closed-loop tests and of mindstep-brain. The user's EEG is
+// the synthetic subject's, or a real eegmmidb subject's recorded trials (RealEegUser; 160 Hz,
+// which the decoder resamples to its 128-Hz steps).
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,14 @@
 
 namespace mindstep::brain {
 
+/// The real-EEG user: a PhysioNet eegmmidb subject's runs in place of the synthetic subject
+/// (source/recorded_user_session.h). The decoder is trained on the calibration runs R04/R08
+/// with R03/R07/R11 as train-only trials; online the user's intents pick trials of R12.
+struct RealEegUser {
+  std::filesystem::path folder;  ///< the eegmmidb folder
+  std::string subject;           ///< "S001"
+};
+
 struct BrainRunConfig {
   std::filesystem::path models_dir;
   std::string scene = "stair";
@@ -27,6 +38,8 @@ struct BrainRunConfig {
   controller::WholeBodyControllerConfig controller;
   eeg::SyntheticEegConfig subject;  ///< erd_depth is taken from the user profile
   eeg::CueParadigmConfig calibration;
+  /// Set: the real-EEG user instead of `subject` and `calibration` (their fields unused).
+  std::optional<RealEegUser> real_eeg;
   eeg::UserGoal goal;
   eeg::UserProfile profile;
   std::uint64_t user_seed = 1;
@@ -36,7 +49,10 @@ struct BrainRunConfig {
   std::string decoder_method = "selected-online";  ///< decoder::train_trial_decoder
   double covariance_window = 128.0;                ///< N of eq. 6 online, 128-Hz steps
   decoder::HysteresisConfig hysteresis;
-  double time_limit = 90.0;   ///< simulated, s
+  double time_limit = 90.0;  ///< simulated, s
+  /// A calibration whose CV AUC is below this is not used to steer (the result says not steered),
+  /// as a BMI session stops after a failed calibration; 0: always steer.
+  double min_calibration_auc = 0.0;
   climb::ClimbOptions judge;  ///< hold time and final-contact tolerances
   /// Print, every trace_period_s, what the user imagines and wants, the decoder's p and the
   /// way-point height (0: no trace).
@@ -49,6 +65,7 @@ struct BrainRunResult {
   std::string detail;
   std::string decoder;  ///< what the calibration chose
   double calibration_auc = 0.0;
+  bool steered = true;  ///< false: calibration below min_calibration_auc, no climb was run
   int commands_up = 0, commands_down = 0;
   int stalls = 0;
   double max_waypoint_height = 0.0;
