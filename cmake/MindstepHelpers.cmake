@@ -31,8 +31,11 @@ function(mindstep_add_test name)
   endif()
   if(ARG_REALTIME)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_REALTIME}" PROPERTIES ${tier_props})
+    # One wall-clock test at a time (they share the lock), each beside at most one other test:
+    # every realtime test holds with a CPU-bound process beside it (README, "Tests"), and they
+    # no longer leave a core idle at the end of the suite.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_REALTIME}"
-                         PROPERTIES ${props} LABELS realtime RUN_SERIAL TRUE)
+                         PROPERTIES ${props} LABELS realtime RESOURCE_LOCK realtime)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${tier_props})
   endif()

@@ -6,9 +6,11 @@
 // never tested. Figures: tools/moabb-table.py (README, "Decoder on real EEG").
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdio>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "decoder/decoder_registry.h"
@@ -66,18 +68,30 @@ const std::vector<Subject>& subjects() {
   MINDSTEP_REQUIRE_SHARED(dir_executed, "data/eeg/eegmmidb/S006R11.edf"); \
   ASSERT_EQ(subjects().size(), 6u) << "runs R03/R04/R07/R08/R11/R12 of S001-S006 needed"
 
-// Mean AUC of a decoder over the six subjects, printing the per-subject figures.
+// Mean AUC of a decoder over the six subjects, printing the per-subject figures. Two subjects at a
+// time (the machine's two cores; each subject's folds are independent of the others'), which
+// halves the slowest test of the suite when nothing else runs beside it.
 double mean_auc(const std::string& decoder, bool with_executed) {
-  const auto proto = make_trial_classifier(decoder);
+  const auto& all = subjects();
+  std::vector<double> auc(all.size(), 0.0);
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    const auto proto = make_trial_classifier(decoder);
+    for (std::size_t i = next++; i < all.size(); i = next++) {
+      const auto& trials = with_executed ? all[i].with_executed : all[i].imagined;
+      auc[i] = cross_validate_trials(*proto, trials, 5, kSeed).auc;
+    }
+  };
+  std::thread other(worker);
+  worker();
+  other.join();
   double sum = 0;
   std::printf("%-15s%s", decoder.c_str(), with_executed ? " (+executed)" : "            ");
-  for (const auto& s : subjects()) {
-    const auto& trials = with_executed ? s.with_executed : s.imagined;
-    const double auc = cross_validate_trials(*proto, trials, 5, kSeed).auc;
-    std::printf("  %s %.3f", s.name.c_str(), auc);
-    sum += auc;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    std::printf("  %s %.3f", all[i].name.c_str(), auc[i]);
+    sum += auc[i];
   }
-  const double mean = sum / static_cast<double>(subjects().size());
+  const double mean = sum / static_cast<double>(all.size());
   std::printf("  mean %.3f\n", mean);
   std::fflush(stdout);
   return mean;

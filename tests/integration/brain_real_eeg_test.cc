@@ -2,8 +2,8 @@
 // with PhysioNet eegmmidb subjects S001-S006 in place of the synthetic subject. The decoder is
 // trained on each subject's calibration runs (R04/R08, executed R03/R07/R11 train-only); online,
 // the simulated user's "up" and rest play that subject's unseen R12 trials, so the subject's own
-// decoding errors reach the way-point. Figure 9 on stair_kerb (user seed 1, 180 s simulated, as
-// the table of `mindstep-brain --task figure9 --real-eeg ... --time-limit 180`): every subject
+// decoding errors reach the way-point. Figure 9 on stair_kerb (user seed 1, 120 s simulated; the
+// README table ran `mindstep-brain --task figure9 --real-eeg ... --time-limit 180`): every subject
 // whose calibration CV AUC is >= 0.75 climbs; the others are reported (their AUC), not run. Prints
 // the table. Skips without ../shared (the data are not in the repository). Two runs at a time:
 // 117 s wall on the 2-core machine with another 2-job run beside it.
@@ -50,8 +50,8 @@ TEST(BrainRealEeg, SubjectsWithACalibrationAucOf075OrMoreClimbTheKerb) {
     for (std::size_t i = next++; i < rows.size(); i = next++) {
       BrainRunConfig c = figure9_config(test::source_dir() / "models", 1);
       c.real_eeg = RealEegUser{folder, rows[i].subject};
-      c.time_limit = 180.0;                 // the real user is slower than the synthetic one (60 s)
-      c.min_calibration_auc = kAucToClimb;  // the others are not judged: their 180 s are saved
+      c.time_limit = 120.0;                 // the real user is slower than the synthetic one (60 s)
+      c.min_calibration_auc = kAucToClimb;  // the others are not judged: their climbs are saved
       try {
         rows[i].result = run_brain(c);
       } catch (const std::exception& e) {
