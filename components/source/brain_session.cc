@@ -94,20 +94,9 @@ void BrainSession::generate_calibration(Eigen::Ref<Eigen::MatrixXd> out) {
   }
   Eigen::Index done = 0;
   while (done < out.rows()) {
-    const double t = static_cast<double>(sample_) / fs_;
     eeg::Intent intent = eeg::Intent::Rest;
-    double next = std::numeric_limits<double>::infinity();
-    for (const auto& c : cues_) {
-      if (t >= c.start_s && t < c.end_s) intent = c.intent;
-      if (c.start_s > t) next = std::min(next, c.start_s);
-      if (c.end_s > t) next = std::min(next, c.end_s);
-    }
-    Eigen::Index n = out.rows() - done;
-    if (std::isfinite(next)) {
-      const auto boundary = static_cast<std::uint64_t>(std::ceil(next * fs_ - 1e-9));
-      if (boundary > sample_)
-        n = std::min<Eigen::Index>(n, static_cast<Eigen::Index>(boundary - sample_));
-    }
+    const auto n = static_cast<Eigen::Index>(samples_with_intent(
+        cues_, sample_, fs_, static_cast<std::size_t>(out.rows() - done), intent));
     eeg_->set_intent(intent);
     eeg_->generate(out.middleRows(done, n));
     done += n;

@@ -97,14 +97,10 @@ class BrainSession {
   std::deque<std::pair<double, eeg::UserView>> views_;  // (seen_at, view), oldest first
   eeg::UserView current_view_;
   // Trace for the report: the wanted height per decision and the height seen per view.
-  struct Wanted {
+  struct TimedHeight {
     double t, height;
   };
-  std::vector<Wanted> wanted_;
-  struct Seen {
-    double t, height;
-  };
-  std::vector<Seen> seen_;
+  std::vector<TimedHeight> wanted_, seen_;
 };
 
 }  // namespace mindstep::source

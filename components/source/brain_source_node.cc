@@ -143,8 +143,7 @@ void BrainSourceNode::publish(std::size_t count) {
   ctx_.health.add_out();
 }
 
-// As fast as the decoder takes it; reliable history is bounded, so every 16 chunks wait for
-// the acknowledgments instead of overwriting samples it has not received.
+// As fast as the decoder takes it (EegPublisher::pace_fast).
 void BrainSourceNode::stream_calibration() {
   const std::uint64_t n_cal = session_->calibration_samples();
   std::uint64_t k = 0;
@@ -154,11 +153,7 @@ void BrainSourceNode::stream_calibration() {
         static_cast<std::uint64_t>(std::floor((k + 1) * cfg_.chunk_duration_s * fs_ + 1e-9)));
     if (end > session_->samples_generated())
       publish(static_cast<std::size_t>(end - session_->samples_generated()));
-    if (k++ % 16 == 15) {
-      for (int slice = 0; slice < 50 && !runtime::Shutdown::requested(); ++slice) {
-        if (publisher_.wait_for_chunk_acknowledgments(0.1)) break;
-      }
-    }
+    publisher_.pace_fast(k++);
   }
   // The end marker goes with the first online chunk; the decoder ends its calibration there.
   if (n_cal > 0) spdlog::info("calibration streamed ({} samples)", n_cal);

@@ -106,6 +106,13 @@ void EegPublisher::wait_for_readers(int readers, double timeout_s) {
   }
 }
 
+void EegPublisher::pace_fast(std::uint64_t k) {
+  if (k % 16 != 15) return;
+  for (int slice = 0; slice < 50 && !runtime::Shutdown::requested(); ++slice) {
+    if (chunk_writer_.wait_for_acknowledgments(0.1)) break;
+  }
+}
+
 void EegPublisher::wait_for_acknowledgments(double seconds) {
   chunk_writer_.wait_for_acknowledgments(seconds);
   marker_writer_.wait_for_acknowledgments(seconds);

@@ -39,9 +39,11 @@ class EegPublisher {
   std::int64_t start_ns() const { return start_ns_; }
   std::uint64_t chunks_written() const { return chunk_writer_.written(); }
   int readers() const { return chunk_writer_.matched(); }
-  bool wait_for_chunk_acknowledgments(double seconds) {
-    return chunk_writer_.wait_for_acknowledgments(seconds);
-  }
+  /// Streaming as fast as the readers take it: reliable history is bounded, so after every 16th
+  /// chunk (`k`, counted from 0) wait for the acknowledgments instead of overwriting samples a
+  /// reader has not received — in 0.1-s slices, so a stop request is seen promptly even when no
+  /// reader acknowledges, and for 5 s at most.
+  void pace_fast(std::uint64_t k);
   void wait_for_acknowledgments(double seconds);
   /// Blocks until `readers` chunk readers matched (or a stop request); throws
   /// std::runtime_error naming source.wait_timeout_s after `timeout_s`.

@@ -50,8 +50,7 @@ void SourceNode::start_stream() {
   events_.reserve(64);
 }
 
-// As fast as the readers take it: reliable history is bounded, so wait for acknowledgment every
-// 16 chunks instead of overwriting samples a reader has not received.
+// As fast as the readers take it (EegPublisher::pace_fast).
 std::uint64_t SourceNode::run_fast() {
   std::uint64_t k = 0;
   for (; !runtime::Shutdown::requested(); ++k) {
@@ -59,12 +58,7 @@ std::uint64_t SourceNode::run_fast() {
         static_cast<double>(sample_index_) / fs_ >= cfg_.realtime_from_s)
       break;
     if (!publish_chunk(k)) break;
-    // In slices, so that a stop request is seen within 0.1 s even when no reader acknowledges.
-    if (k % 16 == 15) {
-      for (int slice = 0; slice < 50 && !runtime::Shutdown::requested(); ++slice) {
-        if (publisher_.wait_for_chunk_acknowledgments(0.1)) break;
-      }
-    }
+    publisher_.pace_fast(k);
   }
   if (cfg_.realtime_from_s >= 0 && !ended_)
     spdlog::info("real time from stream time {:.2f} s", sample_index_ / fs_);

@@ -42,19 +42,9 @@ std::size_t SyntheticBackend::read(Eigen::Ref<Eigen::MatrixXd> out) {
   }
   std::size_t done = 0;
   while (done < rows) {
-    // Generate up to the next sample at which the intent may change (a segment boundary).
-    const double t = static_cast<double>(sample_) / fs;
-    eeg_.set_intent(intent_at(t));
-    double next_boundary = std::numeric_limits<double>::infinity();
-    for (const auto& s : schedule_) {
-      if (s.start_s > t) next_boundary = std::min(next_boundary, s.start_s);
-      if (s.end_s > t) next_boundary = std::min(next_boundary, s.end_s);
-    }
-    std::size_t n = rows - done;
-    if (std::isfinite(next_boundary)) {
-      const auto boundary_sample = static_cast<std::uint64_t>(std::ceil(next_boundary * fs - 1e-9));
-      if (boundary_sample > sample_) n = std::min<std::size_t>(n, boundary_sample - sample_);
-    }
+    eeg::Intent intent = eeg::Intent::Rest;
+    const std::size_t n = samples_with_intent(schedule_, sample_, fs, rows - done, intent);
+    eeg_.set_intent(intent);
     eeg_.generate(out.middleRows(done, n));
     done += n;
     sample_ += n;
