@@ -23,6 +23,13 @@ inline constexpr TopicSpec kMarker{"marker", "mindstep/eeg/markers", "marker.wri
                                    "marker.reader"};
 inline constexpr TopicSpec kDecoderOutput{"decoder_output", "mindstep/decoder/output",
                                           "decoder_output.writer", "decoder_output.reader"};
+// Stream-clock variant (decoder.clock stream, controller command_clock eeg): the decoder decodes a
+// backlog as fast as it can (the chunks queued while it trained), so a keep-last-8 history would
+// overwrite outputs before a busy reader took them. Reliable with a 64-s history on both sides.
+// Matches the other variant's readers and writers (same deadline and lease).
+inline constexpr TopicSpec kDecoderOutputStream{"decoder_output", "mindstep/decoder/output",
+                                                "decoder_output.stream.writer",
+                                                "decoder_output.stream.reader"};
 inline constexpr TopicSpec kPlanRequest{"plan_request", "mindstep/planner/request",
                                         "plan_request.writer", "plan_request.reader"};
 inline constexpr TopicSpec kContactPlan{"contact_plan", "mindstep/planner/plan",
@@ -55,13 +62,21 @@ inline constexpr TopicSpec kHeartbeat{"heartbeat", "mindstep/health/heartbeat", 
 inline constexpr TopicSpec kOperatorCommand{"operator_command", "mindstep/operator/command",
                                             "operator_command.writer", "operator_command.reader"};
 
-inline constexpr std::array kAll{kEegInfo,          kEegChunk,
-                                 kMarker,           kDecoderOutput,
-                                 kPlanRequest,      kContactPlan,
-                                 kRobotState,       kRobotStateLockstep,
-                                 kJointTorques,     kJointTorquesLockstep,
-                                 kControllerStatus, kControllerStatusLockstep,
-                                 kHeartbeat,        kOperatorCommand};
+inline constexpr std::array kAll{kEegInfo,
+                                 kEegChunk,
+                                 kMarker,
+                                 kDecoderOutput,
+                                 kDecoderOutputStream,
+                                 kPlanRequest,
+                                 kContactPlan,
+                                 kRobotState,
+                                 kRobotStateLockstep,
+                                 kJointTorques,
+                                 kJointTorquesLockstep,
+                                 kControllerStatus,
+                                 kControllerStatusLockstep,
+                                 kHeartbeat,
+                                 kOperatorCommand};
 }  // namespace topics
 
 /// Name of the participant profile every component uses.

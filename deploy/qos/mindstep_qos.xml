@@ -118,6 +118,36 @@
       </qos>
     </data_reader>
 
+    <!-- decoder_output.stream: the stream-clock (lockstep, batch) variant. The decoder decodes the chunks queued while it trained as fast as it can, thousands of outputs in a burst; with the 8-deep history a busy reader (a controller waiting on c_t, a recorder) lost some. Keep the newest 8192 (64 s of outputs) on both sides: a reader that falls that far behind on a burst is broken, anything less arrives whole. (Keep-all with a 512-sample limit stopped the stream for good after 512 outputs in decoder_stream_clock_test.) The deadline and lease are those of the other variant, so its readers (monitors) still match. -->
+    <data_writer profile_name="decoder_output.stream.writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8192</depth></historyQos>
+        <!-- Fast DDS's defaults (5000 samples, 400 per instance) would cap the history. -->
+        <resourceLimitsQos><max_samples>8192</max_samples><max_instances>1</max_instances><max_samples_per_instance>8192</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>16000000</nanosec></period></deadline>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration><announcement_period><sec>0</sec><nanosec>50000000</nanosec></announcement_period></liveliness>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod></times>
+    </data_writer>
+    <!-- No deadline requested: on the stream clock no wall-clock rate is promised. -->
+    <data_reader profile_name="decoder_output.stream.reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8192</depth></historyQos>
+        <!-- Fast DDS's defaults (5000 samples, 400 per instance) would cap the history. -->
+        <resourceLimitsQos><max_samples>8192</max_samples><max_instances>1</max_instances><max_samples_per_instance>8192</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness><kind>AUTOMATIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration></liveliness>
+      </qos>
+    </data_reader>
+
     <!-- plan_request: Requests to the planner: rare, must arrive; transient-local so a planner started after the request still serves it. -->
     <data_writer profile_name="plan_request.writer">
       <topic>

@@ -85,7 +85,8 @@ source:
   std::mutex m;
   std::vector<Output> seen;
   runtime::Reader<msg::DecoderOutputPubSubType> reader(
-      participant, runtime::topics::kDecoderOutput,
+      participant,
+      clock == "stream" ? runtime::topics::kDecoderOutputStream : runtime::topics::kDecoderOutput,
       {[&](const msg::DecoderOutput& o, const auto&) {
          std::lock_guard l(m);
          seen.push_back({o.sequence_number(), o.source_time_ns(), o.p_plus(), o.logit(),
@@ -140,6 +141,7 @@ TEST(DecoderStreamClock, NothingDroppedNothingOnTheWallClockBitIdentical) {
   EXPECT_EQ(r["outputs"].as<std::size_t>(), a.size());
   EXPECT_EQ(r["outputs_not_ok"].as<int>(), 0);
   EXPECT_EQ(r["outputs_no_input"].as<int>(), 0);
+  EXPECT_EQ(r["outputs_write_failed"].as<int>(), 0);
   std::size_t plus = 0, minus = 0;
   for (const auto& o : a) {
     plus += o.command > 0 ? 1 : 0;
@@ -161,6 +163,10 @@ TEST(DecoderStreamClock, NothingDroppedNothingOnTheWallClockBitIdentical) {
 
   const auto b = run_once("b", "stream", exit_b);
   EXPECT_EQ(exit_b, 0);
+  EXPECT_EQ(
+      YAML::LoadFile(temp("b_summary.yaml").string())["decoder_run"]["outputs"].as<std::size_t>(),
+      b.size())
+      << "published outputs not observed";
   ASSERT_EQ(a.size(), b.size());
   // The stream's clock starts at the source's wall-clock start: compare times from the first
   // output on, everything else as it is.

@@ -68,6 +68,44 @@ TEST_F(QosProfiles, EveryTopicHasCompatibleProfiles) {
   }
 }
 
+// The decoder output's two variants meet in one deployment: a monitor's real-time reader on a
+// stream-clock decoder, a stream-clock controller on the scripted decoder. Each writer matches
+// each reader. (Robot state and torques are meant not to: a lockstep plant and a real-time
+// controller must not half-connect.)
+TEST_F(QosProfiles, TheDecoderOutputVariantsMatchEachOther) {
+  for (const auto& tw : {topics::kDecoderOutput, topics::kDecoderOutputStream}) {
+    for (const auto& tr : {topics::kDecoderOutput, topics::kDecoderOutputStream}) {
+      SCOPED_TRACE(std::string(tw.writer_profile) + " -> " + std::string(tr.reader_profile));
+      const auto w = writer(tw.writer_profile);
+      const auto r = reader(tr.reader_profile);
+      EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+      EXPECT_GE(w.durability().kind, r.durability().kind);
+      EXPECT_LE(seconds(w.deadline().period), seconds(r.deadline().period));
+      EXPECT_LE(seconds(w.liveliness().lease_duration), seconds(r.liveliness().lease_duration));
+    }
+  }
+}
+
+// The stream-clock decoder output holds a decoded backlog whole: 64 s of 128-Hz outputs, and
+// resource limits that do not cap the history below its depth (Fast DDS's defaults would: 400
+// samples per instance).
+TEST_F(QosProfiles, TheStreamClockDecoderOutputHoldsABacklog) {
+  for (const bool is_writer : {true, false}) {
+    SCOPED_TRACE(is_writer ? "writer" : "reader");
+    const auto& spec = topics::kDecoderOutputStream;
+    const auto history =
+        is_writer ? writer(spec.writer_profile).history() : reader(spec.reader_profile).history();
+    const auto limits = is_writer ? writer(spec.writer_profile).resource_limits()
+                                  : reader(spec.reader_profile).resource_limits();
+    EXPECT_EQ(history.kind, fdds::KEEP_LAST_HISTORY_QOS);
+    EXPECT_GE(history.depth, 64 * 128);
+    EXPECT_GE(limits.max_samples_per_instance, history.depth);
+    EXPECT_GE(limits.max_samples, history.depth);
+  }
+  EXPECT_EQ(reader(topics::kDecoderOutputStream.reader_profile).reliability().kind,
+            fdds::RELIABLE_RELIABILITY_QOS);
+}
+
 TEST_F(QosProfiles, DesignPropertiesHold) {
   EXPECT_EQ(writer("eeg_info.writer").durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   const auto chunk = writer("eeg_chunk.writer");

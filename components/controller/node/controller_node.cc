@@ -50,7 +50,11 @@ ControllerNode::ControllerNode(runtime::ComponentContext& ctx, ControllerNodeCon
           })),
       in_(model_) {
   if (cfg_.use_decoder) {
-    decoder_reader_.emplace(participant_, runtime::topics::kDecoderOutput,
+    // On the EEG clock every command counts (the run repeats bit for bit): the 64-s history variant.
+    decoder_reader_.emplace(participant_,
+                            cfg_.command_clock == CommandClock::Eeg
+                                ? runtime::topics::kDecoderOutputStream
+                                : runtime::topics::kDecoderOutput,
                             on_sample<msg::DecoderOutputPubSubType>(
                                 [this](const msg::DecoderOutput& d) { on_decoder_output(d); }));
   }

@@ -42,7 +42,8 @@ DecoderNode::DecoderNode(runtime::ComponentContext& ctx, DecoderNodeConfig cfg)
       cfg_(std::move(cfg)),
       participant_(ctx.dds, "decoder"),
       heartbeat_(participant_, "decoder", ctx.health),
-      output_writer_(participant_, runtime::topics::kDecoderOutput),
+      output_writer_(participant_, stream_clock() ? runtime::topics::kDecoderOutputStream
+                                                  : runtime::topics::kDecoderOutput),
       info_reader_(participant_, runtime::topics::kEegInfo),
       chunk_reader_(participant_, runtime::topics::kEegChunk,
                     {[this](const msg::EegChunk& c, const auto&) { on_chunk(c); },
@@ -84,6 +85,8 @@ int DecoderNode::run_loop() {
                  cfg_.calibration_duration_s > 0
                      ? fmt::format(" or after {} s", cfg_.calibration_duration_s)
                      : "");
+    for (const auto& m : early_markers_) handle_marker(m);
+    early_markers_.clear();
     replay_pending();
   }
   ctx_.health.set_state(runtime::ComponentState::Running);
@@ -345,9 +348,20 @@ void DecoderNode::record(const msg::EegChunk& c) {
 
 void DecoderNode::on_marker(const msg::Marker& m) {
   std::lock_guard lock(mutex_);
-  if (phase_ != Phase::Calibrating || !info_ || m.stream_id().to_string() != cfg_.stream_id) {
+  if (m.stream_id().to_string() != cfg_.stream_id) return;
+  // The source sends its first cue with the stream info, on another topic: either may arrive
+  // first. A cue that beat the info is kept for the calibration (it was dropped, and with it
+  // the first rest or trial of some runs but not of others).
+  if (phase_ == Phase::WaitingInfo) {
+    early_markers_.push_back(m);
     return;
   }
+  handle_marker(m);
+}
+
+// mutex_ held.
+void DecoderNode::handle_marker(const msg::Marker& m) {
+  if (phase_ != Phase::Calibrating || !info_) return;
   const std::string label = m.label().to_string();
   if (label != cfg_.calibration_end_marker) {
     // Stream time for now: the calibration's first sample may not have arrived yet (the source
@@ -513,6 +527,7 @@ bool DecoderNode::write_summary_file() {
     s.commands_minus = commands_minus_;
     s.not_ok = not_ok_;
     s.no_input = published_no_input_;
+    s.write_failed = output_writer_.failed();
     s.rejected_chunks = rejected_ + bad_shape_;
     s.calibration = calibration_;
     s.calibration_samples = calibration_samples_;

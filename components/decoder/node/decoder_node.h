@@ -60,6 +60,7 @@ class DecoderNode {
 
   void record(const msg::EegChunk& c);
   void on_marker(const msg::Marker& m);
+  void handle_marker(const msg::Marker& m);  // mutex_ held
   void set_calibration_end(std::uint64_t end_sample);
   void end_calibration();
   void train_and_go_online();
@@ -103,6 +104,7 @@ class DecoderNode {
   std::int64_t calib_first_sample_ = -1;
   std::optional<std::uint64_t> calib_end_sample_;  // stream clock: first sample not calibrated
   std::vector<eeg::Annotation> calib_annotations_;
+  std::vector<msg::Marker> early_markers_;  // received before the stream info
   CalibrationOutcome calibration_;
   std::uint64_t calibration_samples_ = 0;
 

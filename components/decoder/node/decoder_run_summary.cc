@@ -44,6 +44,7 @@ std::string summary_yaml(const DecoderRunSummary& s, const YAML::Node& config) {
   y << YAML::Key << "commands_minus" << YAML::Value << s.commands_minus;
   y << YAML::Key << "outputs_not_ok" << YAML::Value << s.not_ok;
   y << YAML::Key << "outputs_no_input" << YAML::Value << s.no_input;
+  y << YAML::Key << "outputs_write_failed" << YAML::Value << s.write_failed;
   y << YAML::Key << "rejected_chunks" << YAML::Value << s.rejected_chunks;
   if (!s.calibration.method.empty()) emit_calibration(y, s.calibration, s.calibration_samples);
   emit_timing(y, s.timing);
