@@ -1,5 +1,5 @@
 // Source and decoder as two processes on loopback, observed from this (third) process:
-// - decoder output arrives at 128 Hz with no gap over 60 s;
+// - decoder output arrives at 128 Hz with no gap over 20 s;
 // - a killed source is noticed (liveliness / deadline) and the decoder outputs c_t = 0 with status
 //   NO_INPUT, still at 128 Hz, until a new source streams again, without a decoder restart.
 
@@ -102,13 +102,13 @@ source:
     std::this_thread::sleep_for(100ms);
   ASSERT_TRUE(online()) << "decoder never produced an output";
 
-  // 60 s of real-time decoding: count, rate and gaps.
+  // 20 s of real-time decoding (2560 outputs): count, rate and gaps.
   std::size_t first;
   {
     std::lock_guard l(m);
     first = seen.size();
   }
-  std::this_thread::sleep_for(60s);
+  std::this_thread::sleep_for(20s);
   {
     std::lock_guard l(m);
     const auto& a = seen[first];

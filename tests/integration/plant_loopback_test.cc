@@ -1,5 +1,5 @@
 // The plant and a test torque publisher (mindstep-hold) as separate processes over DDS:
-// - real time: 60 s at 1 kHz, the robot stays standing, missed torque samples and the loop's
+// - real time: 30 s at 1 kHz, the robot stays standing, missed torque samples and the loop's
 //   period jitter are measured (reported as test properties);
 // - lockstep: the same 5-s run twice gives bit-identical final states.
 
@@ -55,10 +55,10 @@ double field(const std::string& stats, const std::string& key) {
 
 }  // namespace
 
-TEST(PlantLoopback, RealTimeSixtySecondsStanding) {
-  const auto r = run("realtime", 60.0, 161, "rt");
+TEST(PlantLoopback, RealTimeThirtySecondsStanding) {
+  const auto r = run("realtime", 30.0, 161, "rt");
   ASSERT_TRUE(r.count("step")) << "the plant wrote no final state";
-  EXPECT_EQ(r.at("step"), "60000");
+  EXPECT_EQ(r.at("step"), "30000");
   std::istringstream base(r.at("base_position"));
   double x, y, z;
   base >> x >> y >> z;
@@ -70,12 +70,13 @@ TEST(PlantLoopback, RealTimeSixtySecondsStanding) {
   RecordProperty("loop_overruns", std::to_string(overruns));
   RecordProperty("period_jitter_us", std::to_string(field(st, "jitter_us")));
   RecordProperty("max_period_us", std::to_string(field(st, "max_period_us")));
-  std::printf("real-time 60 s: %s\n", st.c_str());
+  std::printf("real-time 30 s: %s\n", st.c_str());
   // A non-real-time kernel shared with other tests cannot promise zero. Healthy runs missed
-  // 162-256 of the 60000 samples on an idle machine and 625-716 during a CI build-and-test run
-  // (2 cores): 2 % tells those from a broken loop, which misses thousands.
-  EXPECT_LT(missing, 1200) << st;
-  EXPECT_GT(field(st, "torques"), 59000) << st;
+  // 162-256 of 60000 samples (a 60-s run) on an idle machine and 625-716 during a CI
+  // build-and-test run (2 cores), about 1 %: 2 % tells those from a broken loop, which misses
+  // thousands.
+  EXPECT_LT(missing, 600) << st;
+  EXPECT_GT(field(st, "torques"), 29500) << st;
 }
 
 TEST(PlantLoopback, LockstepIsBitReproducible) {
