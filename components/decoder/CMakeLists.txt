@@ -35,6 +35,7 @@ add_library(mindstep_decoder
   moabb_evaluation.cc
   filtered_log_variance.cc
   trial_trainer.cc
+  rest_centring.cc
 )
 mindstep_expose_headers(mindstep_decoder decoder)
 target_link_libraries(mindstep_decoder

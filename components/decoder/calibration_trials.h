@@ -11,10 +11,13 @@
 namespace mindstep::decoder {
 
 /// Which annotation texts mark trials of each class. Defaults: PhysioNet eegmmidb / BCI2000
-/// (T1 = left fist, T2 = right fist; T0 rest is ignored).
+/// (T1 = left fist, T2 = right fist, T0 rest).
 struct CalibrationLabels {
   std::vector<std::string> plus_texts = {"T1"};   ///< class k = +1 (imagined left arm)
   std::vector<std::string> minus_texts = {"T2"};  ///< class k = -1 (imagined right arm)
+  /// Rest (no trial; used to centre the bias on rest, rest_centring.h): EEGMMIDB's T0 and the
+  /// synthetic cue paradigm's "rest".
+  std::vector<std::string> rest_texts = {"T0", "rest"};
   /// Used when an annotation has no duration: the trial lasts until the next annotation, at most
   /// this long (s).
   double default_duration_s = 4.0;

@@ -121,6 +121,8 @@ void emit_model(YAML::Emitter& out, const DecoderModel& m) {
   out << YAML::Key << "training_accuracy" << YAML::Value << t.training_accuracy;
   out << YAML::Key << "iterations" << YAML::Value << t.iterations;
   out << YAML::Key << "rank" << YAML::Value << t.rank;
+  out << YAML::Key << "rest_logit_median" << YAML::Value << t.rest_logit_median;
+  out << YAML::Key << "rest_outputs" << YAML::Value << t.rest_outputs;
   out << YAML::EndMap;
   out << YAML::EndMap;
 }
@@ -263,7 +265,8 @@ DecoderModel model_from_yaml(const std::string& text, const std::string& source)
   }
   const auto tr = r.map(root["training"], "training",
                         {"date", "source_files", "lambda", "n_samples", "n_plus_trials",
-                         "n_minus_trials", "training_accuracy", "iterations", "rank"});
+                         "n_minus_trials", "training_accuracy", "iterations", "rank"},
+                        {"rest_logit_median", "rest_outputs"});
   m.training.date = r.get<std::string>(tr["date"], "training.date");
   m.training.source_files =
       r.get<std::vector<std::string>>(tr["source_files"], "training.source_files");
@@ -275,6 +278,14 @@ DecoderModel model_from_yaml(const std::string& text, const std::string& source)
       r.get<double>(tr["training_accuracy"], "training.training_accuracy");
   m.training.iterations = r.get<std::size_t>(tr["iterations"], "training.iterations");
   m.training.rank = r.get<std::size_t>(tr["rank"], "training.rank");
+  // Models written before rest centring have neither key.
+  if (tr["rest_logit_median"]) {
+    m.training.rest_logit_median =
+        r.get<double>(tr["rest_logit_median"], "training.rest_logit_median");
+  }
+  if (tr["rest_outputs"]) {
+    m.training.rest_outputs = r.get<std::size_t>(tr["rest_outputs"], "training.rest_outputs");
+  }
   try {
     m.validate();
   } catch (const std::invalid_argument& e) {

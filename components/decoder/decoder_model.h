@@ -23,6 +23,10 @@ struct TrainingMetadata {
   double training_accuracy = 0.0;         ///< sample-wise, sign(a_t) == k_t, on the pairs above
   std::size_t iterations = 0;             ///< FISTA iterations
   std::size_t rank = 0;                   ///< rank of W
+  /// Rest centring (rest_centring.h): the median online logit at rest in the calibration, already
+  /// subtracted from b, and the outputs it is the median of (0: not centred).
+  double rest_logit_median = 0.0;
+  std::size_t rest_outputs = 0;
 };
 
 /// How a model turns C_t into the logit a_t.

@@ -1,11 +1,13 @@
 #include "decoder/trial_trainer.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "decoder/csp_lda.h"
 #include "decoder/decoder_registry.h"
 #include "decoder/model_selection.h"
+#include "decoder/rest_centring.h"
 #include "decoder/spectral_lr.h"
 
 namespace mindstep::decoder {
@@ -85,6 +87,21 @@ TrialTraining train_trial_decoder(const std::vector<eeg::Recording>& calibration
   m.training.n_minus_trials = set.trials.size() - plus;
   m.training.n_samples = set.trials.size();
   m.validate();
+  if (config.centre_on_rest) {
+    std::vector<eeg::Recording> all = calibration;
+    all.insert(all.end(), train_only.begin(), train_only.end());
+    stop.poll("rest centring");
+    const RestLogits rest = rest_logits(m, all, config.epochs.labels.rest_texts);
+    if (rest.count > 0) {
+      m.b -= rest.median;
+      m.training.rest_logit_median = rest.median;
+      m.training.rest_outputs = rest.count;
+      char text[96];
+      std::snprintf(text, sizeof text, "; bias centred on rest (median logit %+.3f, %zu outputs)",
+                    rest.median, rest.count);
+      out.description += text;
+    }
+  }
   return out;
 }
 

@@ -24,6 +24,9 @@ struct TrialTrainerConfig {
   /// user's model works; 0: none (the figures stay 0). Costs `cv_folds` more fits.
   std::size_t cv_folds = 0;
   std::uint64_t cv_seed = 42;
+  /// Subtract the median online logit at rest in the calibration from b (rest_centring.h), so
+  /// that a resting user sends no commands either way; the CV figures (AUCs) do not change.
+  bool centre_on_rest = true;
 };
 
 /// The methods train_trial_decoder accepts (those with an online form).

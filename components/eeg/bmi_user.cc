@@ -175,6 +175,7 @@ Intent BmiUser::want(double t, const UserView& seen) {
   if (phase_start_ < 0.0 || seen.plan_state != phase_state_) {
     phase_start_ = t;
     phase_state_ = seen.plan_state;
+    start_height_ = seen.waypoint_height;
   }
   return goal_.kind == GoalKind::HeightProfile ? want_height(t, seen) : want_clear(t, seen);
 }
@@ -213,13 +214,17 @@ Intent BmiUser::want_clear(double t, const UserView& seen) {
     ++counters_.pushes;
   }
   was_stalled_ = seen.stalled;
-  if (push_start_ < 0.0) return Intent::Rest;
-  const bool risen = seen.link_position.z() - push_from_z_ >= goal_.clear_rise_m;
-  if (risen || t - push_start_ >= goal_.max_push_s) {
+  if (push_start_ >= 0.0) {
+    const bool risen = seen.link_position.z() - push_from_z_ >= goal_.clear_rise_m;
+    if (!risen && t - push_start_ < goal_.max_push_s) return Intent::Left;
     push_start_ = -1.0;
-    return Intent::Rest;
   }
-  return Intent::Left;
+  if (!goal_.hold_start_height) return Intent::Rest;
+  // As want_height's band, upwards only, with the same anticipation.
+  const double below =
+      start_height_ - (seen.waypoint_height + seen_speed_ * profile_.anticipation_s);
+  const bool up = intent_ == Intent::Left || (pending_at_ >= 0.0 && pending_ == Intent::Left);
+  return below > (up ? 0.5 : 1.0) * profile_.tolerance_m ? Intent::Left : Intent::Rest;
 }
 
 }  // namespace mindstep::eeg

@@ -84,6 +84,12 @@ struct UserGoal {
   /// down, for at most max_push_s; a new stall starts a new push.
   double clear_rise_m = 0.06;
   double max_push_s = 8.0;
+  /// ClearObstacle, between pushes: the user does not let the sphere sink below the height it
+  /// had when the move began (the planner's way-point) by more than the profile's tolerance —
+  /// a sphere sinking to the floor in front of the kerb is against the goal — and imagines "up"
+  /// until it is back within half the tolerance. Only the decoder's errors sink it: a user who
+  /// rests sends nothing. false: push after stalls only.
+  bool hold_start_height = true;
 
   /// Throws std::invalid_argument naming the field.
   void validate() const;
@@ -140,6 +146,7 @@ class BmiUser {
   // ClearObstacle: the push in progress.
   double push_start_ = -1.0, push_from_z_ = 0.0;
   bool was_stalled_ = false;
+  double start_height_ = 0.0;  // the sphere's height as first seen in the steered move
   Counters counters_;
 };
 

@@ -125,6 +125,7 @@ eeg::UserGoal make_user_goal(const UserSourceConfig& u) {
   g.profile = u.profile_heights;
   g.clear_rise_m = u.clear_rise_m;
   g.max_push_s = u.max_push_s;
+  g.hold_start_height = u.hold_start_height;
   return g;
 }
 

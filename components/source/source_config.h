@@ -104,6 +104,7 @@ struct UserSourceConfig {
       {0.0, 0.10}, {6.0, 0.16}, {18.0, 0.08}, {30.0, 0.14}};
   double clear_rise_m = 0.06;      ///< clear_obstacle: "up" until the foot rose this much, m ...
   double max_push_s = 8.0;         ///< ... for at most this long, s
+  bool hold_start_height = true;   ///< clear_obstacle: keep the sphere up (eeg::UserGoal)
   double visual_latency_s = 0.15;  ///< screen and perception delay, s
   double decision_period_s = 1.0 / 128;
   /// Lockstep: the EEG runs at most this far ahead of the newest controller status (robot time,
@@ -132,6 +133,9 @@ struct UserSourceConfig {
     a->Visit(MINDSTEP_NVP(clear_rise_m), "clear_obstacle: imagine up until the foot rose this, m",
              Range::above_at_most(0, 1));
     a->Visit(MINDSTEP_NVP(max_push_s), "... for at most this long, s", Range::above(0));
+    a->Visit(MINDSTEP_NVP(hold_start_height),
+             "clear_obstacle: between pushes, imagine up when the sphere sinks below its height "
+             "at the move's start by more than the profile's tolerance");
     a->Visit(MINDSTEP_NVP(visual_latency_s), "screen and perception delay, s", Range::at_least(0));
     a->Visit(MINDSTEP_NVP(decision_period_s), "the user reconsiders this often, s",
              Range::above_at_most(0, 1));

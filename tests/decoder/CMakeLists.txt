@@ -22,6 +22,7 @@ mindstep_add_test(decoder_unit_tests
     trial_classifier_test.cc
     online_models_test.cc
     trial_trainer_test.cc
+    rest_centring_test.cc
   LIBS mindstep_decoder
   TIMEOUT 120)
 

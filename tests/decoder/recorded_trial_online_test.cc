@@ -5,6 +5,10 @@
 // than in the Right ones. S002 has a calibration CV AUC of ~0.95 (README, "Decoder on real EEG").
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "decoder/online_decoder.h"
 #include "decoder/trial_trainer.h"
 #include "eeg/recorded_trial_eeg.h"
@@ -151,6 +155,67 @@ TEST(RecordedTrialOnline, TheSessionHelperNamesTheMissingFile) {
     EXPECT_NE(m.find((dir / "S009" / "S009R11.edf").string()), std::string::npos) << m;
   }
   std::filesystem::remove_all(dir);
+}
+
+// Rest centring (rest_centring.h) on the subject it was made for: S004's rest decodes as "right"
+// (the README's real-EEG table: the way-point sat at its floor, 222 down against 54 up). The bias
+// is centred on the rest of the calibration runs; judged here on the rest of the unseen run R12
+// (60 s of its T0 stretches): the median logit moves towards 0, and a resting user sends fewer
+// commands with the decoder process's default rate rule.
+TEST(RecordedTrialOnline, S004RestIsCentredOnTheUnseenRun) {
+  const auto folder = test::shared_path("data/eeg/eegmmidb");
+  if (folder.empty()) {
+    GTEST_SKIP() << "shared data missing: " << test::shared_dir() / "data/eeg/eegmmidb"
+                 << " (set MINDSTEP_SHARED_DIR to the shared folder to run this test)";
+  }
+  eeg::SubjectSession s;
+  try {
+    s = eeg::read_subject_session(folder, "S004");
+  } catch (const std::invalid_argument& e) {
+    GTEST_SKIP() << "shared data missing: " << e.what();
+  }
+  struct AtRest {
+    double median_logit;
+    int commands;
+  };
+  const auto at_rest = [&](bool centre) {
+    TrialTrainerConfig tc;
+    tc.method = "csp-lda";  // what selected-online chooses for S004 (CV AUC 0.844)
+    tc.centre_on_rest = centre;
+    const TrialTraining t = train_trial_decoder(s.calibration, tc, s.train_only);
+    OnlineDecoderConfig oc;
+    oc.hysteresis.refractory_s = 0.5;  // the decoder process's default rule
+    oc.hysteresis.dwell_s = 0.5;
+    eeg::RecordedTrialEegConfig rc;
+    rc.seed = 5;
+    eeg::RecordedTrialEeg user(s.online, rc);
+    user.set_intent(eeg::Intent::Rest);
+    OnlineDecoder decoder(t.model, user.labels(), user.sample_rate_hz(), oc);
+    const auto chunk = static_cast<Eigen::Index>(user.sample_rate_hz() / 8);
+    Eigen::MatrixXd x(chunk, static_cast<Eigen::Index>(user.labels().size()));
+    std::vector<double> logits;
+    AtRest r{0.0, 0};
+    for (int i = 0; i < 60 * 8; ++i) {
+      user.generate(x);
+      for (const auto& o : decoder.process(x, i / 8.0).outputs) {
+        if (o.source_time_s < 2.0) continue;  // the recursion of eq. 6 settling from zero
+        logits.push_back(o.logit);
+        r.commands += o.command != 0 ? 1 : 0;
+      }
+    }
+    std::nth_element(logits.begin(), logits.begin() + logits.size() / 2, logits.end());
+    r.median_logit = logits[logits.size() / 2];
+    return r;
+  };
+  const AtRest plain = at_rest(false), centred = at_rest(true);
+  RecordProperty("median_rest_logit_plain_x1000", static_cast<int>(plain.median_logit * 1000));
+  RecordProperty("median_rest_logit_centred_x1000", static_cast<int>(centred.median_logit * 1000));
+  RecordProperty("rest_commands_plain", plain.commands);
+  RecordProperty("rest_commands_centred", centred.commands);
+  EXPECT_LT(plain.median_logit, -1.0) << "S004's rest no longer reads as right without centring";
+  EXPECT_LT(std::abs(centred.median_logit), 0.5 * std::abs(plain.median_logit))
+      << "plain " << plain.median_logit << ", centred " << centred.median_logit;
+  EXPECT_LT(centred.commands, plain.commands);
 }
 
 }  // namespace

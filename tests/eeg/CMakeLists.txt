@@ -9,3 +9,4 @@ mindstep_add_test(eeg_limits_test SOURCES eeg_limits_test.cc LIBS mindstep_eeg)
 mindstep_add_test(eeg_recorded_trial_eeg_test SOURCES recorded_trial_eeg_test.cc
   LIBS mindstep_eeg mindstep_allocation_counter Biosig::biosig)
 mindstep_add_test(eeg_recording_concat_test SOURCES recording_concat_test.cc LIBS mindstep_eeg)
+mindstep_add_test(eeg_bmi_user_test SOURCES bmi_user_test.cc LIBS mindstep_eeg)

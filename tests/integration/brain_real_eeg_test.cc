@@ -7,11 +7,12 @@
 // whose calibration CV AUC is >= 0.75 climbs; the others are reported (their AUC), not run. Prints
 // the table. Skips without ../shared (the data are not in the repository). Two runs at a time:
 // 117 s wall on the 2-core machine with another 2-job run beside it.
-// When written it failed on S004 (CV AUC 0.844, 0 of 5 user seeds climb in 180 s): its R12 left
-// trials decode mostly as "down" and its rest always, so the way-point sits at its 2-cm floor.
-// S001 and S002 climb (5 of 5 seeds). The acceptance is asserted as the issue states it for
-// every subject but those in kKnownFailures, which are asserted to fail still: the day one climbs,
-// this test says to take it off the list (and the README's table).
+// When written it failed on S004 (CV AUC 0.844, 0 of 5 user seeds climbed in 180 s): its rest
+// decoded as "right" (median logit -5.6), so the way-point sat at its 2-cm floor. Since the
+// trainer centres the bias on the calibration's rest (decoder/rest_centring.h) it climbs, 5 of 5.
+// The acceptance is asserted as the issue states it for every subject but those in
+// kKnownFailures (none now), which are asserted to fail still: the day one climbs, this test
+// says to take it off the list (and the README's table).
 
 #include <gtest/gtest.h>
 
@@ -30,9 +31,8 @@ namespace {
 
 constexpr double kAucToClimb = 0.75;  // the issue's acceptance threshold
 
-// Subjects above the threshold that do not climb yet (issue 20 stays open on them): S004's R12
-// left trials decode mostly as "down", and its rest too, so the way-point sits at its floor.
-const std::set<std::string> kKnownFailures{"S004"};
+// Subjects above the threshold that do not climb yet (issue 20 would stay open on them).
+const std::set<std::string> kKnownFailures{};
 
 struct Row {
   std::string subject;

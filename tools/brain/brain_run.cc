@@ -97,6 +97,7 @@ Calibrated calibrate_real(const BrainRunConfig& c, decoder::TrialTrainerConfig t
 Calibrated calibrate(const BrainRunConfig& c) {
   decoder::TrialTrainerConfig tc;
   tc.method = c.decoder_method;
+  tc.centre_on_rest = c.centre_on_rest;
   tc.covariance_window = c.covariance_window;
   return c.real_eeg ? calibrate_real(c, tc) : calibrate_synthetic(c, tc);
 }

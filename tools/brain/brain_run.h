@@ -47,6 +47,7 @@ struct BrainRunConfig {
   double lead_s = 0.05;                            ///< EEG ahead of the newest status, s
   double status_period_s = 0.01;                   ///< controller status (what the user sees), s
   std::string decoder_method = "selected-online";  ///< decoder::train_trial_decoder
+  bool centre_on_rest = true;                      ///< decoder::TrialTrainerConfig::centre_on_rest
   double covariance_window = 128.0;                ///< N of eq. 6 online, 128-Hz steps
   decoder::HysteresisConfig hysteresis;
   double time_limit = 90.0;  ///< simulated, s

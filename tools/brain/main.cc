@@ -41,6 +41,7 @@ struct Args {
   int sessions = 1, trials_per_class = 20;
   double sample_rate = 512.0;
   std::string method = "selected-online";
+  bool no_rest_centre = false;
   double refractory = 0.5;
   double p_thresh = 0.6;
   double dwell = 0.5;
@@ -73,6 +74,7 @@ brain::BrainRunConfig make_config(const Args& a, const fs::path& models, int see
   c.calibration.sessions = a.sessions;
   c.calibration.trials_per_class = a.trials_per_class;
   c.decoder_method = a.method;
+  c.centre_on_rest = !a.no_rest_centre;
   c.covariance_window = a.window;
   c.trace_period_s = a.trace;
   if (a.passive) c.goal.plan_state = 1000000;  // a step that never comes: the user only rests
@@ -179,6 +181,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(128.0, 4096.0))
       ->capture_default_str();
   app.add_option("--method", a.method, "decoder training method")->capture_default_str();
+  app.add_flag("--no-rest-centre", a.no_rest_centre,
+               "keep the trained bias (do not centre the logit on the calibration's rest)");
   app.add_option("--refractory", a.refractory, "decoder.hysteresis.refractory_s")
       ->check(CLI::Range(0.0, 10.0))
       ->capture_default_str();

@@ -30,6 +30,7 @@ CalibrationOutcome train_calibration(const std::vector<eeg::Recording>& calibrat
     tc.epochs.channels = config.channels;
     tc.covariance_window = config.dataset.covariance_window;
     tc.cv_folds = config.cv_folds;
+    tc.centre_on_rest = config.centre_on_rest;
     TrialTraining t = train_trial_decoder(calibration, tc, {}, config.stop);
     out.model = std::move(t.model);
     out.description = std::move(t.description);

@@ -35,6 +35,8 @@ struct NodeTrainingConfig : TrainerConfig {
   /// Folds of the calibration CV of a method that does not select (paper-literal,
   /// paper-whitened, csp-lda); selected-online reports its selection CV. Not a key.
   std::size_t cv_folds = 5;
+  /// Epoch methods: centre the bias on the calibration's rest (TrialTrainerConfig).
+  bool centre_on_rest = true;
 
   NodeTrainingConfig() = default;
   explicit NodeTrainingConfig(TrainerConfig t) : TrainerConfig(std::move(t)) {}

@@ -71,6 +71,9 @@ void Serialize(Archive* a, NodeTrainingConfig& t) {
            "8-32 Hz: paper-literal, paper-whitened, csp-lda, selected-online (the best of "
            "csp-lda and paper-whitened by calibration CV)",
            kTrainingMethods);
+  a->Visit("centre_on_rest", &t.centre_on_rest,
+           "epoch methods: subtract the median online logit at rest (cues T0 / rest) from the "
+           "bias, so that a resting user commands neither way");
   Serialize(a, static_cast<TrainerConfig&>(t));
 }
 

@@ -69,6 +69,7 @@ int train_trial_files(decoder::DecoderNodeConfig& cfg, const std::vector<std::st
   decoder::TrialTrainerConfig tc;
   tc.method = method;
   tc.covariance_window = cfg.trainer.dataset.covariance_window;
+  tc.centre_on_rest = cfg.trainer.centre_on_rest;
   const auto t0 = common::monotonic_ns();
   auto t = decoder::train_trial_decoder(recs, tc, train_only, cfg.trainer.stop);
   for (const auto& f : inputs) {
