@@ -50,7 +50,8 @@ ControllerNode::ControllerNode(runtime::ComponentContext& ctx, ControllerNodeCon
           })),
       in_(model_) {
   if (cfg_.use_decoder) {
-    // On the EEG clock every command counts (the run repeats bit for bit): the 64-s history variant.
+    // On the EEG clock every command counts (the run repeats bit for bit): the 64-s history
+    // variant.
     decoder_reader_.emplace(participant_,
                             cfg_.command_clock == CommandClock::Eeg
                                 ? runtime::topics::kDecoderOutputStream

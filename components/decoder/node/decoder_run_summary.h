@@ -21,8 +21,8 @@ struct DecoderRunSummary {
   std::string mode;           ///< online or calibrate_then_online
   std::uint64_t outputs = 0;  ///< DecoderOutput samples published
   std::uint64_t commands_plus = 0, commands_minus = 0;
-  std::uint64_t not_ok = 0;    ///< outputs with a status other than OK
-  std::uint64_t no_input = 0;  ///< of them, NO_INPUT (wall clock only)
+  std::uint64_t not_ok = 0;        ///< outputs with a status other than OK
+  std::uint64_t no_input = 0;      ///< of them, NO_INPUT (wall clock only)
   std::uint64_t write_failed = 0;  ///< of them, refused by the DDS writer (never sent)
   std::uint64_t rejected_chunks = 0;
   /// Set when the run calibrated; empty method otherwise.
