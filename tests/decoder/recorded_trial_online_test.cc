@@ -24,6 +24,21 @@ struct StretchMeans {
   int commands = 0;  // of either sign, over the whole run
 };
 
+// A subject's runs from ../shared; what is missing (empty when read), for the skip message.
+std::string read_subject(const std::string& subject, eeg::SubjectSession& out) {
+  const auto folder = test::shared_path("data/eeg/eegmmidb");
+  if (folder.empty()) {
+    return "shared data missing: " + (test::shared_dir() / "data/eeg/eegmmidb").string() +
+           " (set MINDSTEP_SHARED_DIR to the shared folder to run this test)";
+  }
+  try {
+    out = eeg::read_subject_session(folder, subject);
+  } catch (const std::invalid_argument& e) {
+    return std::string("shared data missing: ") + e.what();
+  }
+  return {};
+}
+
 // 60 s, 5 s per intent, Left first; outputs of the first second of a stretch are left out (the
 // covariance window of eq. 6 still holds the previous intent).
 StretchMeans run_online(const DecoderModel& model, eeg::RecordedTrialEeg& user,
@@ -60,16 +75,9 @@ StretchMeans run_online(const DecoderModel& model, eeg::RecordedTrialEeg& user,
 }
 
 TEST(RecordedTrialOnline, S002DecodesTheIntendedSide) {
-  const auto folder = test::shared_path("data/eeg/eegmmidb");
-  if (folder.empty()) {
-    GTEST_SKIP() << "shared data missing: " << test::shared_dir() / "data/eeg/eegmmidb"
-                 << " (set MINDSTEP_SHARED_DIR to the shared folder to run this test)";
-  }
   eeg::SubjectSession s;
-  try {
-    s = eeg::read_subject_session(folder, "S002");
-  } catch (const std::invalid_argument& e) {
-    GTEST_SKIP() << "shared data missing: " << e.what();
+  if (const std::string missing = read_subject("S002", s); !missing.empty()) {
+    GTEST_SKIP() << missing;
   }
   // csp-lda: what selected-online chooses for S002 (the same figures, measured), in a tenth of
   // its training time (0.6 s against 7 s), which keeps this test in the unit tier.
@@ -96,16 +104,9 @@ TEST(RecordedTrialOnline, S002DecodesTheIntendedSide) {
 // chosen from): the literal rule sends several commands per second, the refractory time at most
 // one per 0.25 s and sign, re-arming one per excursion of P above the threshold.
 TEST(RecordedTrialOnline, S002CommandRatePerHysteresisRule) {
-  const auto folder = test::shared_path("data/eeg/eegmmidb");
-  if (folder.empty()) {
-    GTEST_SKIP() << "shared data missing: " << test::shared_dir() / "data/eeg/eegmmidb"
-                 << " (set MINDSTEP_SHARED_DIR to the shared folder to run this test)";
-  }
   eeg::SubjectSession s;
-  try {
-    s = eeg::read_subject_session(folder, "S002");
-  } catch (const std::invalid_argument& e) {
-    GTEST_SKIP() << "shared data missing: " << e.what();
+  if (const std::string missing = read_subject("S002", s); !missing.empty()) {
+    GTEST_SKIP() << missing;
   }
   TrialTrainerConfig tc;
   tc.method = "csp-lda";
@@ -163,16 +164,9 @@ TEST(RecordedTrialOnline, TheSessionHelperNamesTheMissingFile) {
 // (60 s of its T0 stretches): the median logit moves towards 0, and a resting user sends fewer
 // commands with the decoder process's default rate rule.
 TEST(RecordedTrialOnline, S004RestIsCentredOnTheUnseenRun) {
-  const auto folder = test::shared_path("data/eeg/eegmmidb");
-  if (folder.empty()) {
-    GTEST_SKIP() << "shared data missing: " << test::shared_dir() / "data/eeg/eegmmidb"
-                 << " (set MINDSTEP_SHARED_DIR to the shared folder to run this test)";
-  }
   eeg::SubjectSession s;
-  try {
-    s = eeg::read_subject_session(folder, "S004");
-  } catch (const std::invalid_argument& e) {
-    GTEST_SKIP() << "shared data missing: " << e.what();
+  if (const std::string missing = read_subject("S004", s); !missing.empty()) {
+    GTEST_SKIP() << missing;
   }
   struct AtRest {
     double median_logit;
