@@ -27,7 +27,7 @@ void check_same_stream(const Recording& a, const Recording& b) {
 
 // Weight of the incoming part at overlap row q of `fade` rows: raised cosine, above 0 at the
 // first row and below 1 at the last, so neither part's edge sample is dropped outright.
-double fade_in(Eigen::Index q, Eigen::Index fade) {
+double overlap_weight(Eigen::Index q, Eigen::Index fade) {
   return 0.5 - 0.5 * std::cos(M_PI * (static_cast<double>(q) + 0.5) / static_cast<double>(fade));
 }
 
@@ -68,7 +68,7 @@ Recording concatenate(const std::vector<Recording>& parts, double crossfade_s) {
     const auto n = static_cast<Eigen::Index>(p.n_samples());
     const Eigen::Index overlap = i == 0 ? 0 : fade;
     for (Eigen::Index q = 0; q < overlap; ++q) {
-      const double w = fade_in(q, fade);
+      const double w = overlap_weight(q, fade);
       out.samples.row(start + q) = (1.0 - w) * out.samples.row(start + q) + w * p.samples.row(q);
     }
     out.samples.middleRows(start + overlap, n - overlap) = p.samples.bottomRows(n - overlap);
