@@ -6,7 +6,7 @@
 // README table ran `mindstep-brain --task figure9 --real-eeg ... --time-limit 180`): every subject
 // whose calibration CV AUC is >= 0.75 climbs; the others are reported (their AUC), not run. Prints
 // the table. Skips without ../shared (the data are not in the repository). Two runs at a time:
-// 117 s wall on the 2-core machine with another 2-job run beside it.
+// 81 s wall on the 2-core machine beside the rest of the suite (-j2).
 // When written it failed on S004 (CV AUC 0.844, 0 of 5 user seeds climbed in 180 s): its rest
 // decoded as "right" (median logit -5.6), so the way-point sat at its 2-cm floor. Since the
 // trainer centres the bias on the calibration's rest (decoder/rest_centring.h) it climbs, 5 of 5.
