@@ -12,10 +12,15 @@ constexpr double kSettleTimeConstants = 2.0;
 }  // namespace
 
 RestLogits rest_logits(const DecoderModel& model, const std::vector<eeg::Recording>& recordings,
-                       const std::vector<std::string>& rest_texts) {
+                       const std::vector<std::string>& rest_texts,
+                       const std::vector<eeg::Recording>& more) {
   std::vector<double> logits;
   RestLogits out;
-  for (const eeg::Recording& rec : recordings) {
+  std::vector<const eeg::Recording*> all;
+  for (const auto* list : {&recordings, &more})
+    for (const eeg::Recording& r : *list) all.push_back(&r);
+  for (const eeg::Recording* recording : all) {
+    const eeg::Recording& rec = *recording;
     struct Span {
       double begin, end;
     };

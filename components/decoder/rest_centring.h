@@ -24,9 +24,11 @@ struct RestLogits {
 
 /// The online logits of `model` at rest in `recordings`: the outputs (128 Hz) at least 2N steps
 /// (N of eq. 6, its time constant), plus the preprocessing's delay, into an annotation whose text
-/// is one of `rest_texts`, up to its end plus that delay. Throws std::invalid_argument for a stream
-/// the model cannot decode.
+/// is one of `rest_texts`, up to its end plus that delay; over `recordings` and then `more` (as
+/// train_trial_decoder takes its calibration and train-only runs, without copying them into one
+/// list). Throws std::invalid_argument for a stream the model cannot decode.
 RestLogits rest_logits(const DecoderModel& model, const std::vector<eeg::Recording>& recordings,
-                       const std::vector<std::string>& rest_texts);
+                       const std::vector<std::string>& rest_texts,
+                       const std::vector<eeg::Recording>& more = {});
 
 }  // namespace mindstep::decoder

@@ -88,10 +88,9 @@ TrialTraining train_trial_decoder(const std::vector<eeg::Recording>& calibration
   m.training.n_samples = set.trials.size();
   m.validate();
   if (config.centre_on_rest) {
-    std::vector<eeg::Recording> all = calibration;
-    all.insert(all.end(), train_only.begin(), train_only.end());
     stop.poll("rest centring");
-    const RestLogits rest = rest_logits(m, all, config.epochs.labels.rest_texts);
+    const RestLogits rest =
+        rest_logits(m, calibration, config.epochs.labels.rest_texts, train_only);
     if (rest.count > 0) {
       m.b -= rest.median;
       m.training.rest_logit_median = rest.median;
