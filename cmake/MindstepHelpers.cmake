@@ -66,3 +66,11 @@ function(mindstep_expose_headers target folder)
   endif()
   target_include_directories(${target} PUBLIC "${root}")
 endfunction()
+
+# Compiles a target of many small files in unity batches of 8: each file parses Eigen (and gtest
+# in tests) anew, which dominated a clean build; batched, the target takes about a third of the
+# CPU time (CI's 20-minute budget). Two files' anonymous-namespace names that clash then fail the
+# build, as they should (rename one).
+function(mindstep_unity_build target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endfunction()

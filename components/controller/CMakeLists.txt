@@ -22,7 +22,4 @@ if(TARGET mindstep_dynamics AND TARGET mindstep_qp)
     constraints/joint_limit_dampers.cc constraints/contact_force_bounds.cc)
   target_link_libraries(mindstep_controller PUBLIC mindstep_dynamics mindstep_qp PRIVATE fcl)
 endif()
-# Many small files, each parsing Eigen: compiled in unity batches of 8, the library builds in
-# a third of the CPU time (the CI run's budget). A name clash between two files' anonymous
-# namespaces then fails the build, as it should.
-set_target_properties(mindstep_controller PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mindstep_unity_build(mindstep_controller)

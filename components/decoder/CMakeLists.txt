@@ -41,7 +41,4 @@ mindstep_expose_headers(mindstep_decoder decoder)
 target_link_libraries(mindstep_decoder
   PUBLIC mindstep_eeg Eigen3::Eigen mindstep_options
   PRIVATE yaml-cpp)
-# Many small files, each parsing Eigen: compiled in unity batches of 8, the library builds in
-# a third of the CPU time (the CI run's budget). A name clash between two files' anonymous
-# namespaces then fails the build, as it should.
-set_target_properties(mindstep_decoder PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mindstep_unity_build(mindstep_decoder)

@@ -18,5 +18,4 @@ mindstep_expose_headers(mindstep_eeg eeg)
 target_link_libraries(mindstep_eeg
   PUBLIC Eigen3::Eigen mindstep_common mindstep_options
   PRIVATE Biosig::biosig)
-# Unity batches of 8 (as mindstep_decoder): a fraction of the CPU time to build.
-set_target_properties(mindstep_eeg PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mindstep_unity_build(mindstep_eeg)

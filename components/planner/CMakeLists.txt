@@ -19,5 +19,4 @@ mindstep_expose_headers(mindstep_planner planner)
 target_link_libraries(mindstep_planner
   PUBLIC mindstep_plan mindstep_robot Eigen3::Eigen
   PRIVATE fcl Ceres::ceres mindstep_options)
-# Unity batches of 8 (as mindstep_decoder): a third of the CPU time to build.
-set_target_properties(mindstep_planner PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mindstep_unity_build(mindstep_planner)

@@ -17,5 +17,4 @@ target_link_libraries(mindstep_robot
   PUBLIC mindstep_common Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} fcl
   PRIVATE tinyxml2::tinyxml2 spdlog::spdlog mindstep_options)
 set_target_properties(mindstep_robot PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# Unity batches of 8 (as mindstep_decoder): a fraction of the CPU time to build.
-set_target_properties(mindstep_robot PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mindstep_unity_build(mindstep_robot)

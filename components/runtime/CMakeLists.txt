@@ -15,5 +15,4 @@ mindstep_expose_headers(mindstep_runtime runtime)
 target_compile_definitions(mindstep_runtime PRIVATE
   MINDSTEP_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/deploy/qos/mindstep_qos.xml")
 target_link_libraries(mindstep_runtime PUBLIC mindstep_idl mindstep_common CLI11::CLI11 fastrtps mindstep_options)
-# Unity batches of 8 (as mindstep_decoder): a fraction of the CPU time to build.
-set_target_properties(mindstep_runtime PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mindstep_unity_build(mindstep_runtime)

@@ -14,5 +14,4 @@ target_link_libraries(mindstep_source PUBLIC mindstep_eeg mindstep_common mindst
 add_executable(mindstep-source source_main.cc source_node.cc source_node.h
   brain_source_node.cc brain_source_node.h eeg_publisher.cc eeg_publisher.h)
 target_link_libraries(mindstep-source PRIVATE mindstep_source mindstep_runtime mindstep_options)
-# Unity batches of 8 (as mindstep_decoder): a fraction of the CPU time to build.
-set_target_properties(mindstep_source PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mindstep_unity_build(mindstep_source)

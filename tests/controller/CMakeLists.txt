@@ -34,10 +34,7 @@ if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
       contact_constraints_test.cc equations_of_motion_test.cc torque_limits_test.cc
       collision_constraints_test.cc joint_limit_dampers_test.cc contact_force_bounds_test.cc
     LIBS mindstep_controller mindstep_plant GTest::gmock)
-  # One file per task, each parsing gtest, Eigen and the controller's headers: compiled as
-  # unity batches, the binary builds in a third of the time (CI's budget).
-  set_target_properties(controller_whole_body_qp_terms_test PROPERTIES UNITY_BUILD ON
-    UNITY_BUILD_BATCH_SIZE 8)
+  mindstep_unity_build(controller_whole_body_qp_terms_test)
 endif()
 if(TARGET mindstep_dynamics AND TARGET mindstep_qp AND TARGET mindstep_plant)
   # Own binary: it replaces malloc and friends with counting wrappers.

@@ -25,8 +25,7 @@ mindstep_add_test(decoder_unit_tests
     rest_centring_test.cc
   LIBS mindstep_decoder
   TIMEOUT 120)
-# One file per concept, each parsing gtest and Eigen: compiled as unity batches (CI's budget).
-set_target_properties(decoder_unit_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+mindstep_unity_build(decoder_unit_tests)
 
 # The real-EEG user (RecordedTrialEeg on S002, skipped without ../shared) through the online
 # decoder.
